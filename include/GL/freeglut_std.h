@@ -1,0 +1,311 @@
+/*
+ * softgl - GL/freeglut_std.h: the GLUT API (freeglut 3.4 compatible).
+ *
+ * Copyright (c) the softgl authors.
+ *
+ * Permission is hereby granted, free of charge, to any person obtaining a
+ * copy of this software and associated documentation files (the "Software"),
+ * to deal in the Software without restriction, including without limitation
+ * the rights to use, copy, modify, merge, publish, distribute, sublicense,
+ * and/or sell copies of the Software, and to permit persons to whom the
+ * Software is furnished to do so, subject to the following conditions:
+ *
+ * The above copyright notice and this permission notice shall be included
+ * in all copies or substantial portions of the Software.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND, EXPRESS
+ * OR IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF MERCHANTABILITY,
+ * FITNESS FOR A PARTICULAR PURPOSE AND NONINFRINGEMENT.  IN NO EVENT SHALL
+ * THE AUTHORS OR COPYRIGHT HOLDERS BE LIABLE FOR ANY CLAIM, DAMAGES OR
+ * OTHER LIABILITY, WHETHER IN AN ACTION OF CONTRACT, TORT OR OTHERWISE,
+ * ARISING FROM, OUT OF OR IN CONNECTION WITH THE SOFTWARE OR THE USE OR
+ * OTHER DEALINGS IN THE SOFTWARE.
+ */
+
+/*
+ * Laid out as freeglut 3.4's headers: <GL/glut.h> includes this file,
+ * <GL/freeglut.h> includes this and freeglut_ext.h. Every GLUT_ constant of
+ * freeglut 3.4 is here with its value. Prototypes, identical to freeglut's,
+ * are given only for the GLUT functions softgl implements.
+ *
+ * As freeglut's, this includes <GL/gl.h> and <GL/glu.h> (softgl's, from this
+ * folder) and <stdlib.h>, so a program including <GL/glut.h> alone has the
+ * whole GL, GLU and GLUT API and exit().
+ */
+
+#ifndef __FREEGLUT_STD_H__
+#define __FREEGLUT_STD_H__
+
+/* Linkage and calling convention of the GLUT functions: plain C. */
+#ifndef FGAPI
+#define FGAPI
+#endif
+#ifndef FGAPIENTRY
+#define FGAPIENTRY
+#endif
+
+/* The freeglut and GLUT API versions */
+#define FREEGLUT                             1
+#define GLUT_API_VERSION                     4
+#define GLUT_XLIB_IMPLEMENTATION             13
+#define FREEGLUT_VERSION_2_0                 1
+
+#include "gl.h"
+#include "glu.h"
+
+/* glutSpecialFunc key codes */
+#define GLUT_KEY_F1                          0x0001
+#define GLUT_KEY_F2                          0x0002
+#define GLUT_KEY_F3                          0x0003
+#define GLUT_KEY_F4                          0x0004
+#define GLUT_KEY_F5                          0x0005
+#define GLUT_KEY_F6                          0x0006
+#define GLUT_KEY_F7                          0x0007
+#define GLUT_KEY_F8                          0x0008
+#define GLUT_KEY_F9                          0x0009
+#define GLUT_KEY_F10                         0x000A
+#define GLUT_KEY_F11                         0x000B
+#define GLUT_KEY_F12                         0x000C
+#define GLUT_KEY_LEFT                        0x0064
+#define GLUT_KEY_UP                          0x0065
+#define GLUT_KEY_RIGHT                       0x0066
+#define GLUT_KEY_DOWN                        0x0067
+#define GLUT_KEY_PAGE_UP                     0x0068
+#define GLUT_KEY_PAGE_DOWN                   0x0069
+#define GLUT_KEY_HOME                        0x006A
+#define GLUT_KEY_END                         0x006B
+#define GLUT_KEY_INSERT                      0x006C
+
+/* Mouse buttons and states (glutMouseFunc), glutEntryFunc states */
+#define GLUT_LEFT_BUTTON                     0x0000
+#define GLUT_MIDDLE_BUTTON                   0x0001
+#define GLUT_RIGHT_BUTTON                    0x0002
+#define GLUT_DOWN                            0x0000
+#define GLUT_UP                              0x0001
+#define GLUT_LEFT                            0x0000
+#define GLUT_ENTERED                         0x0001
+
+/* glutInitDisplayMode bits */
+#define GLUT_RGB                             0x0000
+#define GLUT_RGBA                            0x0000
+#define GLUT_INDEX                           0x0001
+#define GLUT_SINGLE                          0x0000
+#define GLUT_DOUBLE                          0x0002
+#define GLUT_ACCUM                           0x0004
+#define GLUT_ALPHA                           0x0008
+#define GLUT_DEPTH                           0x0010
+#define GLUT_STENCIL                         0x0020
+#define GLUT_MULTISAMPLE                     0x0080
+#define GLUT_STEREO                          0x0100
+#define GLUT_LUMINANCE                       0x0200
+
+/* Menu usage and window visibility states */
+#define GLUT_MENU_NOT_IN_USE                 0x0000
+#define GLUT_MENU_IN_USE                     0x0001
+#define GLUT_NOT_VISIBLE                     0x0000
+#define GLUT_VISIBLE                         0x0001
+#define GLUT_HIDDEN                          0x0000
+#define GLUT_FULLY_RETAINED                  0x0001
+#define GLUT_PARTIALLY_RETAINED              0x0002
+#define GLUT_FULLY_COVERED                   0x0003
+
+/* glutGet queries */
+#define GLUT_WINDOW_X                        0x0064
+#define GLUT_WINDOW_Y                        0x0065
+#define GLUT_WINDOW_WIDTH                    0x0066
+#define GLUT_WINDOW_HEIGHT                   0x0067
+#define GLUT_WINDOW_BUFFER_SIZE              0x0068
+#define GLUT_WINDOW_STENCIL_SIZE             0x0069
+#define GLUT_WINDOW_DEPTH_SIZE               0x006A
+#define GLUT_WINDOW_RED_SIZE                 0x006B
+#define GLUT_WINDOW_GREEN_SIZE               0x006C
+#define GLUT_WINDOW_BLUE_SIZE                0x006D
+#define GLUT_WINDOW_ALPHA_SIZE               0x006E
+#define GLUT_WINDOW_ACCUM_RED_SIZE           0x006F
+#define GLUT_WINDOW_ACCUM_GREEN_SIZE         0x0070
+#define GLUT_WINDOW_ACCUM_BLUE_SIZE          0x0071
+#define GLUT_WINDOW_ACCUM_ALPHA_SIZE         0x0072
+#define GLUT_WINDOW_DOUBLEBUFFER             0x0073
+#define GLUT_WINDOW_RGBA                     0x0074
+#define GLUT_WINDOW_PARENT                   0x0075
+#define GLUT_WINDOW_NUM_CHILDREN             0x0076
+#define GLUT_WINDOW_COLORMAP_SIZE            0x0077
+#define GLUT_WINDOW_NUM_SAMPLES              0x0078
+#define GLUT_WINDOW_STEREO                   0x0079
+#define GLUT_WINDOW_CURSOR                   0x007A
+
+#define GLUT_SCREEN_WIDTH                    0x00C8
+#define GLUT_SCREEN_HEIGHT                   0x00C9
+#define GLUT_SCREEN_WIDTH_MM                 0x00CA
+#define GLUT_SCREEN_HEIGHT_MM                0x00CB
+#define GLUT_MENU_NUM_ITEMS                  0x012C
+#define GLUT_DISPLAY_MODE_POSSIBLE           0x0190
+#define GLUT_INIT_WINDOW_X                   0x01F4
+#define GLUT_INIT_WINDOW_Y                   0x01F5
+#define GLUT_INIT_WINDOW_WIDTH               0x01F6
+#define GLUT_INIT_WINDOW_HEIGHT              0x01F7
+#define GLUT_INIT_DISPLAY_MODE               0x01F8
+#define GLUT_ELAPSED_TIME                    0x02BC
+#define GLUT_WINDOW_FORMAT_ID                0x007B
+
+/* glutDeviceGet queries */
+#define GLUT_HAS_KEYBOARD                    0x0258
+#define GLUT_HAS_MOUSE                       0x0259
+#define GLUT_HAS_SPACEBALL                   0x025A
+#define GLUT_HAS_DIAL_AND_BUTTON_BOX         0x025B
+#define GLUT_HAS_TABLET                      0x025C
+#define GLUT_NUM_MOUSE_BUTTONS               0x025D
+#define GLUT_NUM_SPACEBALL_BUTTONS           0x025E
+#define GLUT_NUM_BUTTON_BOX_BUTTONS          0x025F
+#define GLUT_NUM_DIALS                       0x0260
+#define GLUT_NUM_TABLET_BUTTONS              0x0261
+#define GLUT_DEVICE_IGNORE_KEY_REPEAT        0x0262
+#define GLUT_DEVICE_KEY_REPEAT               0x0263
+#define GLUT_HAS_JOYSTICK                    0x0264
+#define GLUT_OWNS_JOYSTICK                   0x0265
+#define GLUT_JOYSTICK_BUTTONS                0x0266
+#define GLUT_JOYSTICK_AXES                   0x0267
+#define GLUT_JOYSTICK_POLL_RATE              0x0268
+
+/* glutLayerGet queries */
+#define GLUT_OVERLAY_POSSIBLE                0x0320
+#define GLUT_LAYER_IN_USE                    0x0321
+#define GLUT_HAS_OVERLAY                     0x0322
+#define GLUT_TRANSPARENT_INDEX               0x0323
+#define GLUT_NORMAL_DAMAGED                  0x0324
+#define GLUT_OVERLAY_DAMAGED                 0x0325
+
+/* glutVideoResizeGet queries */
+#define GLUT_VIDEO_RESIZE_POSSIBLE           0x0384
+#define GLUT_VIDEO_RESIZE_IN_USE             0x0385
+#define GLUT_VIDEO_RESIZE_X_DELTA            0x0386
+#define GLUT_VIDEO_RESIZE_Y_DELTA            0x0387
+#define GLUT_VIDEO_RESIZE_WIDTH_DELTA        0x0388
+#define GLUT_VIDEO_RESIZE_HEIGHT_DELTA       0x0389
+#define GLUT_VIDEO_RESIZE_X                  0x038A
+#define GLUT_VIDEO_RESIZE_Y                  0x038B
+#define GLUT_VIDEO_RESIZE_WIDTH              0x038C
+#define GLUT_VIDEO_RESIZE_HEIGHT             0x038D
+
+/* glutUseLayer layers */
+#define GLUT_NORMAL                          0x0000
+#define GLUT_OVERLAY                         0x0001
+
+/* glutGetModifiers bits */
+#define GLUT_ACTIVE_SHIFT                    0x0001
+#define GLUT_ACTIVE_CTRL                     0x0002
+#define GLUT_ACTIVE_ALT                      0x0004
+
+/* glutSetCursor cursors */
+#define GLUT_CURSOR_RIGHT_ARROW              0x0000
+#define GLUT_CURSOR_LEFT_ARROW               0x0001
+#define GLUT_CURSOR_INFO                     0x0002
+#define GLUT_CURSOR_DESTROY                  0x0003
+#define GLUT_CURSOR_HELP                     0x0004
+#define GLUT_CURSOR_CYCLE                    0x0005
+#define GLUT_CURSOR_SPRAY                    0x0006
+#define GLUT_CURSOR_WAIT                     0x0007
+#define GLUT_CURSOR_TEXT                     0x0008
+#define GLUT_CURSOR_CROSSHAIR                0x0009
+#define GLUT_CURSOR_UP_DOWN                  0x000A
+#define GLUT_CURSOR_LEFT_RIGHT               0x000B
+#define GLUT_CURSOR_TOP_SIDE                 0x000C
+#define GLUT_CURSOR_BOTTOM_SIDE              0x000D
+#define GLUT_CURSOR_LEFT_SIDE                0x000E
+#define GLUT_CURSOR_RIGHT_SIDE               0x000F
+#define GLUT_CURSOR_TOP_LEFT_CORNER          0x0010
+#define GLUT_CURSOR_TOP_RIGHT_CORNER         0x0011
+#define GLUT_CURSOR_BOTTOM_RIGHT_CORNER      0x0012
+#define GLUT_CURSOR_BOTTOM_LEFT_CORNER       0x0013
+#define GLUT_CURSOR_INHERIT                  0x0064
+#define GLUT_CURSOR_NONE                     0x0065
+#define GLUT_CURSOR_FULL_CROSSHAIR           0x0066
+
+/* glutGetColor components */
+#define GLUT_RED                             0x0000
+#define GLUT_GREEN                           0x0001
+#define GLUT_BLUE                            0x0002
+
+/* glutSetKeyRepeat modes */
+#define GLUT_KEY_REPEAT_OFF                  0x0000
+#define GLUT_KEY_REPEAT_ON                   0x0001
+#define GLUT_KEY_REPEAT_DEFAULT              0x0002
+
+/* Joystick buttons */
+#define GLUT_JOYSTICK_BUTTON_A               0x0001
+#define GLUT_JOYSTICK_BUTTON_B               0x0002
+#define GLUT_JOYSTICK_BUTTON_C               0x0004
+#define GLUT_JOYSTICK_BUTTON_D               0x0008
+
+/* glutGameModeGet queries */
+#define GLUT_GAME_MODE_ACTIVE                0x0000
+#define GLUT_GAME_MODE_POSSIBLE              0x0001
+#define GLUT_GAME_MODE_WIDTH                 0x0002
+#define GLUT_GAME_MODE_HEIGHT                0x0003
+#define GLUT_GAME_MODE_PIXEL_DEPTH           0x0004
+#define GLUT_GAME_MODE_REFRESH_RATE          0x0005
+#define GLUT_GAME_MODE_DISPLAY_CHANGED       0x0006
+
+/*
+ * Fonts: not implemented yet. The font handles (GLUT_BITMAP_9_BY_15,
+ * GLUT_BITMAP_HELVETICA_18, GLUT_STROKE_ROMAN, ...) and the glutBitmap* and
+ * glutStroke* functions are deliberately not declared, so that a program
+ * using them fails to compile rather than to link.
+ */
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * Functions. Only what softgl implements is declared.
+ */
+
+/* Initialization */
+FGAPI void FGAPIENTRY glutInit (int *pargc, char **argv);
+FGAPI void FGAPIENTRY glutInitWindowPosition (int x, int y);
+FGAPI void FGAPIENTRY glutInitWindowSize (int width, int height);
+FGAPI void FGAPIENTRY glutInitDisplayMode (unsigned int displayMode);
+
+/* Event loop */
+FGAPI void FGAPIENTRY glutMainLoop (void);
+
+/* Windows */
+FGAPI int FGAPIENTRY glutCreateWindow (const char *title);
+FGAPI int FGAPIENTRY glutGetWindow (void);
+
+/* Display */
+FGAPI void FGAPIENTRY glutPostRedisplay (void);
+FGAPI void FGAPIENTRY glutSwapBuffers (void);
+
+/* Callbacks */
+FGAPI void FGAPIENTRY glutIdleFunc (void (*callback)(void));
+FGAPI void FGAPIENTRY glutDisplayFunc (void (*callback)(void));
+FGAPI void FGAPIENTRY glutReshapeFunc (void (*callback)(int, int));
+FGAPI void FGAPIENTRY glutKeyboardFunc (void (*callback)(unsigned char, int, int));
+FGAPI void FGAPIENTRY glutSpecialFunc (void (*callback)(int, int, int));
+FGAPI void FGAPIENTRY glutMouseFunc (void (*callback)(int, int, int, int));
+FGAPI void FGAPIENTRY glutMotionFunc (void (*callback)(int, int));
+FGAPI void FGAPIENTRY glutPassiveMotionFunc (void (*callback)(int, int));
+
+/* State */
+FGAPI int FGAPIENTRY glutGet (GLenum query);
+
+/* Geometry */
+FGAPI void FGAPIENTRY glutWireCube (double size);
+FGAPI void FGAPIENTRY glutSolidCube (double size);
+FGAPI void FGAPIENTRY glutWireSphere (double radius, GLint slices, GLint stacks);
+FGAPI void FGAPIENTRY glutSolidSphere (double radius, GLint slices, GLint stacks);
+FGAPI void FGAPIENTRY glutWireCone (double base, double height, GLint slices, GLint stacks);
+FGAPI void FGAPIENTRY glutSolidCone (double base, double height, GLint slices, GLint stacks);
+FGAPI void FGAPIENTRY glutWireTorus (double innerRadius, double outerRadius, GLint sides, GLint rings);
+FGAPI void FGAPIENTRY glutSolidTorus (double innerRadius, double outerRadius, GLint sides, GLint rings);
+
+#ifdef __cplusplus
+}
+#endif
+
+/* As freeglut's header: programs calling exit() often rely on it. */
+#include <stdlib.h>
+
+#endif /* __FREEGLUT_STD_H__ */

@@ -1,0 +1,5 @@
+/* softgl: <OpenGL/glu.h> is <GL/glu.h>. */
+#ifndef SOFTGL_FWD_OpenGL_glu_h
+#define SOFTGL_FWD_OpenGL_glu_h
+#include "../GL/glu.h"
+#endif

@@ -1,0 +1,5 @@
+/* softgl: <gl/glut.h> is <GL/glut.h>. */
+#ifndef SOFTGL_FWD_gl_glut_h
+#define SOFTGL_FWD_gl_glut_h
+#include "../GL/glut.h"
+#endif

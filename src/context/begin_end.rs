@@ -1,0 +1,142 @@
+//! glBegin/glEnd, vertices and the current attributes, glRect.
+
+use glam::{Vec3, Vec4};
+
+use super::{Context, VERTEX_BATCH};
+use crate::error::{GlError, GlResult};
+use crate::gl_enums as gl;
+use crate::primitive::{Assembler, Pipeline, PrimitiveType};
+use crate::vertex::{self, VertexIn};
+
+impl Context {
+    /// `glBegin(mode)`: GL_INVALID_ENUM for a bad mode, GL_INVALID_OPERATION when a
+    /// glBegin is already open.
+    pub fn begin(&mut self, mode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        let prim = PrimitiveType::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        self.validate();
+        self.assembler = Some(Assembler::new(prim));
+        Ok(())
+    }
+
+    /// `glEnd`: GL_INVALID_OPERATION without a glBegin.
+    pub fn end(&mut self) -> GlResult {
+        if self.assembler.is_none() {
+            return Err(GlError::InvalidOperation);
+        }
+        self.flush_vertices();
+        if let Some(mut asm) = self.assembler.take() {
+            let mut sink = Pipeline {
+                derived: &self.derived,
+                raster: &self.raster,
+                two_side: self.lighting.enabled && self.lighting.two_side,
+                fb: &mut self.fb,
+                scratch: &mut self.clip_scratch,
+            };
+            asm.finish(&mut sink);
+        }
+        Ok(())
+    }
+
+    /// Processes the vertices gathered so far and feeds them to primitive assembly.
+    /// Called when the batch is full, at glEnd, and before state that may change between
+    /// glBegin and glEnd (materials) changes.
+    pub(crate) fn flush_vertices(&mut self) {
+        if self.pending.is_empty() {
+            return;
+        }
+        let Some(asm) = self.assembler.as_mut() else {
+            self.pending.clear();
+            return;
+        };
+        self.processed.clear();
+        vertex::process(
+            &self.derived,
+            &self.lighting,
+            &self.pending,
+            &mut self.processed,
+        );
+        self.pending.clear();
+        let mut sink = Pipeline {
+            derived: &self.derived,
+            raster: &self.raster,
+            two_side: self.lighting.enabled && self.lighting.two_side,
+            fb: &mut self.fb,
+            scratch: &mut self.clip_scratch,
+        };
+        for v in &self.processed {
+            asm.vertex(*v, &mut sink);
+        }
+    }
+
+    /// `glVertex4f`. Outside glBegin/glEnd a vertex does nothing (the spec leaves it undefined).
+    pub fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        if self.assembler.is_none() {
+            return;
+        }
+        self.pending.push(VertexIn {
+            obj: Vec4::new(x, y, z, w),
+            normal: self.current.normal,
+            color: self.current.color,
+            tex: self.current.tex,
+            edge: self.current.edge,
+        });
+        if self.pending.len() >= VERTEX_BATCH {
+            self.flush_vertices();
+        }
+    }
+
+    /// `glVertex3f`.
+    pub fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
+        self.vertex4f(x, y, z, 1.0);
+    }
+
+    /// `glVertex2f`.
+    pub fn vertex2f(&mut self, x: f32, y: f32) {
+        self.vertex4f(x, y, 0.0, 1.0);
+    }
+
+    /// `glColor4f`. With GL_COLOR_MATERIAL on, the tracked material follows.
+    pub fn color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        let c = Vec4::new(r, g, b, a);
+        self.current.color = c;
+        if self.lighting.color_material {
+            self.lighting.apply_color_material(c);
+        }
+    }
+
+    /// `glColor3f`.
+    pub fn color3f(&mut self, r: f32, g: f32, b: f32) {
+        self.color4f(r, g, b, 1.0);
+    }
+
+    /// `glNormal3f`.
+    pub fn normal3f(&mut self, x: f32, y: f32, z: f32) {
+        self.current.normal = Vec3::new(x, y, z);
+    }
+
+    /// `glTexCoord4f`.
+    pub fn tex_coord4f(&mut self, s: f32, t: f32, r: f32, q: f32) {
+        self.current.tex = Vec4::new(s, t, r, q);
+    }
+
+    /// `glEdgeFlag`.
+    pub fn edge_flag(&mut self, flag: bool) {
+        self.current.edge = flag;
+    }
+
+    /// `glRectf`: a polygon (x1, y1), (x2, y1), (x2, y2), (x1, y2) at z = 0.
+    pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) -> GlResult {
+        self.begin(gl::POLYGON)?;
+        self.vertex2f(x1, y1);
+        self.vertex2f(x2, y1);
+        self.vertex2f(x2, y2);
+        self.vertex2f(x1, y2);
+        self.end()
+    }
+
+    /// The current attributes.
+    pub fn current(&self) -> super::CurrentAttribs {
+        self.current
+    }
+}

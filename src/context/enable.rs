@@ -1,0 +1,307 @@
+//! glEnable/glDisable and the raster and fragment state setters.
+
+use super::Context;
+use crate::error::{GlError, GlResult};
+use crate::gl_enums as gl;
+use crate::state::fragment::{CompareFunc, Rect};
+use crate::state::raster::{CullMode, PolygonMode};
+
+/// GL 1.x capabilities glEnable accepts that softgl does not implement yet, with what
+/// they would do (for the one-time warning).
+fn unimplemented_cap(cap: u32) -> Option<&'static str> {
+    Some(match cap {
+        gl::TEXTURE_1D | gl::TEXTURE_2D | gl::TEXTURE_3D | gl::TEXTURE_CUBE_MAP => "texturing",
+        gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {
+            "texture coordinate generation"
+        }
+        gl::FOG => "fog",
+        gl::BLEND => "blending",
+        gl::ALPHA_TEST => "the alpha test",
+        gl::STENCIL_TEST => "the stencil test",
+        gl::COLOR_LOGIC_OP | gl::INDEX_LOGIC_OP => "logic ops",
+        gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => "antialiasing",
+        gl::LINE_STIPPLE | gl::POLYGON_STIPPLE => "stippling",
+        gl::POLYGON_OFFSET_FILL | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_POINT => {
+            "polygon offset"
+        }
+        gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => "user clip planes",
+        gl::AUTO_NORMAL => "evaluators",
+        gl::MAP1_COLOR_4..=gl::MAP1_VERTEX_4 | gl::MAP2_COLOR_4..=gl::MAP2_VERTEX_4 => "evaluators",
+        gl::SAMPLE_ALPHA_TO_COVERAGE | gl::SAMPLE_ALPHA_TO_ONE | gl::SAMPLE_COVERAGE => {
+            "multisampling"
+        }
+        _ => return None,
+    })
+}
+
+fn compare_func(func: u32) -> GlResult<CompareFunc> {
+    Ok(match func {
+        gl::NEVER => CompareFunc::Never,
+        gl::LESS => CompareFunc::Less,
+        gl::EQUAL => CompareFunc::Equal,
+        gl::LEQUAL => CompareFunc::LessEqual,
+        gl::GREATER => CompareFunc::Greater,
+        gl::NOTEQUAL => CompareFunc::NotEqual,
+        gl::GEQUAL => CompareFunc::GreaterEqual,
+        gl::ALWAYS => CompareFunc::Always,
+        _ => return Err(GlError::InvalidEnum),
+    })
+}
+
+/// Hint targets in the order of `Context::hints`.
+pub(crate) const HINT_TARGETS: [u32; 5] = [
+    gl::PERSPECTIVE_CORRECTION_HINT,
+    gl::POINT_SMOOTH_HINT,
+    gl::LINE_SMOOTH_HINT,
+    gl::POLYGON_SMOOTH_HINT,
+    gl::FOG_HINT,
+];
+
+impl Context {
+    fn set_cap(&mut self, cap: u32, on: bool) -> GlResult {
+        self.outside_begin_end()?;
+        match cap {
+            gl::LIGHTING => self.lighting.enabled = on,
+            gl::LIGHT0..=gl::LIGHT7 => {
+                self.lighting.lights[(cap - gl::LIGHT0) as usize].enabled = on
+            }
+            gl::COLOR_MATERIAL => {
+                self.lighting.color_material = on;
+                if on {
+                    self.lighting.apply_color_material(self.current.color);
+                }
+            }
+            gl::NORMALIZE => self.transform.normalize = on,
+            gl::RESCALE_NORMAL => self.transform.rescale_normal = on,
+            gl::DEPTH_TEST => self.fragment.depth_test = on,
+            gl::CULL_FACE => self.raster.cull_enabled = on,
+            gl::SCISSOR_TEST => self.fragment.scissor_test = on,
+            gl::DITHER => self.fragment.dither = on,
+            _ => {
+                let what = unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
+                if on {
+                    self.unimplemented_caps.insert(cap);
+                    self.warn_once(
+                        cap,
+                        &format!("glEnable(0x{cap:04X}): {what} is not implemented yet; ignored"),
+                    );
+                } else {
+                    self.unimplemented_caps.remove(&cap);
+                }
+            }
+        }
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glEnable`: GL_INVALID_ENUM for a value that is no GL 1.x capability.
+    pub fn enable(&mut self, cap: u32) -> GlResult {
+        self.set_cap(cap, true)
+    }
+
+    /// `glDisable`.
+    pub fn disable(&mut self, cap: u32) -> GlResult {
+        self.set_cap(cap, false)
+    }
+
+    /// `glIsEnabled`.
+    pub fn is_enabled(&mut self, cap: u32) -> GlResult<bool> {
+        self.outside_begin_end()?;
+        Ok(match cap {
+            gl::LIGHTING => self.lighting.enabled,
+            gl::LIGHT0..=gl::LIGHT7 => self.lighting.lights[(cap - gl::LIGHT0) as usize].enabled,
+            gl::COLOR_MATERIAL => self.lighting.color_material,
+            gl::NORMALIZE => self.transform.normalize,
+            gl::RESCALE_NORMAL => self.transform.rescale_normal,
+            gl::DEPTH_TEST => self.fragment.depth_test,
+            gl::CULL_FACE => self.raster.cull_enabled,
+            gl::SCISSOR_TEST => self.fragment.scissor_test,
+            gl::DITHER => self.fragment.dither,
+            _ => {
+                unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
+                self.unimplemented_caps.contains(&cap)
+            }
+        })
+    }
+
+    /// `glDepthFunc`.
+    pub fn depth_func(&mut self, func: u32) -> GlResult {
+        self.outside_begin_end()?;
+        self.fragment.depth_func = compare_func(func)?;
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glDepthMask`.
+    pub fn depth_mask(&mut self, flag: bool) -> GlResult {
+        self.outside_begin_end()?;
+        self.fragment.depth_mask = flag;
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glColorMask`.
+    pub fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) -> GlResult {
+        self.outside_begin_end()?;
+        self.fragment.color_mask = [r, g, b, a];
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glShadeModel`: GL_FLAT or GL_SMOOTH.
+    pub fn shade_model(&mut self, mode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        self.raster.smooth = match mode {
+            gl::FLAT => false,
+            gl::SMOOTH => true,
+            _ => return Err(GlError::InvalidEnum),
+        };
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glCullFace`.
+    pub fn cull_face(&mut self, mode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        self.raster.cull_mode = match mode {
+            gl::FRONT => CullMode::Front,
+            gl::BACK => CullMode::Back,
+            gl::FRONT_AND_BACK => CullMode::FrontAndBack,
+            _ => return Err(GlError::InvalidEnum),
+        };
+        Ok(())
+    }
+
+    /// `glFrontFace`.
+    pub fn front_face(&mut self, mode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        self.raster.front_ccw = match mode {
+            gl::CCW => true,
+            gl::CW => false,
+            _ => return Err(GlError::InvalidEnum),
+        };
+        Ok(())
+    }
+
+    /// `glPolygonMode`.
+    pub fn polygon_mode(&mut self, face: u32, mode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        let m = match mode {
+            gl::POINT => PolygonMode::Point,
+            gl::LINE => PolygonMode::Line,
+            gl::FILL => PolygonMode::Fill,
+            _ => return Err(GlError::InvalidEnum),
+        };
+        match face {
+            gl::FRONT => self.raster.polygon_mode[0] = m,
+            gl::BACK => self.raster.polygon_mode[1] = m,
+            gl::FRONT_AND_BACK => self.raster.polygon_mode = [m, m],
+            _ => return Err(GlError::InvalidEnum),
+        }
+        Ok(())
+    }
+
+    /// `glScissor`: GL_INVALID_VALUE for a negative size.
+    pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) -> GlResult {
+        self.outside_begin_end()?;
+        if width < 0 || height < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        self.fragment.scissor = Rect {
+            x,
+            y,
+            width,
+            height,
+        };
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glPointSize`: GL_INVALID_VALUE unless > 0.
+    pub fn point_size(&mut self, size: f32) -> GlResult {
+        self.outside_begin_end()?;
+        if !(size > 0.0) {
+            return Err(GlError::InvalidValue);
+        }
+        self.raster.point_size = size;
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glLineWidth`: GL_INVALID_VALUE unless > 0.
+    pub fn line_width(&mut self, width: f32) -> GlResult {
+        self.outside_begin_end()?;
+        if !(width > 0.0) {
+            return Err(GlError::InvalidValue);
+        }
+        self.raster.line_width = width;
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glHint`: recorded; softgl always renders at its one quality (hints may be ignored).
+    pub fn hint(&mut self, target: u32, mode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        let i = HINT_TARGETS
+            .iter()
+            .position(|&t| t == target)
+            .ok_or(GlError::InvalidEnum)?;
+        if !matches!(mode, gl::FASTEST | gl::NICEST | gl::DONT_CARE) {
+            return Err(GlError::InvalidEnum);
+        }
+        self.hints[i] = mode;
+        Ok(())
+    }
+
+    fn color_buffer(&self, mode: u32) -> GlResult<u32> {
+        match mode {
+            gl::FRONT | gl::FRONT_LEFT | gl::LEFT | gl::FRONT_AND_BACK => Ok(mode),
+            gl::BACK | gl::BACK_LEFT if self.config.double_buffered => Ok(mode),
+            gl::BACK
+            | gl::BACK_LEFT
+            | gl::FRONT_RIGHT
+            | gl::BACK_RIGHT
+            | gl::RIGHT
+            | gl::AUX0..=gl::AUX3 => Err(GlError::InvalidOperation),
+            gl::NONE => Ok(mode),
+            _ => Err(GlError::InvalidEnum),
+        }
+    }
+
+    /// `glDrawBuffer`: recorded. softgl keeps one color buffer per window: what is drawn
+    /// is what a swap shows.
+    pub fn draw_buffer(&mut self, mode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        self.draw_buffer = self.color_buffer(mode)?;
+        Ok(())
+    }
+
+    /// `glReadBuffer`: recorded, as glDrawBuffer.
+    pub fn read_buffer(&mut self, mode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        if mode == gl::NONE || mode == gl::FRONT_AND_BACK {
+            return Err(GlError::InvalidEnum);
+        }
+        self.read_buffer = self.color_buffer(mode)?;
+        Ok(())
+    }
+
+    /// `glClearColor`: each value clamped to [0, 1].
+    pub fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.fragment.clear_color =
+            [r, g, b, a].map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
+        Ok(())
+    }
+
+    /// `glClearDepth`: clamped to [0, 1].
+    pub fn clear_depth(&mut self, depth: f64) -> GlResult {
+        self.outside_begin_end()?;
+        self.fragment.clear_depth = if depth.is_nan() {
+            0.0
+        } else {
+            depth.clamp(0.0, 1.0)
+        };
+        Ok(())
+    }
+}

@@ -1,0 +1,238 @@
+//! The GL context: all state of one rendering context and its framebuffer, with one method
+//! per GL call (snake case, without the `gl` prefix: `glBegin` is [`Context::begin`]).
+//!
+//! Methods that can fail return [`GlResult`]; the failing call changes nothing. The C layer
+//! turns an `Err` into GL's sticky error flag ([`Context::record`]); Rust callers can use
+//! `?` or read [`Context::get_error`] the same way C code does.
+//!
+//! The methods live in files by GL area: `begin_end.rs` (vertices and primitives),
+//! `matrix.rs`, `lighting.rs`, `enable.rs` (capabilities and fragment/raster state),
+//! `get.rs` (queries), `pixels.rs` (clear, readback, pixel storage).
+
+mod begin_end;
+mod enable;
+mod get;
+mod lighting;
+mod matrix;
+mod pixels;
+
+pub use get::GetValue;
+pub use lighting::{light_model_param_count, light_param_count, material_param_count};
+
+use std::collections::BTreeSet;
+
+use glam::{Vec3, Vec4};
+
+use crate::error::{GlError, GlResult};
+use crate::framebuffer::Framebuffer;
+use crate::primitive::{Assembler, clip};
+use crate::state::derived::Derived;
+use crate::state::{FragmentState, LightingState, PixelStore, RasterState, TransformState};
+use crate::vertex::{VertexIn, VertexOut};
+
+/// What kind of framebuffer a context renders to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContextConfig {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Has a depth buffer (`GLUT_DEPTH`).
+    pub depth: bool,
+    /// Double-buffered (`GLUT_DOUBLE`): frames end at a swap rather than at glFlush.
+    pub double_buffered: bool,
+    /// Has destination alpha (`GLUT_ALPHA`); the buffer stores alpha either way.
+    pub alpha: bool,
+}
+
+impl ContextConfig {
+    /// A double-buffered RGBA context with a depth buffer.
+    pub fn new(width: u32, height: u32) -> ContextConfig {
+        ContextConfig {
+            width,
+            height,
+            depth: true,
+            double_buffered: true,
+            alpha: false,
+        }
+    }
+}
+
+/// The current vertex attributes (`glColor`, `glNormal`, `glTexCoord`, `glEdgeFlag`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurrentAttribs {
+    /// Current color.
+    pub color: Vec4,
+    /// Current normal.
+    pub normal: Vec3,
+    /// Current texture coordinates.
+    pub tex: Vec4,
+    /// Current edge flag.
+    pub edge: bool,
+}
+
+/// Vertices gathered between glBegin and glEnd before they are processed as a batch.
+const VERTEX_BATCH: usize = 256;
+
+/// One GL rendering context with its own framebuffer.
+pub struct Context {
+    pub(crate) config: ContextConfig,
+    pub(crate) transform: TransformState,
+    pub(crate) lighting: LightingState,
+    pub(crate) raster: RasterState,
+    pub(crate) fragment: FragmentState,
+    pub(crate) pack: PixelStore,
+    pub(crate) unpack: PixelStore,
+    pub(crate) derived: Derived,
+    pub(crate) current: CurrentAttribs,
+    pub(crate) fb: Framebuffer,
+    /// Some between glBegin and glEnd.
+    pub(crate) assembler: Option<Assembler>,
+    pending: Vec<VertexIn>,
+    processed: Vec<VertexOut>,
+    clip_scratch: clip::Scratch,
+    error: Option<GlError>,
+    /// Capabilities glEnable accepts but softgl does not implement yet (recorded for
+    /// glIsEnabled; a warning is printed once).
+    pub(crate) unimplemented_caps: BTreeSet<u32>,
+    warned: BTreeSet<u32>,
+    pub(crate) hints: [u32; 5],
+    pub(crate) draw_buffer: u32,
+    pub(crate) read_buffer: u32,
+}
+
+impl Context {
+    /// A context in GL's initial state with a framebuffer as `config` says.
+    pub fn new(config: ContextConfig) -> Context {
+        let (w, h) = (config.width.max(1), config.height.max(1));
+        let buffer = if config.double_buffered {
+            crate::gl_enums::BACK
+        } else {
+            crate::gl_enums::FRONT
+        };
+        Context {
+            config,
+            transform: TransformState::new(w, h),
+            lighting: LightingState::default(),
+            raster: RasterState::default(),
+            fragment: FragmentState::new(w, h),
+            pack: PixelStore::default(),
+            unpack: PixelStore::default(),
+            derived: Derived::default(),
+            current: CurrentAttribs {
+                color: Vec4::ONE,
+                normal: Vec3::Z,
+                tex: Vec4::new(0.0, 0.0, 0.0, 1.0),
+                edge: true,
+            },
+            fb: Framebuffer::new(w, h, config.depth),
+            assembler: None,
+            pending: Vec::with_capacity(VERTEX_BATCH),
+            processed: Vec::with_capacity(VERTEX_BATCH),
+            clip_scratch: clip::Scratch::default(),
+            error: None,
+            unimplemented_caps: BTreeSet::new(),
+            warned: BTreeSet::new(),
+            hints: [crate::gl_enums::DONT_CARE; 5],
+            draw_buffer: buffer,
+            read_buffer: buffer,
+        }
+    }
+
+    /// The framebuffer (what has been drawn so far).
+    pub fn framebuffer(&self) -> &Framebuffer {
+        &self.fb
+    }
+
+    /// The configuration the context was made with (size follows [`Context::resize`]).
+    pub fn config(&self) -> ContextConfig {
+        self.config
+    }
+
+    /// Resizes the framebuffer (a window resize). GL state, including the viewport, is kept.
+    pub fn resize(&mut self, width: u32, height: u32) {
+        self.config.width = width.max(1);
+        self.config.height = height.max(1);
+        self.fb.resize(width, height);
+        self.derived.dirty = true;
+    }
+
+    /// Records `result`'s error as GL's sticky error flag (the first one sticks).
+    pub fn record<T>(&mut self, result: GlResult<T>) -> Option<T> {
+        match result {
+            Ok(v) => Some(v),
+            Err(e) => {
+                self.set_error(e);
+                None
+            }
+        }
+    }
+
+    /// Sets the error flag unless one is already set.
+    pub fn set_error(&mut self, e: GlError) {
+        if self.error.is_none() {
+            self.error = Some(e);
+        }
+    }
+
+    /// `glGetError`: returns and clears the error flag (GL_NO_ERROR is 0). Between glBegin
+    /// and glEnd it is itself an error and returns 0.
+    pub fn get_error(&mut self) -> u32 {
+        if self.in_begin_end() {
+            self.set_error(GlError::InvalidOperation);
+            return 0;
+        }
+        self.error
+            .take()
+            .map_or(crate::gl_enums::NO_ERROR, GlError::code)
+    }
+
+    /// Whether a glBegin is open.
+    pub fn in_begin_end(&self) -> bool {
+        self.assembler.is_some()
+    }
+
+    /// Fails with GL_INVALID_OPERATION between glBegin and glEnd, as most calls must.
+    pub(crate) fn outside_begin_end(&self) -> GlResult {
+        if self.in_begin_end() {
+            Err(GlError::InvalidOperation)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// Marks derived state for recomputation.
+    pub(crate) fn dirty(&mut self) {
+        self.derived.dirty = true;
+    }
+
+    pub(crate) fn validate(&mut self) {
+        let size = (self.fb.width(), self.fb.height());
+        let has_depth = self.fb.has_depth();
+        self.derived.validate(
+            &self.transform,
+            &self.lighting,
+            &self.raster,
+            &self.fragment,
+            size,
+            has_depth,
+        );
+    }
+
+    /// Prints a warning once per key (for accepted but unimplemented features).
+    pub(crate) fn warn_once(&mut self, key: u32, msg: &str) {
+        if self.warned.insert(key) {
+            eprintln!("softgl: {msg}");
+        }
+    }
+
+    /// `glFlush`: all drawing so far is complete when it returns (rendering is immediate).
+    pub fn flush(&mut self) -> GlResult {
+        self.outside_begin_end()
+    }
+
+    /// `glFinish`: as glFlush.
+    pub fn finish(&mut self) -> GlResult {
+        self.outside_begin_end()
+    }
+}

@@ -1,0 +1,144 @@
+//! The C ABI: every `extern "C"` function softgl exports, one file per API family
+//! (`gl.rs`, `glu.rs`, `glut.rs`). All of softgl's `unsafe` code is in this module.
+//!
+//! Every entry point is defined through [`entry!`], which wraps its body in
+//! [`guard`]: a panic never crosses into C; the call returns a neutral value instead
+//! (nothing, 0, GL_FALSE, null) after printing what happened.
+//!
+//! The current GL context is thread-local here, and only here: the Rust API passes
+//! `&mut Context` explicitly.
+
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
+
+pub mod gl;
+pub mod glu;
+pub mod glut;
+
+use std::cell::RefCell;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use crate::context::Context;
+use crate::error::GlResult;
+
+/// What an entry point returns when it cannot do its work (a panic, or no context).
+pub trait Fallback {
+    /// The neutral value.
+    fn fallback() -> Self;
+}
+
+macro_rules! fallback_zero {
+    ($($t:ty),*) => {$(impl Fallback for $t { fn fallback() -> Self { Default::default() } })*};
+}
+fallback_zero!((), u8, i32, u32, f32, f64);
+
+impl<T> Fallback for Option<T> {
+    fn fallback() -> Self {
+        None
+    }
+}
+
+impl<T> Fallback for *const T {
+    fn fallback() -> Self {
+        std::ptr::null()
+    }
+}
+
+impl<T> Fallback for *mut T {
+    fn fallback() -> Self {
+        std::ptr::null_mut()
+    }
+}
+
+/// Runs an entry point's body; a panic becomes a message and the fallback value.
+pub fn guard<R: Fallback>(name: &str, body: impl FnOnce() -> R) -> R {
+    match catch_unwind(AssertUnwindSafe(body)) {
+        Ok(r) => r,
+        Err(_) => {
+            eprintln!("softgl: internal error in {name}; the call was ignored");
+            R::fallback()
+        }
+    }
+}
+
+/// Defines exported C functions whose bodies run inside [`guard`].
+macro_rules! entry {
+    ($(
+        $(#[$meta:meta])*
+        fn $name:ident($($arg:ident : $ty:ty),* $(,)?) $(-> $ret:ty)? $body:block
+    )*) => {$(
+        $(#[$meta])*
+        #[unsafe(no_mangle)]
+        pub extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
+            $crate::ffi::guard(stringify!($name), move || $body)
+        }
+    )*};
+}
+pub(crate) use entry;
+
+thread_local! {
+    /// The current context of this thread (GLUT makes the current window's current).
+    static CURRENT: RefCell<Option<Context>> = const { RefCell::new(None) };
+}
+
+/// Runs `f` on the current context; without one (or re-entered), returns the fallback.
+pub fn with_ctx<R: Fallback>(f: impl FnOnce(&mut Context) -> R) -> R {
+    CURRENT.with(|c| match c.try_borrow_mut() {
+        Ok(mut slot) => match slot.as_mut() {
+            Some(ctx) => f(ctx),
+            None => R::fallback(),
+        },
+        Err(_) => R::fallback(),
+    })
+}
+
+/// Runs a fallible call on the current context, recording its error (GL's sticky flag).
+pub fn call(f: impl FnOnce(&mut Context) -> GlResult) {
+    with_ctx(|ctx| {
+        let r = f(ctx);
+        ctx.record(r);
+    })
+}
+
+/// Replaces the current context, returning the previous one.
+pub fn swap_current(ctx: Option<Context>) -> Option<Context> {
+    CURRENT.with(|c| std::mem::replace(&mut *c.borrow_mut(), ctx))
+}
+
+/// Reads `N` values from a C array.
+///
+/// # Safety
+/// `p` must be null or point at `N` readable, initialized values of `T` (alignment is not
+/// required). Null gives None.
+pub unsafe fn read_array<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: the caller guarantees N readable values at p; read_unaligned needs no alignment.
+    Some(unsafe { std::ptr::read_unaligned(p.cast::<[T; N]>()) })
+}
+
+/// Borrows `n` values of a C array as a slice (empty for null).
+///
+/// # Safety
+/// `p` must be null or point at `n` readable values of `T`, suitably aligned, not written
+/// during the borrow.
+pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
+    if p.is_null() || n == 0 {
+        return &[];
+    }
+    // SAFETY: the caller guarantees n valid, aligned values at p for the borrow.
+    unsafe { std::slice::from_raw_parts(p, n) }
+}
+
+/// Borrows `n` values of a C array mutably (None for null).
+///
+/// # Safety
+/// `p` must be null or point at `n` writable values of `T`, suitably aligned, not
+/// accessed otherwise during the borrow.
+pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: the caller guarantees n valid, aligned, exclusive values at p.
+    Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}

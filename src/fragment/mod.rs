@@ -1,0 +1,109 @@
+//! Per-fragment operations (GL 1.5 chapter 4, in order): scissor (folded into the raster
+//! bounds), depth test, then the masked write of the color, after the color sum's clamp.
+
+use crate::framebuffer::{DEPTH_MAX, Framebuffer};
+use crate::raster::RasterOps;
+
+/// Converts a color channel in [0, 1] (clamped here) to 8 bits, rounding to nearest.
+#[inline(always)]
+pub fn to_unorm8(c: f32) -> u8 {
+    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+}
+
+/// Converts a window depth in [0, 1] to the 24-bit stored value, rounding to nearest.
+#[inline(always)]
+pub fn to_depth24(z: f64) -> u32 {
+    (z.clamp(0.0, 1.0) * DEPTH_MAX as f64 + 0.5) as u32
+}
+
+/// Runs the depth test for pixel `idx` with fragment depth `z`, updating the depth buffer
+/// when the fragment passes and writes are on. True when the fragment survives.
+#[inline(always)]
+pub fn depth_test(fb: &mut Framebuffer, ops: &RasterOps, idx: usize, z: u32) -> bool {
+    if !ops.depth_test {
+        return true;
+    }
+    let stored = &mut fb.depth[idx];
+    if !ops.depth_func.test(z, *stored) {
+        return false;
+    }
+    if ops.depth_write {
+        *stored = z;
+    }
+    true
+}
+
+/// Writes a color to pixel `idx` through the color mask.
+#[inline(always)]
+pub fn write_color(fb: &mut Framebuffer, ops: &RasterOps, idx: usize, rgba: [u8; 4]) {
+    let dst = &mut fb.color[idx];
+    if ops.color_mask == [true; 4] {
+        *dst = rgba;
+    } else {
+        for c in 0..4 {
+            if ops.color_mask[c] {
+                dst[c] = rgba[c];
+            }
+        }
+    }
+}
+
+/// One fragment at window pixel (x, y), already inside the bounds: depth test, then write.
+#[inline(always)]
+pub fn fragment(fb: &mut Framebuffer, ops: &RasterOps, x: i32, y: i32, z: f64, color: [f32; 4]) {
+    let idx = y as usize * fb.width() as usize + x as usize;
+    if ops.depth_test && !depth_test(fb, ops, idx, to_depth24(z)) {
+        return;
+    }
+    let rgba = [
+        to_unorm8(color[0]),
+        to_unorm8(color[1]),
+        to_unorm8(color[2]),
+        to_unorm8(color[3]),
+    ];
+    write_color(fb, ops, idx, rgba);
+}
+
+/// Clears the color and/or depth buffer inside `ops.bounds`, honoring the write masks.
+pub fn clear(
+    fb: &mut Framebuffer,
+    ops: &RasterOps,
+    color: Option<[f32; 4]>,
+    depth: Option<f64>,
+    depth_mask: bool,
+) {
+    let [x0, y0, x1, y1] = ops.bounds;
+    if x0 >= x1 || y0 >= y1 {
+        return;
+    }
+    let w = fb.width() as usize;
+    let full = x0 == 0 && y0 == 0 && x1 as usize == w && y1 as u32 == fb.height();
+    if let Some(c) = color {
+        let rgba = [
+            to_unorm8(c[0]),
+            to_unorm8(c[1]),
+            to_unorm8(c[2]),
+            to_unorm8(c[3]),
+        ];
+        if full && ops.color_mask == [true; 4] {
+            fb.color.fill(rgba);
+        } else {
+            for y in y0..y1 {
+                for x in x0..x1 {
+                    write_color(fb, ops, y as usize * w + x as usize, rgba);
+                }
+            }
+        }
+    }
+    if let (Some(z), true, true) = (depth, depth_mask, fb.has_depth()) {
+        let d = to_depth24(z);
+        if full {
+            fb.depth.fill(d);
+        } else {
+            for y in y0..y1 {
+                let row = y as usize * w;
+                fb.depth[row + x0 as usize..row + x1 as usize].fill(d);
+            }
+        }
+    }
+}

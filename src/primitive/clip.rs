@@ -1,0 +1,269 @@
+//! Clipping in clip coordinates (GL 1.5 section 2.12), with every attribute interpolated
+//! at the new vertices.
+//!
+//! Triangles are clipped against the near and far planes always, and against the x and y
+//! planes only where they reach beyond a guard band around the viewport (the rasterizer
+//! scissors the rest), which keeps window coordinates inside the rasterizer's fixed-point
+//! range without creating vertices for ordinary off-screen overlap. A new vertex is always
+//! interpolated from the inside vertex of an edge towards the outside one, so two triangles
+//! sharing a clipped edge get the same new vertex (no cracks).
+
+use glam::Vec4;
+
+/// How far beyond the viewport, in pixels, geometry may reach before x/y clipping.
+pub const GUARD_BAND_PIXELS: f32 = 8192.0;
+
+/// A vertex in clip coordinates with the attributes to interpolate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClipVertex {
+    /// Clip coordinates.
+    pub pos: Vec4,
+    /// Color (already chosen for the face).
+    pub color: Vec4,
+}
+
+impl ClipVertex {
+    fn lerp(&self, other: &ClipVertex, t: f32) -> ClipVertex {
+        ClipVertex {
+            pos: self.pos.lerp(other.pos, t),
+            color: self.color.lerp(other.color, t),
+        }
+    }
+}
+
+/// Reusable buffers, so clipping allocates nothing per triangle.
+#[derive(Default, Debug)]
+pub struct Scratch {
+    a: Vec<ClipVertex>,
+    b: Vec<ClipVertex>,
+    /// Window-coordinate vertices of the last clipped polygon (used by the pipeline).
+    pub window: Vec<crate::raster::RasterVertex>,
+}
+
+/// Smallest w kept, so the perspective division is finite.
+const W_EPSILON: f32 = 1e-30;
+
+/// The clip planes as (a, b, c, d) with inside meaning a x + b y + c z + d w >= 0.
+fn planes(gb: (f32, f32)) -> [Vec4; 7] {
+    [
+        Vec4::new(0.0, 0.0, 1.0, 1.0),   // near: z >= -w
+        Vec4::new(0.0, 0.0, -1.0, 1.0),  // far: z <= w
+        Vec4::new(0.0, 0.0, 0.0, 1.0),   // w > 0
+        Vec4::new(1.0, 0.0, 0.0, gb.0),  // left guard band
+        Vec4::new(-1.0, 0.0, 0.0, gb.0), // right
+        Vec4::new(0.0, 1.0, 0.0, gb.1),  // bottom
+        Vec4::new(0.0, -1.0, 0.0, gb.1), // top
+    ]
+}
+
+fn distance(plane: Vec4, p: Vec4, index: usize) -> f32 {
+    let d = plane.dot(p);
+    if index == 2 { d - W_EPSILON } else { d }
+}
+
+fn outcode(p: Vec4, planes: &[Vec4; 7]) -> u32 {
+    let mut code = 0;
+    for (i, pl) in planes.iter().enumerate() {
+        // NaN coordinates count as outside every plane, so such primitives are dropped.
+        if !(distance(*pl, p, i) >= 0.0) {
+            code |= 1 << i;
+        }
+    }
+    code
+}
+
+/// Whether a point is inside the view volume (points are clipped whole).
+pub fn point_inside(p: Vec4) -> bool {
+    p.x >= -p.w && p.x <= p.w && p.y >= -p.w && p.y <= p.w && p.z >= -p.w && p.z <= p.w && p.w > 0.0
+}
+
+/// Clips a triangle; returns the clipped convex polygon (empty when nothing is left).
+/// `gb` is the guard band as multiples of w in x and y.
+pub fn clip_triangle(tri: [ClipVertex; 3], gb: (f32, f32), s: &mut Scratch) -> &[ClipVertex] {
+    let planes = planes(gb);
+    let codes = [
+        outcode(tri[0].pos, &planes),
+        outcode(tri[1].pos, &planes),
+        outcode(tri[2].pos, &planes),
+    ];
+    s.a.clear();
+    if codes[0] & codes[1] & codes[2] != 0 {
+        return &s.a;
+    }
+    s.a.extend_from_slice(&tri);
+    let all = codes[0] | codes[1] | codes[2];
+    if all == 0 {
+        return &s.a;
+    }
+    for (i, pl) in planes.iter().enumerate() {
+        if all & (1 << i) == 0 {
+            continue;
+        }
+        s.b.clear();
+        let n = s.a.len();
+        for j in 0..n {
+            let (p, q) = (s.a[j], s.a[(j + 1) % n]);
+            let (dp, dq) = (distance(*pl, p.pos, i), distance(*pl, q.pos, i));
+            let (p_in, q_in) = (dp >= 0.0, dq >= 0.0);
+            if p_in {
+                s.b.push(p);
+            }
+            if p_in != q_in {
+                // Interpolate from the inside vertex towards the outside one.
+                let v = if p_in {
+                    p.lerp(&q, dp / (dp - dq))
+                } else {
+                    q.lerp(&p, dq / (dq - dp))
+                };
+                s.b.push(v);
+            }
+        }
+        std::mem::swap(&mut s.a, &mut s.b);
+        if s.a.len() < 3 {
+            s.a.clear();
+            return &s.a;
+        }
+    }
+    &s.a
+}
+
+/// Clips a line segment; None when nothing is left.
+pub fn clip_line(a: ClipVertex, b: ClipVertex, gb: (f32, f32)) -> Option<(ClipVertex, ClipVertex)> {
+    let planes = planes(gb);
+    let (ca, cb) = (outcode(a.pos, &planes), outcode(b.pos, &planes));
+    if ca & cb != 0 {
+        return None;
+    }
+    if ca | cb == 0 {
+        return Some((a, b));
+    }
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for (i, pl) in planes.iter().enumerate() {
+        let (da, db) = (distance(*pl, a.pos, i), distance(*pl, b.pos, i));
+        if da < 0.0 && db < 0.0 {
+            return None;
+        }
+        if da < 0.0 {
+            t0 = t0.max(da / (da - db));
+        } else if db < 0.0 {
+            t1 = t1.min(da / (da - db));
+        }
+    }
+    if t0 > t1 {
+        return None;
+    }
+    let na = if t0 > 0.0 { a.lerp(&b, t0) } else { a };
+    let nb = if t1 < 1.0 { a.lerp(&b, t1) } else { b };
+    Some((na, nb))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f32, y: f32, z: f32, w: f32, c: f32) -> ClipVertex {
+        ClipVertex {
+            pos: Vec4::new(x, y, z, w),
+            color: Vec4::splat(c),
+        }
+    }
+
+    #[test]
+    fn inside_triangle_is_unchanged() {
+        let mut s = Scratch::default();
+        let tri = [
+            v(0.0, 0.0, 0.0, 1.0, 0.0),
+            v(0.5, 0.0, 0.0, 1.0, 0.5),
+            v(0.0, 0.5, 0.0, 1.0, 1.0),
+        ];
+        assert_eq!(clip_triangle(tri, (4.0, 4.0), &mut s), &tri);
+    }
+
+    #[test]
+    fn outside_triangle_is_dropped() {
+        let mut s = Scratch::default();
+        let tri = [
+            v(0.0, 0.0, 2.0, 1.0, 0.0),
+            v(0.5, 0.0, 3.0, 1.0, 0.5),
+            v(0.0, 0.5, 2.5, 1.0, 1.0),
+        ];
+        assert!(clip_triangle(tri, (4.0, 4.0), &mut s).is_empty());
+    }
+
+    #[test]
+    fn near_plane_crossing_interpolates_attributes() {
+        let mut s = Scratch::default();
+        // One vertex behind the near plane (z < -w): the edge is cut at z = -w.
+        let tri = [
+            v(0.0, 0.0, -3.0, 1.0, 0.0),
+            v(0.5, 0.0, 0.0, 1.0, 1.0),
+            v(0.0, 0.5, 0.0, 1.0, 1.0),
+        ];
+        let poly = clip_triangle(tri, (4.0, 4.0), &mut s).to_vec();
+        assert_eq!(poly.len(), 4);
+        for p in &poly {
+            assert!(p.pos.z >= -p.pos.w - 1e-6, "{p:?}");
+            // Color is linear in the clip-space parameter: z goes -3 -> 0 as color 0 -> 1.
+            let expected = (p.pos.z + 3.0) / 3.0;
+            assert!((p.color.x - expected).abs() < 1e-5, "{p:?}");
+        }
+    }
+
+    #[test]
+    fn shared_edge_gets_identical_new_vertices() {
+        let mut s = Scratch::default();
+        let a = v(-0.5, 0.0, -5.0, 1.0, 0.0);
+        let b = v(0.5, 0.2, 0.5, 1.0, 1.0);
+        let c = v(0.0, 0.9, 0.0, 1.0, 0.3);
+        let d = v(0.0, -0.9, 0.0, 1.0, 0.7);
+        let p1 = clip_triangle([a, b, c], (4.0, 4.0), &mut s).to_vec();
+        let p2 = clip_triangle([b, a, d], (4.0, 4.0), &mut s).to_vec();
+        let on_edge = |p: &Vec<ClipVertex>| -> Vec<ClipVertex> {
+            p.iter()
+                .filter(|q| (q.pos.z + q.pos.w).abs() < 1e-6)
+                .copied()
+                .collect()
+        };
+        let e1 = on_edge(&p1);
+        let e2 = on_edge(&p2);
+        assert!(e1.iter().any(|q| e2.contains(q)), "{e1:?} {e2:?}");
+    }
+
+    #[test]
+    fn huge_triangle_is_cut_to_the_guard_band() {
+        let mut s = Scratch::default();
+        let tri = [
+            v(-1e9, -1e9, 0.0, 1.0, 0.0),
+            v(1e9, -1e9, 0.0, 1.0, 0.0),
+            v(0.0, 1e9, 0.0, 1.0, 0.0),
+        ];
+        let poly = clip_triangle(tri, (4.0, 4.0), &mut s);
+        assert!(poly.len() >= 3);
+        for p in poly {
+            assert!(
+                p.pos.x.abs() <= 4.0 * p.pos.w + 1e-3 && p.pos.y.abs() <= 4.0 * p.pos.w + 1e-3,
+                "{p:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn lines_are_clipped_to_the_volume() {
+        let (a, b) = clip_line(
+            v(0.0, 0.0, -2.0, 1.0, 0.0),
+            v(0.0, 0.0, 0.0, 1.0, 1.0),
+            (4.0, 4.0),
+        )
+        .unwrap();
+        assert!((a.pos.z + 1.0).abs() < 1e-6 && (a.color.x - 0.5).abs() < 1e-6);
+        assert_eq!(b.pos.z, 0.0);
+        assert!(
+            clip_line(
+                v(0.0, 0.0, 2.0, 1.0, 0.0),
+                v(0.0, 0.0, 3.0, 1.0, 1.0),
+                (4.0, 4.0)
+            )
+            .is_none()
+        );
+    }
+}

@@ -1,0 +1,181 @@
+//! Primitive assembly and processing (GL 1.5 sections 2.6.1, 2.12, 2.14.7, 3.5.1):
+//! vertices become points, lines and triangles ([`assembly`]); triangles are given a
+//! facing, culled, colored by face and provoking vertex, clipped ([`clip`]), projected to
+//! window coordinates and handed to the rasterizer.
+
+pub mod assembly;
+pub mod clip;
+
+use glam::Vec4;
+
+use crate::framebuffer::Framebuffer;
+use crate::raster::{self, RasterVertex};
+use crate::state::derived::Derived;
+use crate::state::raster::{CullMode, PolygonMode, RasterState};
+use crate::vertex::VertexOut;
+use clip::ClipVertex;
+
+pub use assembly::{Assembler, PrimitiveType};
+
+/// Receives assembled primitives: the stage after assembly.
+pub trait PrimitiveSink {
+    /// A point.
+    fn point(&mut self, v: &VertexOut);
+    /// A line segment; `pv` is the provoking vertex (for flat shading).
+    fn line(&mut self, a: &VertexOut, b: &VertexOut, pv: &VertexOut);
+    /// A triangle in the order given; `pv` indexes the provoking vertex; `edges[i]` is the
+    /// edge flag of the edge from vertex i to vertex i+1 (for polygon mode).
+    fn triangle(&mut self, v: [&VertexOut; 3], pv: usize, edges: [bool; 3]);
+}
+
+/// The rest of the pipeline after assembly, drawing into a framebuffer.
+pub struct Pipeline<'a> {
+    /// Derived state (viewport transform and rasterizer ops).
+    pub derived: &'a Derived,
+    /// Raster state (culling, front face, polygon mode).
+    pub raster: &'a RasterState,
+    /// Two-sided lighting selects back colors for back faces.
+    pub two_side: bool,
+    /// Where fragments go.
+    pub fb: &'a mut Framebuffer,
+    /// Scratch buffers for clipping, reused between triangles.
+    pub scratch: &'a mut clip::Scratch,
+}
+
+/// Perspective division and the viewport transform.
+fn to_window(d: &Derived, v: &ClipVertex) -> RasterVertex {
+    let inv_w = 1.0 / v.pos.w;
+    let ndc = v.pos.truncate() * inv_w;
+    let win = ndc * d.vp_scale + d.vp_offset;
+    RasterVertex {
+        x: win.x,
+        y: win.y,
+        z: win.z.clamp(0.0, 1.0),
+        inv_w,
+        color: v.color.to_array(),
+    }
+}
+
+impl Pipeline<'_> {
+    fn guard_band(&self) -> (f32, f32) {
+        let s = self.derived.vp_scale;
+        (
+            clip::GUARD_BAND_PIXELS / s.x.abs().max(1.0),
+            clip::GUARD_BAND_PIXELS / s.y.abs().max(1.0),
+        )
+    }
+
+    fn emit_line(&mut self, a: ClipVertex, b: ClipVertex) {
+        let gb = self.guard_band();
+        if let Some((a, b)) = clip::clip_line(a, b, gb) {
+            let (ra, rb) = (to_window(self.derived, &a), to_window(self.derived, &b));
+            raster::line::draw(self.fb, &self.derived.ops, &ra, &rb);
+        }
+    }
+}
+
+impl PrimitiveSink for Pipeline<'_> {
+    fn point(&mut self, v: &VertexOut) {
+        if !clip::point_inside(v.clip) {
+            return;
+        }
+        let rv = to_window(
+            self.derived,
+            &ClipVertex {
+                pos: v.clip,
+                color: v.colors[0],
+            },
+        );
+        raster::point::draw(self.fb, &self.derived.ops, &rv);
+    }
+
+    fn line(&mut self, a: &VertexOut, b: &VertexOut, pv: &VertexOut) {
+        let (ca, cb) = if self.derived.ops.smooth {
+            (a.colors[0], b.colors[0])
+        } else {
+            (pv.colors[0], pv.colors[0])
+        };
+        self.emit_line(
+            ClipVertex {
+                pos: a.clip,
+                color: ca,
+            },
+            ClipVertex {
+                pos: b.clip,
+                color: cb,
+            },
+        );
+    }
+
+    fn triangle(&mut self, v: [&VertexOut; 3], pv: usize, edges: [bool; 3]) {
+        // Facing from the homogeneous determinant: its sign is the sign of the window-space
+        // area for any w, so it needs no division and works before clipping.
+        let (p0, p1, p2) = (v[0].clip, v[1].clip, v[2].clip);
+        let det = glam::Vec3::new(p0.x, p0.y, p0.w)
+            .dot(glam::Vec3::new(p1.x, p1.y, p1.w).cross(glam::Vec3::new(p2.x, p2.y, p2.w)));
+        if det == 0.0 || !det.is_finite() {
+            return;
+        }
+        let ccw = det > 0.0;
+        let front = ccw == self.raster.front_ccw;
+        if self.raster.cull_enabled {
+            let culled = match self.raster.cull_mode {
+                CullMode::Front => front,
+                CullMode::Back => !front,
+                CullMode::FrontAndBack => true,
+            };
+            if culled {
+                return;
+            }
+        }
+        let side = usize::from(!front && self.two_side);
+        let color = |i: usize| -> Vec4 {
+            if self.derived.ops.smooth {
+                v[i].colors[side]
+            } else {
+                v[pv].colors[side]
+            }
+        };
+        let cv = [
+            ClipVertex {
+                pos: p0,
+                color: color(0),
+            },
+            ClipVertex {
+                pos: p1,
+                color: color(1),
+            },
+            ClipVertex {
+                pos: p2,
+                color: color(2),
+            },
+        ];
+        let mode = self.raster.polygon_mode[usize::from(!front)];
+        if mode != PolygonMode::Fill {
+            // Unfilled polygons: edges with their flag set become lines, or vertices points.
+            for i in 0..3 {
+                if !edges[i] {
+                    continue;
+                }
+                if mode == PolygonMode::Line {
+                    self.emit_line(cv[i], cv[(i + 1) % 3]);
+                } else if clip::point_inside(cv[i].pos) {
+                    let rv = to_window(self.derived, &cv[i]);
+                    raster::point::draw(self.fb, &self.derived.ops, &rv);
+                }
+            }
+            return;
+        }
+        let gb = self.guard_band();
+        let d = self.derived;
+        let mut win = std::mem::take(&mut self.scratch.window);
+        win.clear();
+        for c in clip::clip_triangle(cv, gb, self.scratch) {
+            win.push(to_window(d, c));
+        }
+        for i in 2..win.len() {
+            raster::triangle::draw(self.fb, &d.ops, [&win[0], &win[i - 1], &win[i]]);
+        }
+        self.scratch.window = win;
+    }
+}

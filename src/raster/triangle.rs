@@ -1,0 +1,413 @@
+//! Triangle rasterization with edge functions in 24.8 fixed point.
+//!
+//! Rules (GL 1.5 section 3.5.1 and common practice that Mesa follows):
+//! - a pixel is covered when its center (x + 0.5, y + 0.5) is inside the triangle;
+//! - centers exactly on an edge belong to the triangle only for top and left edges (as
+//!   the viewer sees the window), so triangles sharing an edge never both cover, and never
+//!   both miss, a pixel on it;
+//! - vertices are snapped to 1/256 pixel first, which makes the rule exact;
+//! - color is interpolated perspective-correctly (through 1/w), depth linearly in window
+//!   space, both from plane equations evaluated at each pixel center (no accumulated error).
+//!
+//! Each row's covered span is found with three integer divisions, so the inner loop only
+//! interpolates and runs the fragment operations; it is specialized by whether the depth
+//! test runs and whether the triangle needs perspective correction.
+
+use super::{RasterOps, RasterVertex};
+use crate::fragment;
+use crate::framebuffer::Framebuffer;
+
+/// Sub-pixel bits.
+const SUB_BITS: u32 = 8;
+const SUB: i64 = 1 << SUB_BITS;
+const HALF: i64 = SUB / 2;
+
+/// Coordinates beyond this many pixels are rejected (the clipper's guard band keeps
+/// ordinary geometry well inside).
+const MAX_COORD: f32 = 1.0e6;
+
+#[inline]
+fn floor_div(a: i64, b: i64) -> i64 {
+    a.div_euclid(b)
+}
+
+#[inline]
+fn ceil_div(a: i64, b: i64) -> i64 {
+    -(-a).div_euclid(b)
+}
+
+/// An edge function E(px, py) = a * px + b * py + c, in fixed point, with the fill-rule bias.
+#[derive(Clone, Copy, Debug)]
+struct Edge {
+    a: i64,
+    b: i64,
+    c: i64,
+}
+
+impl Edge {
+    fn new(xa: i64, ya: i64, xb: i64, yb: i64) -> Edge {
+        let (dx, dy) = (xb - xa, yb - ya);
+        // Inside of a counter-clockwise (y up) triangle: E > 0. Left edges go down and top
+        // edges go left; only those keep centers that lie exactly on them.
+        let top_left = dy < 0 || (dy == 0 && dx < 0);
+        let bias = if top_left { 0 } else { -1 };
+        Edge {
+            a: -dy,
+            b: dx,
+            c: dy * xa - dx * ya + bias,
+        }
+    }
+    #[inline]
+    fn at(&self, px: i64, py: i64) -> i64 {
+        self.a * px + self.b * py + self.c
+    }
+}
+
+/// A plane equation value(x, y) = base + dx * (x - x0) + dy * (y - y0), in pixels.
+#[derive(Clone, Copy, Debug, Default)]
+struct Plane {
+    base: f32,
+    dx: f32,
+    dy: f32,
+}
+
+/// Draws one triangle (either winding; culling happened before).
+pub fn draw(fb: &mut Framebuffer, ops: &RasterOps, v: [&RasterVertex; 3]) {
+    for p in v {
+        if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
+            return;
+        }
+    }
+    let snap = |f: f32| (f * SUB as f32).round() as i64;
+    let mut v = v;
+    let mut xs = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
+    let mut ys = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
+    let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+    if area == 0 {
+        return;
+    }
+    if area < 0 {
+        // Make it counter-clockwise, the orientation the edge functions assume.
+        v.swap(1, 2);
+        xs.swap(1, 2);
+        ys.swap(1, 2);
+    }
+    let [bx0, by0, bx1, by1] = ops.bounds;
+    let min_x = floor_div(*xs.iter().min().expect("3") - HALF, SUB).max(bx0 as i64);
+    let max_x = ceil_div(*xs.iter().max().expect("3") - HALF, SUB).min(bx1 as i64 - 1);
+    let min_y = floor_div(*ys.iter().min().expect("3") - HALF, SUB).max(by0 as i64);
+    let max_y = ceil_div(*ys.iter().max().expect("3") - HALF, SUB).min(by1 as i64 - 1);
+    if min_x > max_x || min_y > max_y {
+        return;
+    }
+    let edges = [
+        Edge::new(xs[1], ys[1], xs[2], ys[2]),
+        Edge::new(xs[2], ys[2], xs[0], ys[0]),
+        Edge::new(xs[0], ys[0], xs[1], ys[1]),
+    ];
+
+    // Plane equations from the snapped positions, relative to vertex 0, in pixel units.
+    let x0 = xs[0] as f64 / SUB as f64;
+    let y0 = ys[0] as f64 / SUB as f64;
+    let x10 = (xs[1] - xs[0]) as f64 / SUB as f64;
+    let y10 = (ys[1] - ys[0]) as f64 / SUB as f64;
+    let x20 = (xs[2] - xs[0]) as f64 / SUB as f64;
+    let y20 = (ys[2] - ys[0]) as f64 / SUB as f64;
+    let inv_area = 1.0 / (x10 * y20 - x20 * y10);
+    let plane64 = |a0: f64, a1: f64, a2: f64| -> (f64, f64, f64) {
+        let (d1, d2) = (a1 - a0, a2 - a0);
+        (
+            a0,
+            (d1 * y20 - d2 * y10) * inv_area,
+            (d2 * x10 - d1 * x20) * inv_area,
+        )
+    };
+    let plane = |a0: f32, a1: f32, a2: f32| -> Plane {
+        let (b, dx, dy) = plane64(a0 as f64, a1 as f64, a2 as f64);
+        Plane {
+            base: b as f32,
+            dx: dx as f32,
+            dy: dy as f32,
+        }
+    };
+    let z = plane64(v[0].z as f64, v[1].z as f64, v[2].z as f64);
+
+    let flat_color = v[0].color == v[1].color && v[1].color == v[2].color;
+    let perspective = !(v[0].inv_w == v[1].inv_w && v[1].inv_w == v[2].inv_w) && !flat_color;
+    let (q, colors) = if perspective {
+        let q = plane(v[0].inv_w, v[1].inv_w, v[2].inv_w);
+        let c = std::array::from_fn(|i| {
+            plane(
+                v[0].color[i] * v[0].inv_w,
+                v[1].color[i] * v[1].inv_w,
+                v[2].color[i] * v[2].inv_w,
+            )
+        });
+        (q, c)
+    } else if flat_color {
+        let c = std::array::from_fn(|i| Plane {
+            base: v[0].color[i],
+            dx: 0.0,
+            dy: 0.0,
+        });
+        (Plane::default(), c)
+    } else {
+        let c = std::array::from_fn(|i| plane(v[0].color[i], v[1].color[i], v[2].color[i]));
+        (Plane::default(), c)
+    };
+    let setup = Setup {
+        x0,
+        y0,
+        z,
+        q,
+        colors,
+    };
+
+    let width = fb.width() as usize;
+    for py in min_y..=max_y {
+        let cy = py * SUB + HALF;
+        let cx = min_x * SUB + HALF;
+        let (mut lo, mut hi) = (min_x, max_x);
+        for e in &edges {
+            let e0 = e.at(cx, cy);
+            if e.a > 0 {
+                lo = lo.max(min_x + ceil_div(-e0, e.a * SUB));
+            } else if e.a < 0 {
+                hi = hi.min(min_x + floor_div(e0, -e.a * SUB));
+            } else if e0 < 0 {
+                hi = lo - 1;
+            }
+        }
+        if lo > hi {
+            continue;
+        }
+        let row = py as usize * width;
+        match (ops.depth_test, perspective) {
+            (true, true) => span::<true, true>(fb, ops, &setup, row, py, lo, hi),
+            (true, false) => span::<true, false>(fb, ops, &setup, row, py, lo, hi),
+            (false, true) => span::<false, true>(fb, ops, &setup, row, py, lo, hi),
+            (false, false) => span::<false, false>(fb, ops, &setup, row, py, lo, hi),
+        }
+    }
+}
+
+struct Setup {
+    x0: f64,
+    y0: f64,
+    z: (f64, f64, f64),
+    q: Plane,
+    colors: [Plane; 4],
+}
+
+#[inline(always)]
+fn span<const DEPTH: bool, const PERSP: bool>(
+    fb: &mut Framebuffer,
+    ops: &RasterOps,
+    s: &Setup,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+) {
+    let fy = py as f64 + 0.5 - s.y0;
+    let fx0 = lo as f64 + 0.5 - s.x0;
+    let z_row = s.z.0 + s.z.2 * fy + s.z.1 * fx0;
+    let (fyf, fx0f) = (fy as f32, fx0 as f32);
+    let q_row = s.q.base + s.q.dy * fyf + s.q.dx * fx0f;
+    let c_row: [f32; 4] = std::array::from_fn(|i| {
+        let p = &s.colors[i];
+        p.base + p.dy * fyf + p.dx * fx0f
+    });
+    for (k, px) in (lo..=hi).enumerate() {
+        let idx = row + px as usize;
+        if DEPTH {
+            let z = s.z.1.mul_add(k as f64, z_row);
+            if !fragment::depth_test(fb, ops, idx, fragment::to_depth24(z)) {
+                continue;
+            }
+        }
+        let kf = k as f32;
+        let mut c: [f32; 4] = std::array::from_fn(|i| s.colors[i].dx.mul_add(kf, c_row[i]));
+        if PERSP {
+            let w = 1.0 / s.q.dx.mul_add(kf, q_row);
+            for ch in &mut c {
+                *ch *= w;
+            }
+        }
+        let rgba = [
+            fragment::to_unorm8(c[0]),
+            fragment::to_unorm8(c[1]),
+            fragment::to_unorm8(c[2]),
+            fragment::to_unorm8(c[3]),
+        ];
+        fragment::write_color(fb, ops, idx, rgba);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ops(w: i32, h: i32) -> RasterOps {
+        RasterOps {
+            bounds: [0, 0, w, h],
+            ..RasterOps::default()
+        }
+    }
+
+    fn rv(x: f32, y: f32) -> RasterVertex {
+        RasterVertex {
+            x,
+            y,
+            z: 0.5,
+            inv_w: 1.0,
+            color: [1.0, 1.0, 1.0, 1.0],
+        }
+    }
+
+    /// Counts how often each pixel is covered by drawing each triangle into a fresh buffer.
+    fn coverage(w: u32, h: u32, tris: &[[RasterVertex; 3]]) -> Vec<u32> {
+        let mut count = vec![0u32; (w * h) as usize];
+        for t in tris {
+            let mut fb = Framebuffer::new(w, h, false);
+            draw(&mut fb, &ops(w as i32, h as i32), [&t[0], &t[1], &t[2]]);
+            for (i, p) in fb.color.iter().enumerate() {
+                if p[0] != 0 {
+                    count[i] += 1;
+                }
+            }
+        }
+        count
+    }
+
+    #[test]
+    fn mesh_covers_every_pixel_exactly_once() {
+        // A jittered grid of vertices (including some on pixel centers and some on exact
+        // half-pixel lines), split into triangles both ways, covering the whole buffer.
+        let (w, h) = (64u32, 48u32);
+        let n = 7;
+        let mut s = 1234567u32;
+        let mut rnd = || {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s
+        };
+        let mut grid = vec![vec![(0.0f32, 0.0f32); n + 1]; n + 1];
+        for (j, row) in grid.iter_mut().enumerate() {
+            for (i, p) in row.iter_mut().enumerate() {
+                let mut x = i as f32 * w as f32 / n as f32;
+                let mut y = j as f32 * h as f32 / n as f32;
+                if i > 0 && i < n {
+                    x += (rnd() % 64) as f32 / 16.0 - 2.0; // multiples of 1/16 incl. x.5
+                }
+                if j > 0 && j < n {
+                    y += (rnd() % 64) as f32 / 16.0 - 2.0;
+                }
+                *p = (x, y);
+            }
+        }
+        let mut tris = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                let a = rv(grid[j][i].0, grid[j][i].1);
+                let b = rv(grid[j][i + 1].0, grid[j][i + 1].1);
+                let c = rv(grid[j + 1][i + 1].0, grid[j + 1][i + 1].1);
+                let d = rv(grid[j + 1][i].0, grid[j + 1][i].1);
+                if (i + j) % 2 == 0 {
+                    tris.push([a, b, c]);
+                    tris.push([a, c, d]);
+                } else {
+                    tris.push([a, b, d]);
+                    tris.push([b, c, d]);
+                }
+            }
+        }
+        let count = coverage(w, h, &tris);
+        for (i, &c) in count.iter().enumerate() {
+            assert_eq!(
+                c,
+                1,
+                "pixel ({}, {}) covered {} times",
+                i as u32 % w,
+                i as u32 / w,
+                c
+            );
+        }
+    }
+
+    #[test]
+    fn fan_around_a_pixel_center_covers_it_once() {
+        // Many triangles meeting exactly at a pixel center: exactly one owns it.
+        let c = (8.5f32, 8.5f32);
+        let k = 12;
+        let mut tris = Vec::new();
+        for i in 0..k {
+            let a0 = i as f32 / k as f32 * std::f32::consts::TAU;
+            let a1 = (i + 1) as f32 / k as f32 * std::f32::consts::TAU;
+            tris.push([
+                rv(c.0, c.1),
+                rv(c.0 + 6.0 * a0.cos(), c.1 + 6.0 * a0.sin()),
+                rv(c.0 + 6.0 * a1.cos(), c.1 + 6.0 * a1.sin()),
+            ]);
+        }
+        let count = coverage(17, 17, &tris);
+        assert_eq!(count[8 * 17 + 8], 1);
+        assert!(count.iter().all(|&n| n <= 1));
+    }
+
+    #[test]
+    fn top_left_rule_on_an_axis_aligned_square() {
+        // The square [2, 6] x [2, 6] has edges exactly through no centers; [2.5, 6.5] has
+        // edges through centers: left and top ones are in, right and bottom ones out.
+        let mut fb = Framebuffer::new(10, 10, false);
+        let (a, b, c, d) = (rv(2.5, 2.5), rv(6.5, 2.5), rv(6.5, 6.5), rv(2.5, 6.5));
+        draw(&mut fb, &ops(10, 10), [&a, &b, &c]);
+        draw(&mut fb, &ops(10, 10), [&a, &c, &d]);
+        let covered = |x, y| fb.pixel(x, y)[0] != 0;
+        assert!(covered(2, 3)); // left edge x = 2.5: in
+        assert!(!covered(6, 3)); // right edge x = 6.5: out
+        assert!(covered(3, 6)); // top edge y = 6.5: in
+        assert!(!covered(3, 2)); // bottom edge y = 2.5: out
+        let total = fb.color.iter().filter(|p| p[0] != 0).count();
+        assert_eq!(total, 16);
+    }
+
+    #[test]
+    fn colors_are_interpolated_perspective_correctly() {
+        // A triangle whose vertices have different w: the midpoint color in window space is
+        // weighted by 1/w, not linear.
+        let mut fb = Framebuffer::new(64, 1, false);
+        let mk = |x: f32, y: f32, inv_w: f32, c: f32| RasterVertex {
+            x,
+            y,
+            z: 0.5,
+            inv_w,
+            color: [c, 0.0, 0.0, 1.0],
+        };
+        let (a, b, c) = (
+            mk(0.0, -10.0, 1.0, 0.0),
+            mk(64.0, 0.5, 0.25, 1.0),
+            mk(0.0, 10.0, 1.0, 0.0),
+        );
+        draw(&mut fb, &ops(64, 1), [&a, &b, &c]);
+        // At x = 32.5 on the row y = 0.5, the window-space weight of b is about 32.5/64.
+        let t = 32.5f32 / 64.0;
+        let expected = (t * 0.25) / ((1.0 - t) * 1.0 + t * 0.25);
+        let got = fb.pixel(32, 0)[0] as f32 / 255.0;
+        assert!(
+            (got - expected).abs() < 2.0 / 255.0,
+            "got {got}, expected {expected}"
+        );
+    }
+
+    #[test]
+    fn degenerate_and_non_finite_triangles_draw_nothing() {
+        let mut fb = Framebuffer::new(8, 8, false);
+        let (a, b, c) = (rv(1.0, 1.0), rv(5.0, 5.0), rv(3.0, 3.0));
+        draw(&mut fb, &ops(8, 8), [&a, &b, &c]);
+        let n = rv(f32::NAN, 1.0);
+        draw(&mut fb, &ops(8, 8), [&a, &b, &n]);
+        assert!(fb.color.iter().all(|p| p[0] == 0));
+    }
+}

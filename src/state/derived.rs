@@ -1,0 +1,206 @@
+//! Derived state: everything computed from the GL state rather than set by a call.
+//! Recomputed in one place, [`Derived::validate`], at the first vertex work after a change.
+
+use glam::{Mat3, Mat4, Vec3, Vec4};
+
+use super::fragment::{CompareFunc, FragmentState};
+use super::lighting::LightingState;
+use super::raster::RasterState;
+use super::transform::TransformState;
+use crate::raster::RasterOps;
+
+/// One enabled light, with the parts that do not depend on the vertex precomputed.
+#[derive(Clone, Copy, Debug)]
+pub struct PreparedLight {
+    /// Light colors.
+    pub ambient: Vec4,
+    /// Diffuse color.
+    pub diffuse: Vec4,
+    /// Specular color.
+    pub specular: Vec4,
+    /// Eye-space position (w = 0: a direction).
+    pub position: Vec4,
+    /// For a directional light: the unit vector towards it.
+    pub direction: Vec3,
+    /// Whether the light is positional (w != 0).
+    pub positional: bool,
+    /// Unit spot direction, when a spot light (cutoff != 180).
+    pub spot: Option<(Vec3, f32, f32)>, // (direction, cos cutoff, exponent)
+    /// Attenuation factors (k0, k1, k2); only used for positional lights.
+    pub attenuation: Vec3,
+}
+
+/// What the lighting stage needs, precomputed.
+#[derive(Clone, Debug, Default)]
+pub struct LightSetup {
+    /// Enabled lights in order.
+    pub lights: Vec<PreparedLight>,
+    /// Scene ambient (`GL_LIGHT_MODEL_AMBIENT`).
+    pub model_ambient: Vec4,
+    /// Local viewer.
+    pub local_viewer: bool,
+    /// Two-sided lighting: compute back colors too.
+    pub two_side: bool,
+    /// Specular goes into the secondary color.
+    pub separate_specular: bool,
+}
+
+/// Derived state. `dirty` is set by every setter that affects it.
+#[derive(Clone, Debug)]
+pub struct Derived {
+    /// Needs recomputing.
+    pub dirty: bool,
+    /// Projection x modelview.
+    pub mvp: Mat4,
+    /// The modelview matrix.
+    pub modelview: Mat4,
+    /// Inverse transpose of the modelview's upper 3x3.
+    pub normal_matrix: Mat3,
+    /// Factor for `GL_RESCALE_NORMAL` (1 when off).
+    pub normal_scale: f32,
+    /// Normalize transformed normals.
+    pub normalize: bool,
+    /// Lighting, when enabled.
+    pub lighting: Option<LightSetup>,
+    /// Viewport transform: window = ndc * scale + offset (x, y, z).
+    pub vp_scale: Vec3,
+    /// Viewport offset.
+    pub vp_offset: Vec3,
+    /// Rasterizer state without GL enums.
+    pub ops: RasterOps,
+}
+
+impl Default for Derived {
+    fn default() -> Derived {
+        Derived {
+            dirty: true,
+            mvp: Mat4::IDENTITY,
+            modelview: Mat4::IDENTITY,
+            normal_matrix: Mat3::IDENTITY,
+            normal_scale: 1.0,
+            normalize: false,
+            lighting: None,
+            vp_scale: Vec3::ONE,
+            vp_offset: Vec3::ZERO,
+            ops: RasterOps::default(),
+        }
+    }
+}
+
+impl Derived {
+    /// Recomputes everything from the state, if dirty.
+    pub fn validate(
+        &mut self,
+        transform: &TransformState,
+        lighting: &LightingState,
+        raster: &RasterState,
+        fragment: &FragmentState,
+        fb_size: (u32, u32),
+        has_depth: bool,
+    ) {
+        if !self.dirty {
+            return;
+        }
+        self.dirty = false;
+        let mv = *transform.modelview.top();
+        self.modelview = mv;
+        self.mvp = *transform.projection.top() * mv;
+        let upper = Mat3::from_mat4(mv);
+        // A singular modelview leaves normals undefined; use zeros rather than NaNs.
+        let inv = if upper.determinant() != 0.0 {
+            upper.inverse()
+        } else {
+            Mat3::ZERO
+        };
+        self.normal_matrix = inv.transpose();
+        self.normalize = transform.normalize;
+        self.normal_scale = if transform.rescale_normal && !transform.normalize {
+            // Spec 2.11.3: f = 1 / sqrt(m31^2 + m32^2 + m33^2) of the inverse's third row.
+            let row = Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
+            let len = row.length();
+            if len > 0.0 { 1.0 / len } else { 1.0 }
+        } else {
+            1.0
+        };
+        self.lighting = lighting.enabled.then(|| prepare_lights(lighting));
+
+        let vp = transform.viewport;
+        let [n, f] = transform.depth_range;
+        self.vp_scale = Vec3::new(
+            vp.width as f32 * 0.5,
+            vp.height as f32 * 0.5,
+            ((f - n) * 0.5) as f32,
+        );
+        self.vp_offset = Vec3::new(
+            vp.x as f32 + vp.width as f32 * 0.5,
+            vp.y as f32 + vp.height as f32 * 0.5,
+            ((n + f) * 0.5) as f32,
+        );
+
+        let (w, h) = (fb_size.0 as i32, fb_size.1 as i32);
+        let mut bounds = [0, 0, w, h];
+        if fragment.scissor_test {
+            let s = fragment.scissor;
+            bounds = [
+                s.x.max(0),
+                s.y.max(0),
+                (s.x.saturating_add(s.width)).min(w),
+                (s.y.saturating_add(s.height)).min(h),
+            ];
+        }
+        let depth_on = fragment.depth_test && has_depth;
+        self.ops = RasterOps {
+            depth_func: if depth_on {
+                fragment.depth_func
+            } else {
+                CompareFunc::Always
+            },
+            depth_write: depth_on && fragment.depth_mask,
+            depth_test: depth_on,
+            color_mask: fragment.color_mask,
+            bounds,
+            smooth: raster.smooth,
+            point_size: raster.point_size,
+            line_width: raster.line_width,
+        };
+    }
+}
+
+fn prepare_lights(l: &LightingState) -> LightSetup {
+    let lights = l
+        .lights
+        .iter()
+        .filter(|li| li.enabled)
+        .map(|li| {
+            let positional = li.position.w != 0.0;
+            let spot = (li.spot_cutoff != 180.0).then(|| {
+                (
+                    li.spot_direction.normalize_or_zero(),
+                    (li.spot_cutoff as f64).to_radians().cos() as f32,
+                    li.spot_exponent,
+                )
+            });
+            PreparedLight {
+                ambient: li.ambient,
+                diffuse: li.diffuse,
+                specular: li.specular,
+                position: li.position,
+                direction: li.position.truncate().normalize_or_zero(),
+                positional,
+                spot,
+                attenuation: Vec3::new(
+                    li.constant_attenuation,
+                    li.linear_attenuation,
+                    li.quadratic_attenuation,
+                ),
+            }
+        })
+        .collect();
+    LightSetup {
+        lights,
+        model_ambient: l.model_ambient,
+        local_viewer: l.local_viewer,
+        two_side: l.two_side,
+        separate_specular: l.separate_specular,
+    }
+}

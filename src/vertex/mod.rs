@@ -1,0 +1,98 @@
+//! Per-vertex operations, in the spec's order (GL 1.5 section 2.10-2.14): transformation to
+//! eye and clip coordinates, normal transformation, then lighting (or the current color
+//! passed through) and color clamping.
+//!
+//! Input is a batch of [`VertexIn`] (what `glVertex` captured); output is [`VertexOut`],
+//! ready for primitive assembly. A batch is processed in one call so the loop stays tight
+//! and free of state decisions.
+
+pub mod lighting;
+
+use glam::{Vec3, Vec4};
+
+use crate::state::derived::Derived;
+use crate::state::lighting::LightingState;
+
+/// A vertex as specified: object coordinates and the current attributes at `glVertex`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VertexIn {
+    /// Object coordinates.
+    pub obj: Vec4,
+    /// Current normal.
+    pub normal: Vec3,
+    /// Current color.
+    pub color: Vec4,
+    /// Current texture coordinates.
+    pub tex: Vec4,
+    /// Current edge flag.
+    pub edge: bool,
+}
+
+/// A vertex after transformation and lighting.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VertexOut {
+    /// Clip coordinates.
+    pub clip: Vec4,
+    /// Front and back colors, each clamped to [0, 1]. With a separate specular color and no
+    /// texturing, the (clamped) secondary color is added here; the sum is clamped per
+    /// fragment, which is the spec's color sum.
+    pub colors: [Vec4; 2],
+    /// Texture coordinates (after the texture matrix).
+    pub tex: Vec4,
+    /// Edge flag.
+    pub edge: bool,
+}
+
+/// Transforms and lights `input`, appending to `out`.
+pub fn process(
+    derived: &Derived,
+    lighting: &LightingState,
+    input: &[VertexIn],
+    out: &mut Vec<VertexOut>,
+) {
+    out.reserve(input.len());
+    let mvp = derived.mvp;
+    match &derived.lighting {
+        None => {
+            for v in input {
+                let c = v.color.clamp(Vec4::ZERO, Vec4::ONE);
+                out.push(VertexOut {
+                    clip: mvp * v.obj,
+                    colors: [c, c],
+                    tex: v.tex,
+                    edge: v.edge,
+                });
+            }
+        }
+        Some(setup) => {
+            let mv = derived.modelview;
+            let nm = derived.normal_matrix;
+            for v in input {
+                let eye = mv * v.obj;
+                let mut n = nm * v.normal;
+                if derived.normalize {
+                    n = n.normalize_or_zero();
+                } else {
+                    n *= derived.normal_scale;
+                }
+                let mats = if lighting.color_material {
+                    lighting.tracked_materials(v.color)
+                } else {
+                    lighting.materials
+                };
+                let front = lighting::shade(setup, &mats[0], eye, n);
+                let back = if setup.two_side {
+                    lighting::shade(setup, &mats[1], eye, -n)
+                } else {
+                    front
+                };
+                out.push(VertexOut {
+                    clip: mvp * v.obj,
+                    colors: [front, back],
+                    tex: v.tex,
+                    edge: v.edge,
+                });
+            }
+        }
+    }
+}

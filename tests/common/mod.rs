@@ -1,0 +1,73 @@
+//! Helpers shared by the integration tests: build the C library once, compile C programs
+//! against it, run them headless.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// The repository root.
+pub fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// `cargo test` does not build the `cdylib`, so the tests build `libsoftgl.so` themselves,
+/// in release mode (the interface C programs use), once per test binary. Returns its folder.
+pub fn lib_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let status = Command::new(env!("CARGO"))
+            .args(["build", "--release", "--lib"])
+            .current_dir(repo())
+            .status()
+            .expect("running cargo build");
+        assert!(status.success(), "cargo build --release failed");
+        let dir = repo().join("target/release");
+        assert!(dir.join("libsoftgl.so").exists());
+        dir
+    })
+}
+
+/// A scratch folder for one test's outputs, emptied first.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = repo().join("target/test-scratch").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Compiles `src` with the system C compiler against softgl's headers (`include/`) and
+/// links it to `libsoftgl.so`, as the README tells users to. `extra` goes before the source.
+/// Panics with the compiler's output on failure.
+pub fn compile_c(src: &Path, out: &Path, extra: &[&str]) {
+    let lib = lib_dir();
+    let output = Command::new("cc")
+        .args(extra)
+        .arg(src)
+        .arg("-o")
+        .arg(out)
+        .arg(format!("-I{}", repo().join("include").display()))
+        .arg(format!("-L{}", lib.display()))
+        .arg(format!("-Wl,-rpath,{}", lib.display()))
+        .args(["-lsoftgl", "-lm"])
+        .output()
+        .expect("running cc");
+    assert!(
+        output.status.success(),
+        "compiling {} failed:\n{}",
+        src.display(),
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+/// Runs a compiled program headless with the given extra environment; returns its output.
+pub fn run_headless(exe: &Path, cwd: &Path, env: &[(&str, &str)]) -> std::process::Output {
+    let mut cmd = Command::new(exe);
+    cmd.current_dir(cwd)
+        .env("SOFTGL_HEADLESS", "1")
+        .env_remove("DISPLAY");
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    cmd.output().expect("running the program")
+}
