@@ -113,7 +113,7 @@ impl Assembler {
             Triangles => {
                 if i % 3 == 2 {
                     let (a, b) = (self.recent[1].expect("v0"), self.recent[2].expect("v1"));
-                    sink.triangle([&a, &b, &v], 2, [a.edge, b.edge, v.edge]);
+                    sink.triangle([&a, &b, &v], &v, [a.edge, b.edge, v.edge]);
                 }
             }
             TriangleStrip => {
@@ -121,16 +121,16 @@ impl Assembler {
                     let (a, b) = (self.recent[1].expect("v0"), self.recent[2].expect("v1"));
                     // Odd triangles swap the first two vertices to keep the winding.
                     if (i - 2) % 2 == 0 {
-                        sink.triangle([&a, &b, &v], 2, [true; 3]);
+                        sink.triangle([&a, &b, &v], &v, [true; 3]);
                     } else {
-                        sink.triangle([&b, &a, &v], 2, [true; 3]);
+                        sink.triangle([&b, &a, &v], &v, [true; 3]);
                     }
                 }
             }
             TriangleFan => {
                 if i >= 2 {
                     let (f, b) = (self.first.expect("first"), self.recent[2].expect("v1"));
-                    sink.triangle([&f, &b, &v], 2, [true; 3]);
+                    sink.triangle([&f, &b, &v], &v, [true; 3]);
                 }
             }
             Quads => {
@@ -140,9 +140,20 @@ impl Assembler {
                         self.recent[1].expect("v1"),
                         self.recent[2].expect("v2"),
                     );
-                    // (v0, v1, v3) and (v1, v2, v3): the last vertex provokes both.
-                    sink.triangle([&a, &b, &v], 2, [a.edge, false, v.edge]);
-                    sink.triangle([&b, &c, &v], 2, [b.edge, c.edge, false]);
+                    // The spec leaves the split to the implementation. Mesa's llvmpipe
+                    // splits along v0-v2 when nothing needs clipping and along v1-v3 on its
+                    // clipping path; smooth-shaded quads show the difference, so follow it.
+                    // The last vertex provokes both halves either way.
+                    let inside = [&a, &b, &c, &v]
+                        .iter()
+                        .all(|p| super::clip::point_inside(p.clip));
+                    if inside {
+                        sink.triangle([&a, &b, &c], &v, [a.edge, b.edge, false]);
+                        sink.triangle([&a, &c, &v], &v, [false, c.edge, v.edge]);
+                    } else {
+                        sink.triangle([&a, &b, &v], &v, [a.edge, false, v.edge]);
+                        sink.triangle([&b, &c, &v], &v, [b.edge, c.edge, false]);
+                    }
                 }
             }
             QuadStrip => {
@@ -153,8 +164,8 @@ impl Assembler {
                         self.recent[2].expect("v2"),
                     );
                     // The quad (a, b, v, c): triangles (c, a, v) and (a, b, v).
-                    sink.triangle([&c, &a, &v], 2, [true, false, true]);
-                    sink.triangle([&a, &b, &v], 2, [true, true, false]);
+                    sink.triangle([&c, &a, &v], &v, [true, false, true]);
+                    sink.triangle([&a, &b, &v], &v, [true, true, false]);
                 }
             }
             Polygon => {
@@ -163,7 +174,7 @@ impl Assembler {
                     // A fan around the first vertex, which provokes (flat shading).
                     let first_edge = if i == 2 { f.edge } else { false };
                     if let Some((t, e)) = self.pending.take() {
-                        sink.triangle([&t[0], &t[1], &t[2]], 0, e);
+                        sink.triangle([&t[0], &t[1], &t[2]], &t[0], e);
                     }
                     self.pending = Some(([f, b, v], [first_edge, b.edge, false]));
                 }
@@ -180,7 +191,7 @@ impl Assembler {
         }
         if let Some((t, mut e)) = self.pending.take() {
             e[2] = t[2].edge;
-            sink.triangle([&t[0], &t[1], &t[2]], 0, e);
+            sink.triangle([&t[0], &t[1], &t[2]], &t[0], e);
         }
         self.count = 0;
         self.first = None;

@@ -23,9 +23,10 @@ pub trait PrimitiveSink {
     fn point(&mut self, v: &VertexOut);
     /// A line segment; `pv` is the provoking vertex (for flat shading).
     fn line(&mut self, a: &VertexOut, b: &VertexOut, pv: &VertexOut);
-    /// A triangle in the order given; `pv` indexes the provoking vertex; `edges[i]` is the
-    /// edge flag of the edge from vertex i to vertex i+1 (for polygon mode).
-    fn triangle(&mut self, v: [&VertexOut; 3], pv: usize, edges: [bool; 3]);
+    /// A triangle in the order given; `pv` is the provoking vertex of the primitive it
+    /// came from (not necessarily one of the three: a quad's v3 provokes both halves);
+    /// `edges[i]` is the edge flag of the edge from vertex i to vertex i+1 (polygon mode).
+    fn triangle(&mut self, v: [&VertexOut; 3], pv: &VertexOut, edges: [bool; 3]);
 }
 
 /// The rest of the pipeline after assembly, drawing into a framebuffer.
@@ -107,7 +108,7 @@ impl PrimitiveSink for Pipeline<'_> {
         );
     }
 
-    fn triangle(&mut self, v: [&VertexOut; 3], pv: usize, edges: [bool; 3]) {
+    fn triangle(&mut self, v: [&VertexOut; 3], pv: &VertexOut, edges: [bool; 3]) {
         // Facing from the homogeneous determinant: its sign is the sign of the window-space
         // area for any w, so it needs no division and works before clipping.
         let (p0, p1, p2) = (v[0].clip, v[1].clip, v[2].clip);
@@ -133,7 +134,7 @@ impl PrimitiveSink for Pipeline<'_> {
             if self.derived.ops.smooth {
                 v[i].colors[side]
             } else {
-                v[pv].colors[side]
+                pv.colors[side]
             }
         };
         let cv = [

@@ -68,6 +68,8 @@ pub struct Derived {
     pub vp_offset: Vec3,
     /// Rasterizer state without GL enums.
     pub ops: RasterOps,
+    /// What glClear touches: the framebuffer within the scissor box (not the viewport).
+    pub clear_bounds: [i32; 4],
 }
 
 impl Default for Derived {
@@ -83,6 +85,7 @@ impl Default for Derived {
             vp_scale: Vec3::ONE,
             vp_offset: Vec3::ZERO,
             ops: RasterOps::default(),
+            clear_bounds: [0; 4],
         }
     }
 }
@@ -137,17 +140,32 @@ impl Derived {
             ((n + f) * 0.5) as f32,
         );
 
+        // Geometry is clipped to x/y only beyond a guard band, so the viewport rectangle
+        // bounds rasterization like a scissor (the view volume's sides).
         let (w, h) = (fb_size.0 as i32, fb_size.1 as i32);
-        let mut bounds = [0, 0, w, h];
+        let mut bounds = [
+            vp.x.max(0),
+            vp.y.max(0),
+            vp.x.saturating_add(vp.width).min(w),
+            vp.y.saturating_add(vp.height).min(h),
+        ];
+        let mut clear_bounds = [0, 0, w, h];
         if fragment.scissor_test {
             let s = fragment.scissor;
-            bounds = [
+            clear_bounds = [
                 s.x.max(0),
                 s.y.max(0),
-                (s.x.saturating_add(s.width)).min(w),
-                (s.y.saturating_add(s.height)).min(h),
+                s.x.saturating_add(s.width).min(w),
+                s.y.saturating_add(s.height).min(h),
+            ];
+            bounds = [
+                bounds[0].max(s.x),
+                bounds[1].max(s.y),
+                bounds[2].min(s.x.saturating_add(s.width)),
+                bounds[3].min(s.y.saturating_add(s.height)),
             ];
         }
+        self.clear_bounds = clear_bounds;
         let depth_on = fragment.depth_test && has_depth;
         self.ops = RasterOps {
             depth_func: if depth_on {
