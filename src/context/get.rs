@@ -21,8 +21,8 @@ pub enum GetValue {
     Int(Vec<i64>),
     /// Floating-point state.
     Float(Vec<f64>),
-    /// Colors, normals and depth values: as integers they map [-1, 1] linearly onto the
-    /// whole integer range rather than rounding.
+    /// Colors, normals and depth values: as integers they map [-1, 1] linearly onto
+    /// [-(2^31 - 1), 2^31 - 1] (as Mesa does) rather than rounding.
     Normalized(Vec<f64>),
 }
 
@@ -50,7 +50,7 @@ impl GetValue {
                 .collect(),
             GetValue::Normalized(v) => v
                 .iter()
-                .map(|&x| (((x.clamp(-1.0, 1.0) * 4294967295.0) - 1.0) / 2.0).round() as i32)
+                .map(|&x| (x.clamp(-1.0, 1.0) * 2147483647.0) as i32)
                 .collect(),
         }
     }

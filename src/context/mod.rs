@@ -236,3 +236,6 @@ impl Context {
         self.outside_begin_end()
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -232,13 +232,12 @@ impl Context {
         self.validate();
         let color = (mask & gl::COLOR_BUFFER_BIT != 0).then_some(self.fragment.clear_color);
         let depth = (mask & gl::DEPTH_BUFFER_BIT != 0).then_some(self.fragment.clear_depth);
-        fragment::clear(
-            &mut self.fb,
-            &self.derived.ops,
-            color,
-            depth,
-            self.fragment.depth_mask,
-        );
+        // glClear is bounded by the scissor box only, not by the viewport.
+        let ops = crate::raster::RasterOps {
+            bounds: self.derived.clear_bounds,
+            ..self.derived.ops
+        };
+        fragment::clear(&mut self.fb, &ops, color, depth, self.fragment.depth_mask);
         Ok(())
     }
 }

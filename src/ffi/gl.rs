@@ -39,7 +39,7 @@ fn d2f(c: f64) -> f32 {
 
 /// Float to the signed integer range, for colors queried as integers (table 4.7).
 fn f2i_color(c: f32) -> i32 {
-    (((c.clamp(-1.0, 1.0) as f64) * 4294967295.0 - 1.0) / 2.0).round() as i32
+    (c.clamp(-1.0, 1.0) as f64 * 2147483647.0) as i32
 }
 
 /// Whether an integer light/material parameter is a color (mapped, not converted).

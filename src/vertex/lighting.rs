@@ -94,7 +94,11 @@ mod tests {
             (self.0 >> 11) as f64 / (1u64 << 53) as f64
         }
         fn v3(&mut self, s: f64) -> [f64; 3] {
-            [(self.f() * 2.0 - 1.0) * s, (self.f() * 2.0 - 1.0) * s, (self.f() * 2.0 - 1.0) * s]
+            [
+                (self.f() * 2.0 - 1.0) * s,
+                (self.f() * 2.0 - 1.0) * s,
+                (self.f() * 2.0 - 1.0) * s,
+            ]
         }
         fn color(&mut self) -> [f64; 4] {
             [self.f(), self.f(), self.f(), self.f()]
@@ -134,7 +138,15 @@ mod tests {
 
     /// The spec's equation, written out directly, with Mesa's convention that spot lights
     /// only affect positional lights.
-    fn reference(lights: &[RefLight], scene: [f64; 4], local_viewer: bool, separate: bool, m: &RefMaterial, v: V3, n: V3) -> [f64; 4] {
+    fn reference(
+        lights: &[RefLight],
+        scene: [f64; 4],
+        local_viewer: bool,
+        separate: bool,
+        m: &RefMaterial,
+        v: V3,
+        n: V3,
+    ) -> [f64; 4] {
         let mut c = [0.0; 3];
         let mut spec = [0.0; 3];
         for i in 0..3 {
@@ -142,7 +154,11 @@ mod tests {
         }
         for l in lights {
             let (vp, att, spot) = if l.pos[3] != 0.0 {
-                let p = [l.pos[0] / l.pos[3], l.pos[1] / l.pos[3], l.pos[2] / l.pos[3]];
+                let p = [
+                    l.pos[0] / l.pos[3],
+                    l.pos[1] / l.pos[3],
+                    l.pos[2] / l.pos[3],
+                ];
                 let dvec = sub(p, v);
                 let dist = dot(dvec, dvec).sqrt();
                 let vp = unit(dvec);
@@ -151,18 +167,30 @@ mod tests {
                     1.0
                 } else {
                     let cosang = dot([-vp[0], -vp[1], -vp[2]], unit(l.spot_dir));
-                    if cosang >= l.spot_cut.to_radians().cos() { cosang.max(0.0).powf(l.spot_exp) } else { 0.0 }
+                    if cosang >= l.spot_cut.to_radians().cos() {
+                        cosang.max(0.0).powf(l.spot_exp)
+                    } else {
+                        0.0
+                    }
                 };
                 (vp, att, spot)
             } else {
                 (unit([l.pos[0], l.pos[1], l.pos[2]]), 1.0, 1.0)
             };
-            let ve = if local_viewer { unit([-v[0], -v[1], -v[2]]) } else { [0.0, 0.0, 1.0] };
+            let ve = if local_viewer {
+                unit([-v[0], -v[1], -v[2]])
+            } else {
+                [0.0, 0.0, 1.0]
+            };
             let ndl = dot(n, vp);
             let f = if ndl > 0.0 { 1.0 } else { 0.0 };
             let h = unit([vp[0] + ve[0], vp[1] + ve[1], vp[2] + ve[2]]);
             let ndh = dot(n, h).max(0.0);
-            let sp = if ndh > 0.0 { ndh.powf(m.shininess) } else { 0.0 };
+            let sp = if ndh > 0.0 {
+                ndh.powf(m.shininess)
+            } else {
+                0.0
+            };
             for i in 0..3 {
                 let amb = m.a[i] * l.amb[i];
                 let dif = ndl.max(0.0) * m.d[i] * l.dif[i];
@@ -177,7 +205,12 @@ mod tests {
         }
         let mut out = [0.0; 4];
         for i in 0..3 {
-            out[i] = c[i].clamp(0.0, 1.0) + if separate { spec[i].clamp(0.0, 1.0) } else { 0.0 };
+            out[i] = c[i].clamp(0.0, 1.0)
+                + if separate {
+                    spec[i].clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
         }
         out[3] = m.d[3].clamp(0.0, 1.0);
         out
@@ -201,7 +234,10 @@ mod tests {
     fn matches_the_spec_equation_in_f64() {
         let mut r = Rng(0x9E3779B97F4A7C15);
         for case in 0..3000 {
-            let mut state = crate::state::LightingState { enabled: true, ..Default::default() };
+            let mut state = crate::state::LightingState {
+                enabled: true,
+                ..Default::default()
+            };
             let mut refs = Vec::new();
             for i in 0..1 + case % 4 {
                 let positional = r.f() < 0.6;
@@ -214,7 +250,11 @@ mod tests {
                     pos: r4([p[0], p[1], p[2], if positional { 0.5 + r.f() } else { 0.0 }]),
                     spot_dir: r3(r.v3(1.0)),
                     spot_exp: if spot { (r.f() * 40.0).floor() } else { 0.0 },
-                    spot_cut: if spot { (10.0 + r.f() * 80.0).floor() } else { 180.0 },
+                    spot_cut: if spot {
+                        (10.0 + r.f() * 80.0).floor()
+                    } else {
+                        180.0
+                    },
                     k: r3([0.5 + r.f(), r.f() * 0.3, r.f() * 0.1]),
                 };
                 let light = &mut state.lights[i];
@@ -261,11 +301,24 @@ mod tests {
             };
             let v = r3(r.v3(3.0));
             let n = r3(unit(r.v3(1.0)));
-            let expected = reference(&refs, scene, state.local_viewer, state.separate_specular, &m, v, n);
+            let expected = reference(
+                &refs,
+                scene,
+                state.local_viewer,
+                state.separate_specular,
+                &m,
+                v,
+                n,
+            );
             let got = shade(&setup, &mat, v3(v).extend(1.0), v3(n));
             for i in 0..4 {
                 let err = (got[i] as f64 - expected[i]).abs();
-                assert!(err < 2e-4, "case {case} channel {i}: got {} expected {}", got[i], expected[i]);
+                assert!(
+                    err < 2e-4,
+                    "case {case} channel {i}: got {} expected {}",
+                    got[i],
+                    expected[i]
+                );
             }
         }
     }

@@ -1,0 +1,372 @@
+//! Error codes and state rules of the GL 1.5 spec (section 2.5 and the per-call errors),
+//! through the Rust API, the way the C layer records them.
+
+use super::*;
+use crate::gl_enums as gl;
+
+fn ctx() -> Context {
+    Context::new(ContextConfig::new(16, 8))
+}
+
+/// Runs a call the way the C boundary does: its error goes into the sticky flag.
+fn rec(c: &mut Context, f: impl FnOnce(&mut Context) -> GlResult) {
+    let r = f(c);
+    c.record(r);
+}
+
+#[test]
+fn first_error_sticks_until_read() {
+    let mut c = ctx();
+    rec(&mut c, |c| c.begin(0xFFFF));
+    rec(&mut c, |c| c.viewport(0, 0, -1, 1));
+    assert_eq!(c.get_error(), gl::INVALID_ENUM);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn begin_end_rules() {
+    let mut c = ctx();
+    assert_eq!(c.begin(0x7777), Err(GlError::InvalidEnum));
+    assert!(!c.in_begin_end());
+    assert_eq!(c.end(), Err(GlError::InvalidOperation));
+    c.begin(gl::TRIANGLES).unwrap();
+    assert_eq!(c.begin(gl::POINTS), Err(GlError::InvalidOperation));
+    // Calls not allowed between glBegin and glEnd fail and change nothing.
+    assert_eq!(
+        c.matrix_mode(gl::PROJECTION),
+        Err(GlError::InvalidOperation)
+    );
+    assert_eq!(c.translate(1.0, 0.0, 0.0), Err(GlError::InvalidOperation));
+    assert_eq!(c.enable(gl::LIGHTING), Err(GlError::InvalidOperation));
+    assert_eq!(
+        c.clear(gl::COLOR_BUFFER_BIT),
+        Err(GlError::InvalidOperation)
+    );
+    assert_eq!(c.get(gl::VIEWPORT), Err(GlError::InvalidOperation));
+    assert_eq!(
+        c.light(gl::LIGHT0, gl::DIFFUSE, &[1.0; 4]),
+        Err(GlError::InvalidOperation)
+    );
+    assert_eq!(c.push_matrix(), Err(GlError::InvalidOperation));
+    assert_eq!(
+        c.get_error(),
+        0,
+        "glGetError inside glBegin/glEnd returns 0"
+    );
+    // ...and records GL_INVALID_OPERATION, seen after glEnd.
+    // Allowed: vertices, current attributes, materials.
+    c.color3f(1.0, 0.0, 0.0);
+    c.normal3f(0.0, 0.0, 1.0);
+    assert_eq!(
+        c.material(gl::FRONT, gl::DIFFUSE, &[1.0, 0.0, 0.0, 1.0]),
+        Ok(())
+    );
+    c.vertex2f(0.0, 0.0);
+    c.end().unwrap();
+    assert_eq!(c.get_error(), gl::INVALID_OPERATION);
+    assert_eq!(
+        c.get(gl::MATRIX_MODE).unwrap().to_ints(),
+        vec![gl::MODELVIEW as i32]
+    );
+    assert!(!c.is_enabled(gl::LIGHTING).unwrap());
+    assert_eq!(c.get(gl::MODELVIEW_STACK_DEPTH).unwrap().to_ints(), vec![1]);
+}
+
+#[test]
+fn matrix_stacks_overflow_and_underflow() {
+    let mut c = ctx();
+    assert_eq!(c.pop_matrix(), Err(GlError::StackUnderflow));
+    for _ in 1..32 {
+        c.push_matrix().unwrap();
+    }
+    c.translate(1.0, 2.0, 3.0).unwrap();
+    let before = c.get(gl::MODELVIEW_MATRIX).unwrap();
+    assert_eq!(c.push_matrix(), Err(GlError::StackOverflow));
+    assert_eq!(c.get(gl::MODELVIEW_MATRIX).unwrap(), before);
+    assert_eq!(
+        c.get(gl::MODELVIEW_STACK_DEPTH).unwrap().to_ints(),
+        vec![32]
+    );
+    c.matrix_mode(gl::PROJECTION).unwrap();
+    c.push_matrix().unwrap();
+    assert_eq!(
+        c.get(gl::PROJECTION_STACK_DEPTH).unwrap().to_ints(),
+        vec![2]
+    );
+    c.pop_matrix().unwrap();
+    assert_eq!(c.pop_matrix(), Err(GlError::StackUnderflow));
+    assert_eq!(c.matrix_mode(gl::COLOR), Err(GlError::InvalidEnum));
+}
+
+#[test]
+fn invalid_values_change_nothing() {
+    let mut c = ctx();
+    assert_eq!(c.viewport(0, 0, -1, 5), Err(GlError::InvalidValue));
+    assert_eq!(c.get(gl::VIEWPORT).unwrap().to_ints(), vec![0, 0, 16, 8]);
+    assert_eq!(
+        c.frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 10.0),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.frustum(-1.0, -1.0, -1.0, 1.0, 1.0, 10.0),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.ortho(0.0, 1.0, 0.0, 1.0, 2.0, 2.0),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(c.get(gl::MODELVIEW_MATRIX).unwrap().to_doubles()[0], 1.0);
+    assert_eq!(
+        c.light(gl::LIGHT0 + 8, gl::DIFFUSE, &[1.0; 4]),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        c.light(gl::LIGHT0, gl::SHININESS, &[1.0]),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        c.light_f(gl::LIGHT1, gl::SPOT_CUTOFF, 100.0),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.light_f(gl::LIGHT1, gl::SPOT_EXPONENT, 129.0),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.light_f(gl::LIGHT1, gl::LINEAR_ATTENUATION, -1.0),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.light_f(gl::LIGHT1, gl::POSITION, 1.0),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        c.get_light(gl::LIGHT1, gl::SPOT_CUTOFF).unwrap(),
+        vec![180.0]
+    );
+    assert_eq!(
+        c.material_f(gl::FRONT, gl::SHININESS, 200.0),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.material(gl::LEFT, gl::DIFFUSE, &[1.0; 4]),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(c.get_material(gl::FRONT, gl::SHININESS).unwrap(), vec![0.0]);
+    assert_eq!(
+        c.get_material(gl::FRONT_AND_BACK, gl::SHININESS),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        c.light_model(gl::LIGHT_MODEL_COLOR_CONTROL, &[gl::FLAT as f32]),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(c.clear(0x8000_0000), Err(GlError::InvalidValue));
+    assert_eq!(c.enable(gl::TRIANGLES), Err(GlError::InvalidEnum));
+    assert_eq!(c.depth_func(gl::ONE), Err(GlError::InvalidEnum));
+    assert_eq!(c.shade_model(gl::LINE), Err(GlError::InvalidEnum));
+    assert_eq!(c.cull_face(gl::LEFT), Err(GlError::InvalidEnum));
+    assert_eq!(c.front_face(gl::FRONT), Err(GlError::InvalidEnum));
+    assert_eq!(c.point_size(0.0), Err(GlError::InvalidValue));
+    assert_eq!(c.line_width(-1.0), Err(GlError::InvalidValue));
+    assert_eq!(c.scissor(0, 0, -2, 1), Err(GlError::InvalidValue));
+    assert_eq!(
+        c.pixel_store(gl::PACK_ALIGNMENT, 3),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.pixel_store(gl::PACK_ROW_LENGTH, -1),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(c.pixel_store(gl::TEXTURE_2D, 1), Err(GlError::InvalidEnum));
+    assert_eq!(c.get(gl::PACK_ALIGNMENT).unwrap().to_ints(), vec![4]);
+    assert_eq!(c.get(0x1234), Err(GlError::InvalidEnum));
+    assert_eq!(c.get_string(gl::LIGHTING), Err(GlError::InvalidEnum));
+    assert_eq!(c.hint(gl::LIGHTING, gl::NICEST), Err(GlError::InvalidEnum));
+    assert_eq!(
+        c.polygon_mode(gl::FRONT, gl::FLAT),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        c.color_material(gl::FRONT, gl::SHININESS),
+        Err(GlError::InvalidEnum)
+    );
+}
+
+#[test]
+fn read_pixels_errors_and_layout() {
+    let mut c = ctx();
+    c.clear_color(1.0, 0.5, 0.0, 1.0).unwrap();
+    c.clear(gl::COLOR_BUFFER_BIT).unwrap();
+    let mut buf = vec![0u8; 1024];
+    assert_eq!(
+        c.read_pixels(0, 0, 2, 2, gl::TEXTURE_2D, gl::UNSIGNED_BYTE, &mut buf),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        c.read_pixels(0, 0, 2, 2, gl::RGB, gl::TEXTURE_2D, &mut buf),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        c.read_pixels(0, 0, -2, 2, gl::RGB, gl::UNSIGNED_BYTE, &mut buf),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.read_pixels(0, 0, 16, 8, gl::RGBA, gl::FLOAT, &mut buf[..10]),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.read_pixels(0, 0, 1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &mut buf),
+        Err(GlError::InvalidOperation)
+    );
+    // RGB with the default alignment of 4: a 3-pixel row takes 9 bytes, padded to 12.
+    assert_eq!(
+        c.read_pixels_size(3, 2, gl::RGB, gl::UNSIGNED_BYTE),
+        Ok(12 + 9)
+    );
+    c.read_pixels(0, 0, 3, 2, gl::RGB, gl::UNSIGNED_BYTE, &mut buf)
+        .unwrap();
+    assert_eq!(&buf[..3], &[255, 128, 0]);
+    assert_eq!(&buf[12..15], &[255, 128, 0]);
+    assert_eq!(&buf[9..12], &[0, 0, 0], "padding untouched");
+    c.pixel_store(gl::PACK_ALIGNMENT, 1).unwrap();
+    assert_eq!(c.read_pixels_size(3, 2, gl::RGB, gl::UNSIGNED_BYTE), Ok(18));
+    let mut f = vec![0u8; 4 * 4];
+    c.read_pixels(5, 5, 1, 1, gl::RGBA, gl::FLOAT, &mut f)
+        .unwrap();
+    let g = f32::from_ne_bytes([f[4], f[5], f[6], f[7]]);
+    assert!((g - 128.0 / 255.0).abs() < 1e-6);
+    let mut l = [0u8; 1];
+    c.read_pixels(0, 0, 1, 1, gl::LUMINANCE, gl::UNSIGNED_BYTE, &mut l)
+        .unwrap();
+    assert_eq!(l[0], 255, "luminance is r + g + b, clamped");
+    let mut d = [0u8; 4];
+    c.read_pixels(0, 0, 1, 1, gl::DEPTH_COMPONENT, gl::FLOAT, &mut d)
+        .unwrap();
+    assert_eq!(f32::from_ne_bytes(d), 1.0);
+    let mut nodepth = Context::new(ContextConfig {
+        depth: false,
+        ..ContextConfig::new(4, 4)
+    });
+    assert_eq!(
+        nodepth.read_pixels(0, 0, 1, 1, gl::DEPTH_COMPONENT, gl::FLOAT, &mut d),
+        Err(GlError::InvalidOperation)
+    );
+}
+
+#[test]
+fn get_conversions_follow_the_spec() {
+    let mut c = ctx();
+    c.color4f(1.0, 0.0, -1.0, 0.5);
+    let ints = c.get(gl::CURRENT_COLOR).unwrap().to_ints();
+    assert_eq!(ints[0], i32::MAX);
+    assert_eq!(ints[1], 0);
+    assert_eq!(ints[2], -i32::MAX);
+    assert_eq!(
+        c.get(gl::CURRENT_COLOR).unwrap().to_bools(),
+        vec![true, false, true, true]
+    );
+    c.line_width(2.6).unwrap();
+    assert_eq!(c.get(gl::LINE_WIDTH).unwrap().to_ints(), vec![3]);
+    assert_eq!(c.get(gl::DEPTH_TEST).unwrap().to_doubles(), vec![0.0]);
+    assert_eq!(
+        c.get(gl::DEPTH_FUNC).unwrap().to_ints(),
+        vec![gl::LESS as i32]
+    );
+    assert_eq!(
+        c.get(gl::LIGHT_MODEL_AMBIENT).unwrap().to_doubles()[0] as f32,
+        0.2
+    );
+}
+
+#[test]
+fn light_position_uses_the_modelview_at_set_time() {
+    let mut c = ctx();
+    c.translate(1.0, 2.0, 3.0).unwrap();
+    c.light(gl::LIGHT0, gl::POSITION, &[0.0, 0.0, 0.0, 1.0])
+        .unwrap();
+    c.light(gl::LIGHT0, gl::SPOT_DIRECTION, &[0.0, 0.0, -1.0])
+        .unwrap();
+    c.load_identity().unwrap();
+    assert_eq!(
+        c.get_light(gl::LIGHT0, gl::POSITION).unwrap(),
+        vec![1.0, 2.0, 3.0, 1.0]
+    );
+    assert_eq!(
+        c.get_light(gl::LIGHT0, gl::SPOT_DIRECTION).unwrap(),
+        vec![0.0, 0.0, -1.0],
+        "directions ignore translation"
+    );
+}
+
+#[test]
+fn color_material_tracks_the_current_color() {
+    let mut c = ctx();
+    c.color_material(gl::FRONT, gl::DIFFUSE).unwrap();
+    c.enable(gl::COLOR_MATERIAL).unwrap();
+    c.color3f(0.25, 0.5, 0.75);
+    assert_eq!(
+        c.get_material(gl::FRONT, gl::DIFFUSE).unwrap(),
+        vec![0.25, 0.5, 0.75, 1.0]
+    );
+    assert_eq!(
+        c.get_material(gl::BACK, gl::DIFFUSE).unwrap(),
+        vec![0.8, 0.8, 0.8, 1.0]
+    );
+    c.disable(gl::COLOR_MATERIAL).unwrap();
+    c.color3f(1.0, 1.0, 1.0);
+    assert_eq!(
+        c.get_material(gl::FRONT, gl::DIFFUSE).unwrap(),
+        vec![0.25, 0.5, 0.75, 1.0]
+    );
+}
+
+#[test]
+fn unimplemented_capabilities_are_recorded_not_rejected() {
+    let mut c = ctx();
+    c.enable(gl::FOG).unwrap();
+    assert!(c.is_enabled(gl::FOG).unwrap());
+    c.disable(gl::FOG).unwrap();
+    assert!(!c.is_enabled(gl::FOG).unwrap());
+}
+
+#[test]
+fn scissor_limits_clear_but_viewport_does_not() {
+    let mut c = ctx();
+    c.viewport(0, 0, 4, 4).unwrap();
+    c.clear_color(1.0, 1.0, 1.0, 1.0).unwrap();
+    c.clear(gl::COLOR_BUFFER_BIT).unwrap();
+    assert_eq!(c.framebuffer().pixel(15, 7), [255; 4]);
+    c.clear_color(0.0, 0.0, 0.0, 0.0).unwrap();
+    c.scissor(2, 2, 3, 3).unwrap();
+    c.enable(gl::SCISSOR_TEST).unwrap();
+    c.clear(gl::COLOR_BUFFER_BIT).unwrap();
+    assert_eq!(c.framebuffer().pixel(3, 3), [0; 4]);
+    assert_eq!(c.framebuffer().pixel(1, 1), [255; 4]);
+    assert_eq!(c.framebuffer().pixel(5, 5), [255; 4]);
+}
+
+#[test]
+fn depth_test_and_mask() {
+    let mut c = ctx();
+    c.enable(gl::DEPTH_TEST).unwrap();
+    c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT)
+        .unwrap();
+    let quad = |c: &mut Context, z: f32, r: f32| {
+        c.color3f(r, 1.0 - r, 0.0);
+        c.begin(gl::QUADS).unwrap();
+        c.vertex3f(-1.0, -1.0, z);
+        c.vertex3f(1.0, -1.0, z);
+        c.vertex3f(1.0, 1.0, z);
+        c.vertex3f(-1.0, 1.0, z);
+        c.end().unwrap();
+    };
+    quad(&mut c, 0.0, 1.0);
+    quad(&mut c, 0.5, 0.0); // farther: fails GL_LESS
+    assert_eq!(c.framebuffer().pixel(3, 3), [255, 0, 0, 255]);
+    c.depth_func(gl::GREATER).unwrap();
+    c.depth_mask(false).unwrap();
+    quad(&mut c, 0.5, 0.0); // passes, depth not written
+    assert_eq!(c.framebuffer().pixel(3, 3), [0, 255, 0, 255]);
+    assert!((c.framebuffer().depth_at(3, 3).unwrap() - 0.5).abs() < 1e-6);
+}
