@@ -4,10 +4,11 @@
 use crate::framebuffer::{DEPTH_MAX, Framebuffer};
 use crate::raster::RasterOps;
 
-/// Converts a color channel in [0, 1] (clamped here) to 8 bits, rounding to nearest.
+/// Converts a color channel in [0, 1] (clamped here) to 8 bits, rounding to nearest with
+/// ties to even in f32, as Mesa does (0.3 becomes 76, not 77).
 #[inline(always)]
 pub fn to_unorm8(c: f32) -> u8 {
-    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+    (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
 }
 
 /// Converts a window depth in [0, 1] to the 24-bit stored value, rounding to nearest.

@@ -1,0 +1,2 @@
+/* See glut.h beside this file. */
+#include <GL/glu.h>

@@ -1,0 +1,406 @@
+//! Renders every program in `c_examples/` with softgl, headless, and compares the frame with
+//! the reference Mesa rendered (`tests/ref/<name>.png`, made by
+//! `scripts/mesa-reference/render.sh`) under the rule in `tests/common/compare.rs`: after
+//! forgiving one-pixel shifts, at most 0.1 % of the pixels may differ by more than 16 counts
+//! and the mean difference is at most 1.0.
+//!
+//! * `ours::<name>` builds the example against softgl's own headers (`include/`);
+//! * `system_headers::<name>` builds it against the system's freeglut/Mesa headers
+//!   (`-I scripts/mesa-reference/shim`, whose `gl/glut.h` includes `<GL/glut.h>`) but still
+//!   links only `libsoftgl` — softgl must be a drop-in for the system's ABI;
+//! * `default_capture_name` checks a headless run without `SOFTGL_CAPTURE` writes
+//!   `<program>.png` in its working directory;
+//! * `rule_*` check that the comparison rule itself can fail and forgives what it should.
+//!
+//! On a mismatch, `target/test-scratch/<test folder>/` holds `out.png` (our frame), `ours.png`,
+//! `ref.png` and `diff.png` (red: more than 16 counts off).
+
+mod common;
+#[path = "common/compare.rs"]
+mod compare;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use compare::Image;
+
+/// Every program in `c_examples/` (checked by `every_example_has_a_test_and_a_reference`).
+const EXAMPLES: &[&str] = &[
+    "attribute_forms",
+    "clipping",
+    "color_material",
+    "culling",
+    "depth_funcs",
+    "flat_provoking",
+    "four_spheres",
+    "glut_shapes",
+    "light_sphere",
+    "local_viewer_separate_specular",
+    "matrix_stack",
+    "normalize",
+    "primitives",
+    "scissor_colormask",
+    "single_buffer",
+    "spot_attenuation",
+    "two_sided",
+    "wire_shapes",
+];
+
+fn source(name: &str) -> PathBuf {
+    common::repo().join("c_examples").join(format!("{name}.c"))
+}
+
+fn reference(name: &str) -> PathBuf {
+    common::repo().join("tests/ref").join(format!("{name}.png"))
+}
+
+/// The folder whose `gl/glut.h` (and `gl/gl.h`, `gl/glu.h`) includes the system header.
+fn system_shim() -> PathBuf {
+    common::repo().join("scripts/mesa-reference/shim")
+}
+
+/// Compiles against the system headers, links only libsoftgl.
+fn compile_with_system_headers(src: &Path, exe: &Path) {
+    assert!(
+        Path::new("/usr/include/GL/glut.h").exists(),
+        "the system GLUT header is missing: apt-get install freeglut3-dev libglu1-mesa-dev"
+    );
+    let lib = common::lib_dir();
+    let output = Command::new("cc")
+        .arg(format!("-I{}", system_shim().display()))
+        .arg(src)
+        .arg("-o")
+        .arg(exe)
+        .arg(format!("-L{}", lib.display()))
+        .arg(format!("-Wl,-rpath,{}", lib.display()))
+        .args(["-lsoftgl", "-lm"])
+        .output()
+        .expect("running cc");
+    assert!(
+        output.status.success(),
+        "compiling {} against the system headers failed:\n{}",
+        src.display(),
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+#[derive(Clone, Copy)]
+enum Headers {
+    Ours,
+    System,
+}
+
+/// Builds, runs headless with SOFTGL_CAPTURE, compares with the reference.
+fn check_example(name: &str, headers: Headers) {
+    let folder = match headers {
+        Headers::Ours => name.to_string(),
+        Headers::System => format!("{name}-system-headers"),
+    };
+    let dir = common::scratch(&folder);
+    let exe = dir.join(name);
+    match headers {
+        Headers::Ours => common::compile_c(&source(name), &exe, &[]),
+        Headers::System => compile_with_system_headers(&source(name), &exe),
+    }
+    let out = dir.join("out.png");
+    let run = common::run_headless(&exe, &dir, &[("SOFTGL_CAPTURE", out.to_str().unwrap())]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        run.status.success(),
+        "{name}: exited with {:?}\nstdout:\n{}\nstderr:\n{stderr}",
+        run.status,
+        String::from_utf8_lossy(&run.stdout)
+    );
+    assert!(
+        out.exists(),
+        "{name}: exited 0 but wrote no {}\nstderr:\n{stderr}",
+        out.display()
+    );
+    compare::assert_matches_reference(&folder, &out, &reference(name));
+}
+
+macro_rules! example_tests {
+    ($headers:expr; $($name:ident),* $(,)?) => {
+        $(
+            #[test]
+            fn $name() {
+                super::check_example(stringify!($name), $headers);
+            }
+        )*
+    };
+}
+
+/// Built against softgl's own headers.
+mod ours {
+    example_tests!(super::Headers::Ours;
+        attribute_forms, clipping, color_material, culling, depth_funcs, flat_provoking,
+        four_spheres, glut_shapes, light_sphere, local_viewer_separate_specular, matrix_stack,
+        normalize, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
+        wire_shapes,
+    );
+}
+
+/// Built against the system's (freeglut/Mesa) headers, linked to softgl only.
+mod system_headers {
+    example_tests!(super::Headers::System;
+        attribute_forms, clipping, color_material, culling, depth_funcs, flat_provoking,
+        four_spheres, glut_shapes, light_sphere, local_viewer_separate_specular, matrix_stack,
+        normalize, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
+        wire_shapes,
+    );
+}
+
+#[test]
+fn every_example_has_a_test_and_a_reference() {
+    let mut found: Vec<String> = std::fs::read_dir(common::repo().join("c_examples"))
+        .expect("reading c_examples/")
+        .filter_map(|e| {
+            let p = e.ok()?.path();
+            (p.extension()? == "c").then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
+        })
+        .collect();
+    found.sort();
+    let mut listed: Vec<String> = EXAMPLES.iter().map(|s| s.to_string()).collect();
+    listed.sort();
+    assert_eq!(
+        found, listed,
+        "c_examples/*.c and EXAMPLES in tests/images.rs (and the test lists) differ"
+    );
+    for name in EXAMPLES {
+        let r = reference(name);
+        assert!(
+            r.exists(),
+            "{} is missing: run scripts/mesa-reference/render.sh {name}",
+            r.display()
+        );
+        Image::read_png(&r).unwrap_or_else(|e| panic!("{e}"));
+    }
+}
+
+/// Without SOFTGL_CAPTURE a headless run writes `<program name>.png` into its working
+/// directory, exits 0 and says on stderr where it wrote it.
+#[test]
+fn default_capture_name() {
+    let name = "light_sphere";
+    let dir = common::scratch("default-capture-name");
+    let exe = dir.join("lecture_demo");
+    common::compile_c(&source(name), &exe, &[]);
+    // as common::run_headless, but making sure SOFTGL_CAPTURE is not inherited
+    let run = Command::new(&exe)
+        .current_dir(&dir)
+        .env("SOFTGL_HEADLESS", "1")
+        .env_remove("DISPLAY")
+        .env_remove("SOFTGL_CAPTURE")
+        .output()
+        .expect("running the program");
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        run.status.success(),
+        "exited with {:?}\nstderr:\n{stderr}",
+        run.status
+    );
+    let png = dir.join("lecture_demo.png");
+    assert!(
+        png.exists(),
+        "no {} after a headless run without SOFTGL_CAPTURE\nstderr:\n{stderr}",
+        png.display()
+    );
+    assert!(
+        stderr.contains("lecture_demo.png"),
+        "stderr does not say where the picture went:\n{stderr}"
+    );
+    compare::assert_matches_reference("default-capture-name", &png, &reference(name));
+}
+
+// ---- the rule itself -------------------------------------------------------------------
+
+fn load_ref(name: &str) -> Image {
+    Image::read_png(&reference(name)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A copy moved by (dx, dy) pixels; uncovered pixels repeat the edge.
+fn shifted(img: &Image, dx: isize, dy: isize) -> Image {
+    let mut out = Image::new(img.width, img.height);
+    for y in 0..img.height {
+        for x in 0..img.width {
+            let sx = (x as isize - dx).clamp(0, img.width as isize - 1) as usize;
+            let sy = (y as isize - dy).clamp(0, img.height as isize - 1) as usize;
+            out.set_pixel(x, y, img.pixel(sx, sy));
+        }
+    }
+    out
+}
+
+/// A synthetic test card: 8x8 checkerboard tiles with gradients, so every block has detail.
+fn test_card(w: usize, h: usize) -> Image {
+    let mut img = Image::new(w, h);
+    for y in 0..h {
+        for x in 0..w {
+            let on = ((x / 8) + (y / 8)) % 2 == 0;
+            let c = if on {
+                [200, (x * 255 / w) as u8, (y * 255 / h) as u8]
+            } else {
+                [30, (y * 255 / h) as u8 / 2, 90]
+            };
+            img.set_pixel(x, y, c);
+        }
+    }
+    img
+}
+
+fn check(ours: &Image, reference: &Image) -> compare::Comparison {
+    let c = compare::compare(ours, reference).unwrap();
+    println!("{}", c.summary());
+    c
+}
+
+#[test]
+fn rule_identical_images_pass_with_zero_difference() {
+    let r = load_ref("primitives");
+    let c = check(&r, &r);
+    assert!(c.passes());
+    assert_eq!((c.over_count, c.max, c.raw_differing), (0, 0, 0));
+    assert_eq!(c.mean, 0.0);
+}
+
+#[test]
+fn rule_forgives_one_pixel_shifts() {
+    for name in [
+        "primitives",
+        "four_spheres",
+        "flat_provoking",
+        "wire_shapes",
+    ] {
+        let r = load_ref(name);
+        for (dx, dy) in [(1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (-1, 1)] {
+            let c = check(&shifted(&r, dx, dy), &r);
+            assert!(
+                c.passes(),
+                "{name} shifted by ({dx},{dy}) should pass: {}",
+                c.summary()
+            );
+            assert!(c.raw_differing > 0, "the shift changed nothing?");
+        }
+    }
+    let card = test_card(200, 150);
+    assert!(check(&shifted(&card, 1, 0), &card).passes());
+}
+
+#[test]
+fn rule_fails_a_two_pixel_shift_of_detailed_content() {
+    let card = test_card(200, 150);
+    let c = check(&shifted(&card, 2, 0), &card);
+    assert!(
+        !c.passes(),
+        "a 2-pixel shift of an 8-pixel checkerboard must fail"
+    );
+}
+
+#[test]
+fn rule_fails_a_moved_block() {
+    // move a 40x40 block of the test card by (5, 3) pixels: 0.5 % of the image changes
+    let card = test_card(320, 240);
+    let mut bad = card.clone();
+    for y in 0..40 {
+        for x in 0..40 {
+            bad.set_pixel(100 + x + 5, 80 + y + 3, card.pixel(100 + x, 80 + y));
+        }
+    }
+    let c = check(&bad, &card);
+    assert!(!c.passes());
+    assert!(c.over_count > 100, "{}", c.summary());
+    assert!(compare::compare(&card, &card).unwrap().passes());
+}
+
+#[test]
+fn rule_fails_an_altered_block_of_a_reference() {
+    // garble a 32x32 block in the middle of a real reference (about 0.4 % of 500x500):
+    // every channel moves by 100 or 156 counts
+    let r = load_ref("light_sphere");
+    let mut bad = r.clone();
+    let (cx, cy) = (r.width / 2 - 16, r.height / 2 - 16);
+    for y in cy..cy + 32 {
+        for x in cx..cx + 32 {
+            let p = r.pixel(x, y);
+            bad.set_pixel(
+                x,
+                y,
+                [
+                    p[0].wrapping_add(100),
+                    p[1].wrapping_add(100),
+                    p[2].wrapping_add(100),
+                ],
+            );
+        }
+    }
+    let c = check(&bad, &r);
+    assert!(!c.passes(), "{}", c.summary());
+    let dir = compare::scratch_dir("rule-altered-block");
+    compare::write_failure_images(&dir, &bad, &r, Some(&c));
+    assert!(dir.join("diff.png").exists());
+    let diff = Image::read_png(&dir.join("diff.png")).unwrap();
+    assert_eq!(diff.pixel(r.width / 2, r.height / 2), [255, 0, 0]);
+}
+
+#[test]
+fn rule_fails_a_missing_thin_line() {
+    // a one-pixel line in the reference that ours lacks: forgiven one way, caught the other
+    let mut r = Image::new(300, 300);
+    for x in 0..300 {
+        r.set_pixel(x, 150, [255, 255, 255]);
+    }
+    let ours = Image::new(300, 300);
+    let c = check(&ours, &r);
+    assert_eq!(c.over_count, 300);
+    assert!(!c.passes(), "{}", c.summary());
+}
+
+#[test]
+fn rule_mean_and_fraction_limits() {
+    let r = load_ref("four_spheres");
+    // +3 counts everywhere: nothing over 16, but the mean is 3 > 1.0
+    let mut brighter = r.clone();
+    brighter
+        .rgb
+        .iter_mut()
+        .for_each(|v| *v = v.saturating_add(3));
+    let c = check(&brighter, &r);
+    assert_eq!(c.over_count, 0);
+    assert!(c.mean > 1.0 && !c.passes(), "{}", c.summary());
+    // +1 count everywhere passes
+    let mut slightly = r.clone();
+    slightly
+        .rgb
+        .iter_mut()
+        .for_each(|v| *v = v.saturating_add(1));
+    assert!(check(&slightly, &r).passes());
+    // isolated wrong pixels: 0.08 % passes, 0.2 % fails
+    let n = r.width * r.height;
+    for (fraction, should_pass) in [(0.0008, true), (0.002, false)] {
+        let mut spotted = r.clone();
+        let count = (n as f64 * fraction) as usize;
+        for i in 0..count {
+            let p = i * (n / count);
+            let (x, y) = (p % r.width, p / r.width);
+            spotted.set_pixel(x, y, [255, 0, 255]);
+        }
+        let c = check(&spotted, &r);
+        assert_eq!(c.passes(), should_pass, "{fraction}: {}", c.summary());
+    }
+}
+
+#[test]
+fn rule_rejects_a_size_mismatch() {
+    let a = Image::new(10, 10);
+    let b = Image::new(10, 11);
+    assert!(compare::compare(&a, &b).is_err());
+}
+
+#[test]
+fn png_round_trip() {
+    let card = test_card(37, 23);
+    let dir = compare::scratch_dir("png-round-trip");
+    let path = dir.join("card.png");
+    card.write_png(&path).unwrap();
+    assert_eq!(Image::read_png(&path).unwrap(), card);
+}
