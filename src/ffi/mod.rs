@@ -13,6 +13,7 @@
 pub mod gl;
 pub mod glu;
 pub mod glut;
+pub mod softgl;
 
 use std::cell::RefCell;
 use std::panic::{AssertUnwindSafe, catch_unwind};

@@ -1,0 +1,1 @@
+//! softgl's own C API (see include/softgl.h).
