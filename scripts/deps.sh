@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs the Debian packages softgl's tests need, if any is missing (idempotent, quiet
+# when all are there). The tests compile C programs against the system Mesa/freeglut
+# headers (the ABI contract), so those headers must be present.
+#   scripts/deps.sh            the packages the tests need
+#   scripts/deps.sh --reference  also what scripts/mesa-reference/render.sh needs
+set -euo pipefail
+pkgs=(gcc g++ binutils mesa-common-dev libgl1-mesa-dev freeglut3-dev libglu1-mesa-dev)
+if [[ "${1:-}" == "--reference" ]]; then
+  pkgs+=(libgl1-mesa-dri libosmesa6-dev xvfb xauth python3-numpy)
+fi
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+echo "scripts/deps.sh: installing ${missing[*]}" >&2
+sudo=""
+[[ $(id -u) -ne 0 ]] && sudo="sudo"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
