@@ -8,7 +8,25 @@ use crate::raster::RasterOps;
 /// ties to even in f32, as Mesa does (0.3 becomes 76, not 77).
 #[inline(always)]
 pub fn to_unorm8(c: f32) -> u8 {
-    (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
+    // Adding 1.5 * 2^23 leaves the value rounded (ties to even) in the low mantissa bits;
+    // unlike `round_ties_even` this needs no SSE4.1 and vectorizes (see `to_unorm8x4`).
+    ((c.clamp(0.0, 1.0) * 255.0 + ROUND_MAGIC).to_bits() & 0xFF) as u8
+}
+
+/// 1.5 * 2^23: see [`to_unorm8`].
+pub const ROUND_MAGIC: f32 = 12_582_912.0;
+
+/// [`to_unorm8`] on four channels at once.
+#[inline(always)]
+pub fn to_unorm8x4(c: glam::Vec4) -> [u8; 4] {
+    let v = c.clamp(glam::Vec4::ZERO, glam::Vec4::ONE) * 255.0 + glam::Vec4::splat(ROUND_MAGIC);
+    let a = v.to_array();
+    [
+        a[0].to_bits() as u8,
+        a[1].to_bits() as u8,
+        a[2].to_bits() as u8,
+        a[3].to_bits() as u8,
+    ]
 }
 
 /// Converts a window depth in [0, 1] to the 24-bit stored value, rounding to nearest.
@@ -106,5 +124,24 @@ pub fn clear(
                 fb.depth[row + x0 as usize..row + x1 as usize].fill(d);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unorm8_rounds_ties_to_even_like_mesa() {
+        for i in 0..=100_000 {
+            let c = i as f32 / 100_000.0;
+            let expected = (c * 255.0).round_ties_even() as u8;
+            assert_eq!(to_unorm8(c), expected, "{c}");
+            assert_eq!(to_unorm8x4(glam::Vec4::splat(c)), [expected; 4]);
+        }
+        assert_eq!(to_unorm8(0.3), 76);
+        assert_eq!(to_unorm8(-1.0), 0);
+        assert_eq!(to_unorm8(7.0), 255);
+        assert_eq!(to_unorm8(f32::NAN), 0);
     }
 }

@@ -15,7 +15,8 @@
 
 use super::{RasterOps, RasterVertex};
 use crate::fragment;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{DEPTH_MAX, Framebuffer};
+use glam::Vec4;
 
 /// Sub-pixel bits.
 const SUB_BITS: u32 = 8;
@@ -134,33 +135,42 @@ pub fn draw(fb: &mut Framebuffer, ops: &RasterOps, v: [&RasterVertex; 3]) {
 
     let flat_color = v[0].color == v[1].color && v[1].color == v[2].color;
     let perspective = !(v[0].inv_w == v[1].inv_w && v[1].inv_w == v[2].inv_w) && !flat_color;
-    let (q, colors) = if perspective {
+    let vec_plane = |a: [f32; 4], b: [f32; 4], c: [f32; 4]| -> ColorPlane {
+        let p: [Plane; 4] = std::array::from_fn(|i| plane(a[i], b[i], c[i]));
+        ColorPlane {
+            base: Vec4::new(p[0].base, p[1].base, p[2].base, p[3].base),
+            dx: Vec4::new(p[0].dx, p[1].dx, p[2].dx, p[3].dx),
+            dy: Vec4::new(p[0].dy, p[1].dy, p[2].dy, p[3].dy),
+        }
+    };
+    let (q, color) = if perspective {
         let q = plane(v[0].inv_w, v[1].inv_w, v[2].inv_w);
-        let c = std::array::from_fn(|i| {
-            plane(
-                v[0].color[i] * v[0].inv_w,
-                v[1].color[i] * v[1].inv_w,
-                v[2].color[i] * v[2].inv_w,
-            )
-        });
-        (q, c)
+        let pre = |k: usize| v[k].color.map(|c| c * v[k].inv_w);
+        (q, vec_plane(pre(0), pre(1), pre(2)))
     } else if flat_color {
-        let c = std::array::from_fn(|i| Plane {
-            base: v[0].color[i],
-            dx: 0.0,
-            dy: 0.0,
-        });
+        let c = ColorPlane {
+            base: Vec4::from_array(v[0].color),
+            dx: Vec4::ZERO,
+            dy: Vec4::ZERO,
+        };
         (Plane::default(), c)
     } else {
-        let c = std::array::from_fn(|i| plane(v[0].color[i], v[1].color[i], v[2].color[i]));
-        (Plane::default(), c)
+        (
+            Plane::default(),
+            vec_plane(v[0].color, v[1].color, v[2].color),
+        )
     };
+    // Depth in fixed point: 24-bit depth units with 16 more fractional bits, stepped
+    // exactly in integers along a span (so the same triangle always gets the same depths,
+    // whichever path draws it).
+    const Z_SCALE: f64 = DEPTH_MAX as f64 * 65536.0;
     let setup = Setup {
         x0,
         y0,
         z,
+        dz_fixed: (z.1 * Z_SCALE).round() as i64,
         q,
-        colors,
+        color,
     };
 
     let width = fb.width() as usize;
@@ -191,12 +201,21 @@ pub fn draw(fb: &mut Framebuffer, ops: &RasterOps, v: [&RasterVertex; 3]) {
     }
 }
 
+/// A plane equation for four channels at once.
+#[derive(Clone, Copy, Debug)]
+struct ColorPlane {
+    base: Vec4,
+    dx: Vec4,
+    dy: Vec4,
+}
+
 struct Setup {
     x0: f64,
     y0: f64,
     z: (f64, f64, f64),
+    dz_fixed: i64,
     q: Plane,
-    colors: [Plane; 4],
+    color: ColorPlane,
 }
 
 #[inline(always)]
@@ -209,38 +228,28 @@ fn span<const DEPTH: bool, const PERSP: bool>(
     lo: i64,
     hi: i64,
 ) {
+    const Z_SCALE: f64 = DEPTH_MAX as f64 * 65536.0;
     let fy = py as f64 + 0.5 - s.y0;
     let fx0 = lo as f64 + 0.5 - s.x0;
-    let z_row = s.z.0 + s.z.2 * fy + s.z.1 * fx0;
+    let mut zf = ((s.z.0 + s.z.2 * fy + s.z.1 * fx0) * Z_SCALE).round() as i64;
     let (fyf, fx0f) = (fy as f32, fx0 as f32);
     let q_row = s.q.base + s.q.dy * fyf + s.q.dx * fx0f;
-    let c_row: [f32; 4] = std::array::from_fn(|i| {
-        let p = &s.colors[i];
-        p.base + p.dy * fyf + p.dx * fx0f
-    });
-    for (k, px) in (lo..=hi).enumerate() {
-        let idx = row + px as usize;
+    let c_row = s.color.base + s.color.dy * fyf + s.color.dx * fx0f;
+    let (lo, hi) = (lo as usize, hi as usize);
+    for (k, idx) in (row + lo..=row + hi).enumerate() {
         if DEPTH {
-            let z = s.z.1.mul_add(k as f64, z_row);
-            if !fragment::depth_test(fb, ops, idx, fragment::to_depth24(z)) {
+            let z = ((zf + 0x8000) >> 16).clamp(0, DEPTH_MAX as i64) as u32;
+            zf += s.dz_fixed;
+            if !fragment::depth_test(fb, ops, idx, z) {
                 continue;
             }
         }
         let kf = k as f32;
-        let mut c: [f32; 4] = std::array::from_fn(|i| s.colors[i].dx.mul_add(kf, c_row[i]));
+        let mut c = c_row + s.color.dx * kf;
         if PERSP {
-            let w = 1.0 / s.q.dx.mul_add(kf, q_row);
-            for ch in &mut c {
-                *ch *= w;
-            }
+            c *= 1.0 / (q_row + s.q.dx * kf);
         }
-        let rgba = [
-            fragment::to_unorm8(c[0]),
-            fragment::to_unorm8(c[1]),
-            fragment::to_unorm8(c[2]),
-            fragment::to_unorm8(c[3]),
-        ];
-        fragment::write_color(fb, ops, idx, rgba);
+        fragment::write_color(fb, ops, idx, fragment::to_unorm8x4(c));
     }
 }
 
