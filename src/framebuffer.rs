@@ -60,6 +60,47 @@ impl Framebuffer {
         *self = Framebuffer::new(w as u32, h as u32, has_depth);
     }
 
+    /// The whole buffer as one drawing target.
+    pub fn target(&mut self) -> Target<'_> {
+        let height = self.height as i32;
+        Target {
+            width: self.width,
+            y0: 0,
+            y1: height,
+            color: &mut self.color,
+            depth: &mut self.depth,
+        }
+    }
+
+    /// The buffer as disjoint bands of `rows` rows each (the last may be shorter), bottom
+    /// band first: each can be drawn by a different thread.
+    pub fn bands(&mut self, rows: usize) -> Vec<Target<'_>> {
+        let rows = rows.max(1);
+        let w = self.width;
+        let has_depth = self.has_depth();
+        let mut depth_chunks = self.depth.chunks_mut(w * rows);
+        self.color
+            .chunks_mut(w * rows)
+            .enumerate()
+            .map(|(i, color)| {
+                let y0 = (i * rows) as i32;
+                let y1 = y0 + (color.len() / w) as i32;
+                let depth = if has_depth {
+                    depth_chunks.next().unwrap_or_default()
+                } else {
+                    &mut []
+                };
+                Target {
+                    width: w,
+                    y0,
+                    y1,
+                    color,
+                    depth,
+                }
+            })
+            .collect()
+    }
+
     /// The pixel at window coordinates (x, y), y up. Panics if outside.
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
         self.color[y as usize * self.width + x as usize]
@@ -105,5 +146,28 @@ impl Framebuffer {
             writer.finish().map_err(std::io::Error::other)?;
         }
         w.flush()
+    }
+}
+
+/// Rows `y0..y1` of a framebuffer, borrowed for drawing. Fragment operations index it with
+/// `(y - y0) * width + x`. The depth slice is empty when there is no depth buffer.
+pub struct Target<'a> {
+    /// Row width in pixels.
+    pub width: usize,
+    /// First row (window y).
+    pub y0: i32,
+    /// One past the last row.
+    pub y1: i32,
+    /// Color of the rows.
+    pub color: &'a mut [[u8; 4]],
+    /// Depth of the rows (empty without a depth buffer).
+    pub depth: &'a mut [u32],
+}
+
+impl Target<'_> {
+    /// The index of window pixel (x, y), which must lie in the band.
+    #[inline(always)]
+    pub fn index(&self, x: i32, y: i32) -> usize {
+        (y - self.y0) as usize * self.width + x as usize
     }
 }

@@ -30,6 +30,7 @@ impl Context {
                 derived: &self.derived,
                 raster: &self.raster,
                 two_side: self.lighting.enabled && self.lighting.two_side,
+                scene: &mut self.scene,
                 fb: &mut self.fb,
                 scratch: &mut self.clip_scratch,
             };
@@ -61,6 +62,7 @@ impl Context {
             derived: &self.derived,
             raster: &self.raster,
             two_side: self.lighting.enabled && self.lighting.two_side,
+            scene: &mut self.scene,
             fb: &mut self.fb,
             scratch: &mut self.clip_scratch,
         };

@@ -86,6 +86,8 @@ pub struct Context {
     pub(crate) derived: Derived,
     pub(crate) current: CurrentAttribs,
     pub(crate) fb: Framebuffer,
+    /// Primitives recorded but not yet rasterized into `fb` (see [`Context::sync`]).
+    pub(crate) scene: crate::raster::scene::Scene,
     /// Some between glBegin and glEnd.
     pub(crate) assembler: Option<Assembler>,
     pending: Vec<VertexIn>,
@@ -126,6 +128,7 @@ impl Context {
                 edge: true,
             },
             fb: Framebuffer::new(w, h, config.depth),
+            scene: crate::raster::scene::Scene::new(h, crate::raster::scene::default_threads()),
             assembler: None,
             pending: Vec::with_capacity(VERTEX_BATCH),
             processed: Vec::with_capacity(VERTEX_BATCH),
@@ -139,9 +142,21 @@ impl Context {
         }
     }
 
-    /// The framebuffer (what has been drawn so far).
-    pub fn framebuffer(&self) -> &Framebuffer {
+    /// The framebuffer, with everything drawn so far rasterized into it.
+    pub fn framebuffer(&mut self) -> &Framebuffer {
+        self.sync();
         &self.fb
+    }
+
+    /// Rasterizes everything recorded so far (a sync point: swaps, glFinish, readback).
+    pub fn sync(&mut self) {
+        self.scene.flush(&mut self.fb);
+    }
+
+    /// Sets how many threads rasterize (default: `SOFTGL_THREADS`, else all cores). The
+    /// output is the same for any number.
+    pub fn set_threads(&mut self, n: usize) {
+        self.scene.set_threads(n);
     }
 
     /// The configuration the context was made with (size follows [`Context::resize`]).
@@ -151,9 +166,11 @@ impl Context {
 
     /// Resizes the framebuffer (a window resize). GL state, including the viewport, is kept.
     pub fn resize(&mut self, width: u32, height: u32) {
+        self.sync();
         self.config.width = width.max(1);
         self.config.height = height.max(1);
         self.fb.resize(width, height);
+        self.scene.resize(self.fb.height());
         self.derived.dirty = true;
     }
 
@@ -226,14 +243,16 @@ impl Context {
         }
     }
 
-    /// `glFlush`: all drawing so far is complete when it returns (rendering is immediate).
+    /// `glFlush`: drawing so far is rasterized before it returns.
     pub fn flush(&mut self) -> GlResult {
-        self.outside_begin_end()
+        self.outside_begin_end()?;
+        self.sync();
+        Ok(())
     }
 
     /// `glFinish`: as glFlush.
     pub fn finish(&mut self) -> GlResult {
-        self.outside_begin_end()
+        self.flush()
     }
 }
 

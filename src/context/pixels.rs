@@ -5,6 +5,8 @@ use crate::error::{GlError, GlResult};
 use crate::fragment;
 use crate::framebuffer::DEPTH_MAX;
 use crate::gl_enums as gl;
+use crate::raster::RasterOps;
+use crate::raster::scene::Command;
 
 /// What glReadPixels reads for one pixel: which components, in order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -135,6 +137,7 @@ impl Context {
     ) -> GlResult {
         self.outside_begin_end()?;
         let (src, l) = self.pack_layout(width, height, format, ty)?;
+        self.sync();
         if src == Source::Depth && !self.fb.has_depth() {
             return Err(GlError::InvalidOperation);
         }
@@ -230,14 +233,25 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         self.validate();
-        let color = (mask & gl::COLOR_BUFFER_BIT != 0).then_some(self.fragment.clear_color);
-        let depth = (mask & gl::DEPTH_BUFFER_BIT != 0).then_some(self.fragment.clear_depth);
+        let color = (mask & gl::COLOR_BUFFER_BIT != 0)
+            .then(|| fragment::to_unorm8x4(glam::Vec4::from_array(self.fragment.clear_color)));
+        let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.fb.has_depth())
+            .then(|| fragment::to_depth24(self.fragment.clear_depth));
+        if color.is_none() && depth.is_none() {
+            return Ok(());
+        }
         // glClear is bounded by the scissor box only, not by the viewport.
-        let ops = crate::raster::RasterOps {
+        let ops = RasterOps {
             bounds: self.derived.clear_bounds,
+            depth_write: self.fragment.depth_mask,
             ..self.derived.ops
         };
-        fragment::clear(&mut self.fb, &ops, color, depth, self.fragment.depth_mask);
+        let h = self.fb.height() as f32;
+        if self.scene.is_full() {
+            self.sync();
+        }
+        self.scene
+            .push(Command::Clear { color, depth }, &ops, 0.0, h);
         Ok(())
     }
 }

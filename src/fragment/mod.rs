@@ -1,7 +1,7 @@
 //! Per-fragment operations (GL 1.5 chapter 4, in order): scissor (folded into the raster
 //! bounds), depth test, then the masked write of the color, after the color sum's clamp.
 
-use crate::framebuffer::{DEPTH_MAX, Framebuffer};
+use crate::framebuffer::{DEPTH_MAX, Target};
 use crate::raster::RasterOps;
 
 /// Converts a color channel in [0, 1] (clamped here) to 8 bits, rounding to nearest with
@@ -38,7 +38,7 @@ pub fn to_depth24(z: f64) -> u32 {
 /// Runs the depth test for pixel `idx` with fragment depth `z`, updating the depth buffer
 /// when the fragment passes and writes are on. True when the fragment survives.
 #[inline(always)]
-pub fn depth_test(fb: &mut Framebuffer, ops: &RasterOps, idx: usize, z: u32) -> bool {
+pub fn depth_test(fb: &mut Target, ops: &RasterOps, idx: usize, z: u32) -> bool {
     if !ops.depth_test {
         return true;
     }
@@ -54,7 +54,7 @@ pub fn depth_test(fb: &mut Framebuffer, ops: &RasterOps, idx: usize, z: u32) -> 
 
 /// Writes a color to pixel `idx` through the color mask.
 #[inline(always)]
-pub fn write_color(fb: &mut Framebuffer, ops: &RasterOps, idx: usize, rgba: [u8; 4]) {
+pub fn write_color(fb: &mut Target, ops: &RasterOps, idx: usize, rgba: [u8; 4]) {
     let dst = &mut fb.color[idx];
     if ops.color_mask == [true; 4] {
         *dst = rgba;
@@ -69,8 +69,8 @@ pub fn write_color(fb: &mut Framebuffer, ops: &RasterOps, idx: usize, rgba: [u8;
 
 /// One fragment at window pixel (x, y), already inside the bounds: depth test, then write.
 #[inline(always)]
-pub fn fragment(fb: &mut Framebuffer, ops: &RasterOps, x: i32, y: i32, z: f64, color: [f32; 4]) {
-    let idx = y as usize * fb.width() as usize + x as usize;
+pub fn fragment(fb: &mut Target, ops: &RasterOps, x: i32, y: i32, z: f64, color: [f32; 4]) {
+    let idx = fb.index(x, y);
     if ops.depth_test && !depth_test(fb, ops, idx, to_depth24(z)) {
         return;
     }
@@ -83,46 +83,32 @@ pub fn fragment(fb: &mut Framebuffer, ops: &RasterOps, x: i32, y: i32, z: f64, c
     write_color(fb, ops, idx, rgba);
 }
 
-/// Clears the color and/or depth buffer inside `ops.bounds`, honoring the write masks.
-pub fn clear(
-    fb: &mut Framebuffer,
-    ops: &RasterOps,
-    color: Option<[f32; 4]>,
-    depth: Option<f64>,
-    depth_mask: bool,
-) {
-    let [x0, y0, x1, y1] = ops.bounds;
+/// Clears color and/or depth inside `ops.bounds` (as far as they lie in the target),
+/// honoring the color mask; depth is cleared only when `ops.depth_write`.
+pub fn clear(fb: &mut Target, ops: &RasterOps, color: Option<[u8; 4]>, depth: Option<u32>) {
+    let [x0, by0, x1, by1] = ops.bounds;
+    let (y0, y1) = (by0.max(fb.y0), by1.min(fb.y1));
     if x0 >= x1 || y0 >= y1 {
         return;
     }
-    let w = fb.width() as usize;
-    let full = x0 == 0 && y0 == 0 && x1 as usize == w && y1 as u32 == fb.height();
-    if let Some(c) = color {
-        let rgba = [
-            to_unorm8(c[0]),
-            to_unorm8(c[1]),
-            to_unorm8(c[2]),
-            to_unorm8(c[3]),
-        ];
-        if full && ops.color_mask == [true; 4] {
-            fb.color.fill(rgba);
+    let full_rows = x0 == 0 && x1 as usize == fb.width;
+    if let Some(rgba) = color {
+        if ops.color_mask == [true; 4] && full_rows {
+            let (a, b) = (fb.index(0, y0), fb.index(0, y1));
+            fb.color[a..b].fill(rgba);
         } else {
             for y in y0..y1 {
                 for x in x0..x1 {
-                    write_color(fb, ops, y as usize * w + x as usize, rgba);
+                    let idx = fb.index(x, y);
+                    write_color(fb, ops, idx, rgba);
                 }
             }
         }
     }
-    if let (Some(z), true, true) = (depth, depth_mask, fb.has_depth()) {
-        let d = to_depth24(z);
-        if full {
-            fb.depth.fill(d);
-        } else {
-            for y in y0..y1 {
-                let row = y as usize * w;
-                fb.depth[row + x0 as usize..row + x1 as usize].fill(d);
-            }
+    if let (Some(d), true, false) = (depth, ops.depth_write, fb.depth.is_empty()) {
+        for y in y0..y1 {
+            let (a, b) = (fb.index(x0, y), fb.index(x1, y));
+            fb.depth[a..b].fill(d);
         }
     }
 }

@@ -9,7 +9,8 @@ pub mod clip;
 use glam::Vec4;
 
 use crate::framebuffer::Framebuffer;
-use crate::raster::{self, RasterVertex};
+use crate::raster::RasterVertex;
+use crate::raster::scene::{Command, Scene};
 use crate::state::derived::Derived;
 use crate::state::raster::{CullMode, PolygonMode, RasterState};
 use crate::vertex::VertexOut;
@@ -37,7 +38,9 @@ pub struct Pipeline<'a> {
     pub raster: &'a RasterState,
     /// Two-sided lighting selects back colors for back faces.
     pub two_side: bool,
-    /// Where fragments go.
+    /// Where primitives are recorded for rasterization.
+    pub scene: &'a mut Scene,
+    /// The framebuffer, for flushing a full scene.
     pub fb: &'a mut Framebuffer,
     /// Scratch buffers for clipping, reused between triangles.
     pub scratch: &'a mut clip::Scratch,
@@ -58,6 +61,19 @@ fn to_window(d: &Derived, v: &ClipVertex) -> RasterVertex {
 }
 
 impl Pipeline<'_> {
+    /// Records a command for rasterization, flushing the scene first when it is full.
+    fn record(&mut self, command: Command, y_min: f32, y_max: f32) {
+        if self.scene.is_full() {
+            self.scene.flush(self.fb);
+        }
+        self.scene.push(command, &self.derived.ops, y_min, y_max);
+    }
+
+    fn record_point(&mut self, v: RasterVertex) {
+        let half = self.derived.ops.point_size * 0.5 + 1.0;
+        self.record(Command::Point(v), v.y - half, v.y + half);
+    }
+
     fn guard_band(&self) -> (f32, f32) {
         let s = self.derived.vp_scale;
         (
@@ -70,7 +86,12 @@ impl Pipeline<'_> {
         let gb = self.guard_band();
         if let Some((a, b)) = clip::clip_line(a, b, gb) {
             let (ra, rb) = (to_window(self.derived, &a), to_window(self.derived, &b));
-            raster::line::draw(self.fb, &self.derived.ops, &ra, &rb);
+            let half = self.derived.ops.line_width * 0.5 + 1.0;
+            self.record(
+                Command::Line([ra, rb]),
+                ra.y.min(rb.y) - half,
+                ra.y.max(rb.y) + half,
+            );
         }
     }
 }
@@ -87,7 +108,7 @@ impl PrimitiveSink for Pipeline<'_> {
                 color: v.colors[0],
             },
         );
-        raster::point::draw(self.fb, &self.derived.ops, &rv);
+        self.record_point(rv);
     }
 
     fn line(&mut self, a: &VertexOut, b: &VertexOut, pv: &VertexOut) {
@@ -162,7 +183,7 @@ impl PrimitiveSink for Pipeline<'_> {
                     self.emit_line(cv[i], cv[(i + 1) % 3]);
                 } else if clip::point_inside(cv[i].pos) {
                     let rv = to_window(self.derived, &cv[i]);
-                    raster::point::draw(self.fb, &self.derived.ops, &rv);
+                    self.record_point(rv);
                 }
             }
             return;
@@ -175,7 +196,10 @@ impl PrimitiveSink for Pipeline<'_> {
             win.push(to_window(d, c));
         }
         for i in 2..win.len() {
-            raster::triangle::draw(self.fb, &d.ops, [&win[0], &win[i - 1], &win[i]]);
+            let t = [win[0], win[i - 1], win[i]];
+            let y_min = t[0].y.min(t[1].y).min(t[2].y);
+            let y_max = t[0].y.max(t[1].y).max(t[2].y);
+            self.record(Command::Triangle(t), y_min, y_max);
         }
         self.scratch.window = win;
     }

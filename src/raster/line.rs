@@ -6,12 +6,12 @@
 
 use super::{RasterOps, RasterVertex};
 use crate::fragment;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::Target;
 
 const MAX_COORD: f32 = 1.0e6;
 
 /// Draws a segment from `a` to `b`.
-pub fn draw(fb: &mut Framebuffer, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex) {
+pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex) {
     for p in [a, b] {
         if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
             return;
@@ -28,7 +28,7 @@ pub fn draw(fb: &mut Framebuffer, ops: &RasterOps, a: &RasterVertex, b: &RasterV
         (a.y, b.y, a.x, dy, dx)
     };
     let width = (ops.line_width.round() as i32).max(1);
-    let [bx0, by0, bx1, by1] = ops.bounds;
+    let [bx0, by0, bx1, by1] = ops.bounds_in(fb);
     // Centers c + 0.5 in [min, max) along the major axis, ordered from a to b.
     let (lo, hi) = if d_major > 0.0 {
         (
@@ -77,6 +77,7 @@ pub fn draw(fb: &mut Framebuffer, ops: &RasterOps, a: &RasterVertex, b: &RasterV
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::framebuffer::Framebuffer;
 
     fn rv(x: f32, y: f32) -> RasterVertex {
         RasterVertex {
@@ -95,7 +96,7 @@ mod tests {
             bounds: [0, 0, 10, 3],
             ..RasterOps::default()
         };
-        draw(&mut fb, &ops, &rv(1.0, 1.5), &rv(6.0, 1.5));
+        draw(&mut fb.target(), &ops, &rv(1.0, 1.5), &rv(6.0, 1.5));
         let lit: Vec<u32> = (0..10).filter(|&x| fb.pixel(x, 1)[0] != 0).collect();
         assert_eq!(lit, vec![1, 2, 3, 4, 5]);
     }
@@ -107,7 +108,7 @@ mod tests {
             bounds: [0, 0, 10, 10],
             ..RasterOps::default()
         };
-        draw(&mut fb, &ops, &rv(0.5, 0.5), &rv(8.5, 8.5));
+        draw(&mut fb.target(), &ops, &rv(0.5, 0.5), &rv(8.5, 8.5));
         for i in 0..8 {
             assert_ne!(fb.pixel(i, i)[0], 0, "diagonal pixel {i}");
         }

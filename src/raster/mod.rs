@@ -6,6 +6,7 @@
 
 pub mod line;
 pub mod point;
+pub mod scene;
 pub mod triangle;
 
 use crate::state::fragment::CompareFunc;
@@ -44,6 +45,15 @@ pub struct RasterOps {
     pub point_size: f32,
     /// Line width.
     pub line_width: f32,
+}
+
+impl RasterOps {
+    /// The bounds limited to the rows of `t`.
+    #[inline]
+    pub fn bounds_in(&self, t: &crate::framebuffer::Target) -> [i32; 4] {
+        let [x0, y0, x1, y1] = self.bounds;
+        [x0, y0.max(t.y0), x1, y1.min(t.y1)]
+    }
 }
 
 impl Default for RasterOps {

@@ -15,7 +15,7 @@
 
 use super::{RasterOps, RasterVertex};
 use crate::fragment;
-use crate::framebuffer::{DEPTH_MAX, Framebuffer};
+use crate::framebuffer::{DEPTH_MAX, Target};
 use glam::Vec4;
 
 /// Sub-pixel bits.
@@ -26,6 +26,13 @@ const HALF: i64 = SUB / 2;
 /// Coordinates beyond this many pixels are rejected (the clipper's guard band keeps
 /// ordinary geometry well inside).
 const MAX_COORD: f32 = 1.0e6;
+
+/// Rounds half away from zero, as `f64::round`, with a truncating cast rather than a libm
+/// call (the baseline x86-64 target has no rounding instruction).
+#[inline(always)]
+fn round_i64(v: f64) -> i64 {
+    (v + 0.5f64.copysign(v)) as i64
+}
 
 #[inline]
 fn floor_div(a: i64, b: i64) -> i64 {
@@ -73,13 +80,13 @@ struct Plane {
 }
 
 /// Draws one triangle (either winding; culling happened before).
-pub fn draw(fb: &mut Framebuffer, ops: &RasterOps, v: [&RasterVertex; 3]) {
+pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
     for p in v {
         if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
             return;
         }
     }
-    let snap = |f: f32| (f * SUB as f32).round() as i64;
+    let snap = |f: f32| round_i64((f * SUB as f32) as f64);
     let mut v = v;
     let mut xs = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
     let mut ys = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
@@ -93,7 +100,7 @@ pub fn draw(fb: &mut Framebuffer, ops: &RasterOps, v: [&RasterVertex; 3]) {
         xs.swap(1, 2);
         ys.swap(1, 2);
     }
-    let [bx0, by0, bx1, by1] = ops.bounds;
+    let [bx0, by0, bx1, by1] = ops.bounds_in(fb);
     let min_x = floor_div(*xs.iter().min().expect("3") - HALF, SUB).max(bx0 as i64);
     let max_x = ceil_div(*xs.iter().max().expect("3") - HALF, SUB).min(bx1 as i64 - 1);
     let min_y = floor_div(*ys.iter().min().expect("3") - HALF, SUB).max(by0 as i64);
@@ -168,12 +175,12 @@ pub fn draw(fb: &mut Framebuffer, ops: &RasterOps, v: [&RasterVertex; 3]) {
         x0,
         y0,
         z,
-        dz_fixed: (z.1 * Z_SCALE).round() as i64,
+        dz_fixed: round_i64(z.1 * Z_SCALE),
         q,
         color,
     };
 
-    let width = fb.width() as usize;
+    let width = fb.width;
     for py in min_y..=max_y {
         let cy = py * SUB + HALF;
         let cx = min_x * SUB + HALF;
@@ -191,7 +198,7 @@ pub fn draw(fb: &mut Framebuffer, ops: &RasterOps, v: [&RasterVertex; 3]) {
         if lo > hi {
             continue;
         }
-        let row = py as usize * width;
+        let row = (py - fb.y0 as i64) as usize * width;
         match (ops.depth_test, perspective) {
             (true, true) => span::<true, true>(fb, ops, &setup, row, py, lo, hi),
             (true, false) => span::<true, false>(fb, ops, &setup, row, py, lo, hi),
@@ -220,7 +227,7 @@ struct Setup {
 
 #[inline(always)]
 fn span<const DEPTH: bool, const PERSP: bool>(
-    fb: &mut Framebuffer,
+    fb: &mut Target,
     ops: &RasterOps,
     s: &Setup,
     row: usize,
@@ -231,7 +238,7 @@ fn span<const DEPTH: bool, const PERSP: bool>(
     const Z_SCALE: f64 = DEPTH_MAX as f64 * 65536.0;
     let fy = py as f64 + 0.5 - s.y0;
     let fx0 = lo as f64 + 0.5 - s.x0;
-    let mut zf = ((s.z.0 + s.z.2 * fy + s.z.1 * fx0) * Z_SCALE).round() as i64;
+    let mut zf = round_i64((s.z.0 + s.z.2 * fy + s.z.1 * fx0) * Z_SCALE);
     let (fyf, fx0f) = (fy as f32, fx0 as f32);
     let q_row = s.q.base + s.q.dy * fyf + s.q.dx * fx0f;
     let c_row = s.color.base + s.color.dy * fyf + s.color.dx * fx0f;
@@ -256,6 +263,7 @@ fn span<const DEPTH: bool, const PERSP: bool>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::framebuffer::Framebuffer;
 
     fn ops(w: i32, h: i32) -> RasterOps {
         RasterOps {
@@ -279,7 +287,11 @@ mod tests {
         let mut count = vec![0u32; (w * h) as usize];
         for t in tris {
             let mut fb = Framebuffer::new(w, h, false);
-            draw(&mut fb, &ops(w as i32, h as i32), [&t[0], &t[1], &t[2]]);
+            draw(
+                &mut fb.target(),
+                &ops(w as i32, h as i32),
+                [&t[0], &t[1], &t[2]],
+            );
             for (i, p) in fb.color.iter().enumerate() {
                 if p[0] != 0 {
                     count[i] += 1;
@@ -371,8 +383,8 @@ mod tests {
         // edges through centers: left and top ones are in, right and bottom ones out.
         let mut fb = Framebuffer::new(10, 10, false);
         let (a, b, c, d) = (rv(2.5, 2.5), rv(6.5, 2.5), rv(6.5, 6.5), rv(2.5, 6.5));
-        draw(&mut fb, &ops(10, 10), [&a, &b, &c]);
-        draw(&mut fb, &ops(10, 10), [&a, &c, &d]);
+        draw(&mut fb.target(), &ops(10, 10), [&a, &b, &c]);
+        draw(&mut fb.target(), &ops(10, 10), [&a, &c, &d]);
         let covered = |x, y| fb.pixel(x, y)[0] != 0;
         assert!(covered(2, 3)); // left edge x = 2.5: in
         assert!(!covered(6, 3)); // right edge x = 6.5: out
@@ -399,7 +411,7 @@ mod tests {
             mk(64.0, 0.5, 0.25, 1.0),
             mk(0.0, 10.0, 1.0, 0.0),
         );
-        draw(&mut fb, &ops(64, 1), [&a, &b, &c]);
+        draw(&mut fb.target(), &ops(64, 1), [&a, &b, &c]);
         // At x = 32.5 on the row y = 0.5, the window-space weight of b is about 32.5/64.
         let t = 32.5f32 / 64.0;
         let expected = (t * 0.25) / ((1.0 - t) * 1.0 + t * 0.25);
@@ -414,9 +426,9 @@ mod tests {
     fn degenerate_and_non_finite_triangles_draw_nothing() {
         let mut fb = Framebuffer::new(8, 8, false);
         let (a, b, c) = (rv(1.0, 1.0), rv(5.0, 5.0), rv(3.0, 3.0));
-        draw(&mut fb, &ops(8, 8), [&a, &b, &c]);
+        draw(&mut fb.target(), &ops(8, 8), [&a, &b, &c]);
         let n = rv(f32::NAN, 1.0);
-        draw(&mut fb, &ops(8, 8), [&a, &b, &n]);
+        draw(&mut fb.target(), &ops(8, 8), [&a, &b, &n]);
         assert!(fb.color.iter().all(|p| p[0] == 0));
     }
 }

@@ -22,7 +22,14 @@ pub fn lib_dir() -> &'static Path {
             .status()
             .expect("running cargo build");
         assert!(status.success(), "cargo build --release failed");
-        let dir = repo().join("target/release");
+        // The target folder is the one this test binary was built in (target/<profile>/deps),
+        // which follows CARGO_TARGET_DIR.
+        let exe = std::env::current_exe().expect("test binary path");
+        let target = exe
+            .ancestors()
+            .nth(3)
+            .expect("target/<profile>/deps/<test>");
+        let dir = target.join("release");
         assert!(dir.join("libsoftgl.so").exists());
         dir
     })
