@@ -7,7 +7,7 @@
 set -euo pipefail
 pkgs=(gcc g++ binutils mesa-common-dev libgl1-mesa-dev freeglut3-dev libglu1-mesa-dev)
 if [[ "${1:-}" == "--reference" ]]; then
-  pkgs+=(libgl1-mesa-dri libosmesa6-dev xvfb xauth python3-numpy)
+  pkgs+=(libgl1-mesa-dri libosmesa6-dev xvfb xauth python3-numpy time)
 fi
 missing=()
 for p in "${pkgs[@]}"; do

@@ -30,8 +30,7 @@ impl Context {
                 derived: &self.derived,
                 raster: &self.raster,
                 two_side: self.lighting.enabled && self.lighting.two_side,
-                scene: &mut self.scene,
-                fb: &mut self.fb,
+                render: &mut self.render,
                 scratch: &mut self.clip_scratch,
             };
             asm.finish(&mut sink);
@@ -62,8 +61,7 @@ impl Context {
             derived: &self.derived,
             raster: &self.raster,
             two_side: self.lighting.enabled && self.lighting.two_side,
-            scene: &mut self.scene,
-            fb: &mut self.fb,
+            render: &mut self.render,
             scratch: &mut self.clip_scratch,
         };
         for v in &self.processed {

@@ -240,7 +240,7 @@ impl Context {
             gl::UNPACK_IMAGE_HEIGHT => i(self.unpack.image_height as i64),
             gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS => i(8),
             gl::ALPHA_BITS => i(if self.config.alpha { 8 } else { 0 }),
-            gl::DEPTH_BITS => i(if self.fb.has_depth() { 24 } else { 0 }),
+            gl::DEPTH_BITS => i(if self.render.has_depth() { 24 } else { 0 }),
             gl::STENCIL_BITS | gl::INDEX_BITS | gl::AUX_BUFFERS => i(0),
             gl::ACCUM_RED_BITS
             | gl::ACCUM_GREEN_BITS

@@ -26,6 +26,7 @@ use glam::{Vec3, Vec4};
 use crate::error::{GlError, GlResult};
 use crate::framebuffer::Framebuffer;
 use crate::primitive::{Assembler, clip};
+use crate::raster::scene::Renderer;
 use crate::state::derived::Derived;
 use crate::state::{FragmentState, LightingState, PixelStore, RasterState, TransformState};
 use crate::vertex::{VertexIn, VertexOut};
@@ -85,9 +86,8 @@ pub struct Context {
     pub(crate) unpack: PixelStore,
     pub(crate) derived: Derived,
     pub(crate) current: CurrentAttribs,
-    pub(crate) fb: Framebuffer,
-    /// Primitives recorded but not yet rasterized into `fb` (see [`Context::sync`]).
-    pub(crate) scene: crate::raster::scene::Scene,
+    /// The framebuffer and the primitives recorded for it (see [`Context::sync`]).
+    pub(crate) render: Renderer,
     /// Some between glBegin and glEnd.
     pub(crate) assembler: Option<Assembler>,
     pending: Vec<VertexIn>,
@@ -127,8 +127,7 @@ impl Context {
                 tex: Vec4::new(0.0, 0.0, 0.0, 1.0),
                 edge: true,
             },
-            fb: Framebuffer::new(w, h, config.depth),
-            scene: crate::raster::scene::Scene::new(h, crate::raster::scene::default_threads()),
+            render: Renderer::new(w, h, config.depth, crate::raster::scene::default_threads()),
             assembler: None,
             pending: Vec::with_capacity(VERTEX_BATCH),
             processed: Vec::with_capacity(VERTEX_BATCH),
@@ -144,19 +143,23 @@ impl Context {
 
     /// The framebuffer, with everything drawn so far rasterized into it.
     pub fn framebuffer(&mut self) -> &Framebuffer {
-        self.sync();
-        &self.fb
+        self.render.sync()
     }
 
     /// Rasterizes everything recorded so far (a sync point: swaps, glFinish, readback).
     pub fn sync(&mut self) {
-        self.scene.flush(&mut self.fb);
+        self.render.sync();
+    }
+
+    /// The state the vertex stage reads (for benchmarks and tests of that stage alone).
+    pub fn stage_state(&self) -> (&Derived, &LightingState) {
+        (&self.derived, &self.lighting)
     }
 
     /// Sets how many threads rasterize (default: `SOFTGL_THREADS`, else all cores). The
     /// output is the same for any number.
     pub fn set_threads(&mut self, n: usize) {
-        self.scene.set_threads(n);
+        self.render.set_threads(n);
     }
 
     /// The configuration the context was made with (size follows [`Context::resize`]).
@@ -166,11 +169,9 @@ impl Context {
 
     /// Resizes the framebuffer (a window resize). GL state, including the viewport, is kept.
     pub fn resize(&mut self, width: u32, height: u32) {
-        self.sync();
         self.config.width = width.max(1);
         self.config.height = height.max(1);
-        self.fb.resize(width, height);
-        self.scene.resize(self.fb.height());
+        self.render.resize(width, height);
         self.derived.dirty = true;
     }
 
@@ -224,8 +225,8 @@ impl Context {
     }
 
     pub(crate) fn validate(&mut self) {
-        let size = (self.fb.width(), self.fb.height());
-        let has_depth = self.fb.has_depth();
+        let size = (self.render.width(), self.render.height());
+        let has_depth = self.render.has_depth();
         self.derived.validate(
             &self.transform,
             &self.lighting,

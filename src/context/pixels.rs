@@ -137,14 +137,14 @@ impl Context {
     ) -> GlResult {
         self.outside_begin_end()?;
         let (src, l) = self.pack_layout(width, height, format, ty)?;
-        self.sync();
-        if src == Source::Depth && !self.fb.has_depth() {
+        if src == Source::Depth && !self.render.has_depth() {
             return Err(GlError::InvalidOperation);
         }
         if out.len() < l.total {
             return Err(GlError::InvalidValue);
         }
-        let (fw, fh) = (self.fb.width() as i64, self.fb.height() as i64);
+        let fb = self.render.sync();
+        let (fw, fh) = (fb.width() as i64, fb.height() as i64);
         let swap = self.pack.swap_bytes;
         for row in 0..height as i64 {
             let sy = y as i64 + row;
@@ -162,7 +162,7 @@ impl Context {
                 let mut values = [0f64; 4];
                 match src {
                     Source::Color(comps) => {
-                        let p = self.fb.color[fidx];
+                        let p = fb.color[fidx];
                         for (i, &c) in comps.iter().enumerate() {
                             values[i] = if c == 4 {
                                 ((p[0] as f64 + p[1] as f64 + p[2] as f64) / 255.0).min(1.0)
@@ -171,7 +171,7 @@ impl Context {
                             };
                         }
                     }
-                    Source::Depth => values[0] = self.fb.depth[fidx] as f64 / DEPTH_MAX as f64,
+                    Source::Depth => values[0] = fb.depth[fidx] as f64 / DEPTH_MAX as f64,
                 }
                 for (i, &v) in values[..l.components].iter().enumerate() {
                     let dst = &mut out[base + i * l.size..base + (i + 1) * l.size];
@@ -235,7 +235,7 @@ impl Context {
         self.validate();
         let color = (mask & gl::COLOR_BUFFER_BIT != 0)
             .then(|| fragment::to_unorm8x4(glam::Vec4::from_array(self.fragment.clear_color)));
-        let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.fb.has_depth())
+        let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.render.has_depth())
             .then(|| fragment::to_depth24(self.fragment.clear_depth));
         if color.is_none() && depth.is_none() {
             return Ok(());
@@ -246,12 +246,9 @@ impl Context {
             depth_write: self.fragment.depth_mask,
             ..self.derived.ops
         };
-        let h = self.fb.height() as f32;
-        if self.scene.is_full() {
-            self.sync();
-        }
-        self.scene
-            .push(Command::Clear { color, depth }, &ops, 0.0, h);
+        let h = self.render.height() as f32;
+        self.render
+            .record(Command::Clear { color, depth }, &ops, 0.0, h);
         Ok(())
     }
 }

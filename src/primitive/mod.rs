@@ -8,9 +8,8 @@ pub mod clip;
 
 use glam::Vec4;
 
-use crate::framebuffer::Framebuffer;
 use crate::raster::RasterVertex;
-use crate::raster::scene::{Command, Scene};
+use crate::raster::scene::{Command, Renderer};
 use crate::state::derived::Derived;
 use crate::state::raster::{CullMode, PolygonMode, RasterState};
 use crate::vertex::VertexOut;
@@ -39,9 +38,7 @@ pub struct Pipeline<'a> {
     /// Two-sided lighting selects back colors for back faces.
     pub two_side: bool,
     /// Where primitives are recorded for rasterization.
-    pub scene: &'a mut Scene,
-    /// The framebuffer, for flushing a full scene.
-    pub fb: &'a mut Framebuffer,
+    pub render: &'a mut Renderer,
     /// Scratch buffers for clipping, reused between triangles.
     pub scratch: &'a mut clip::Scratch,
 }
@@ -63,10 +60,7 @@ fn to_window(d: &Derived, v: &ClipVertex) -> RasterVertex {
 impl Pipeline<'_> {
     /// Records a command for rasterization, flushing the scene first when it is full.
     fn record(&mut self, command: Command, y_min: f32, y_max: f32) {
-        if self.scene.is_full() {
-            self.scene.flush(self.fb);
-        }
-        self.scene.push(command, &self.derived.ops, y_min, y_max);
+        self.render.record(command, &self.derived.ops, y_min, y_max);
     }
 
     fn record_point(&mut self, v: RasterVertex) {

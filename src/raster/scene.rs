@@ -7,7 +7,9 @@
 //! setup depends only on the primitive (not on the band), so the result is bit-identical
 //! whatever the number of threads, and identical to drawing everything at once.
 
+use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Mutex, OnceLock};
+use std::thread::JoinHandle;
 
 use super::{RasterOps, RasterVertex, line, point, triangle};
 use crate::fragment;
@@ -174,6 +176,195 @@ impl Scene {
     }
 }
 
+/// The framebuffer and the scenes recording into it, with a worker thread that rasterizes
+/// a full scene while the caller records the next one (double buffering, as llvmpipe
+/// does). The framebuffer travels with the scene: while the worker has it, the caller
+/// records and must not read pixels; [`Renderer::sync`] waits for the worker and draws
+/// what is left, and is the only way to the pixels.
+pub struct Renderer {
+    width: u32,
+    height: u32,
+    has_depth: bool,
+    /// None while the worker has it.
+    fb: Option<Framebuffer>,
+    scene: Scene,
+    /// The scene not recording (None while the worker has it).
+    spare: Option<Scene>,
+    worker: Option<Worker>,
+    threads: usize,
+}
+
+struct Worker {
+    jobs: Sender<(Scene, Framebuffer)>,
+    done: Receiver<(Scene, Framebuffer)>,
+    in_flight: bool,
+    handle: Option<JoinHandle<()>>,
+}
+
+impl Renderer {
+    /// A framebuffer of the given size, drawn by `threads` threads (1: all on the caller's).
+    pub fn new(width: u32, height: u32, has_depth: bool, threads: usize) -> Renderer {
+        let fb = Framebuffer::new(width, height, has_depth);
+        Renderer {
+            width: fb.width(),
+            height: fb.height(),
+            has_depth,
+            scene: Scene::new(fb.height(), threads),
+            fb: Some(fb),
+            spare: None,
+            worker: None,
+            threads: threads.max(1),
+        }
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// Whether there is a depth buffer.
+    pub fn has_depth(&self) -> bool {
+        self.has_depth
+    }
+
+    /// The number of rasterizing threads.
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+
+    /// Sets the number of rasterizing threads; the output does not depend on it.
+    pub fn set_threads(&mut self, n: usize) {
+        self.sync();
+        self.threads = n.max(1);
+        self.scene.set_threads(self.threads);
+        if let Some(s) = &mut self.spare {
+            s.set_threads(self.threads);
+        }
+    }
+
+    /// Records a command (see [`Scene::push`]); a full scene goes to the worker first.
+    pub fn record(&mut self, command: Command, ops: &RasterOps, y_min: f32, y_max: f32) {
+        if self.scene.is_full() {
+            self.submit();
+        }
+        self.scene.push(command, ops, y_min, y_max);
+    }
+
+    /// Hands the recording scene to the worker and starts recording into the other one.
+    fn submit(&mut self) {
+        if self.threads <= 1 {
+            self.sync();
+            return;
+        }
+        self.wait();
+        let threads = self.threads;
+        let worker = self.worker.get_or_insert_with(|| Worker::spawn());
+        let Some(fb) = self.fb.take() else { return };
+        let next = self
+            .spare
+            .take()
+            .unwrap_or_else(|| Scene::new(self.height, threads));
+        let full = std::mem::replace(&mut self.scene, next);
+        match worker.jobs.send((full, fb)) {
+            Ok(()) => worker.in_flight = true,
+            Err(e) => {
+                // The worker is gone (it panicked): draw here instead.
+                let (mut scene, mut fb) = e.0;
+                scene.flush(&mut fb);
+                self.fb = Some(fb);
+                self.spare = Some(scene);
+                self.worker = None;
+            }
+        }
+    }
+
+    /// Waits for the worker's scene, if one is in flight, taking the framebuffer back.
+    fn wait(&mut self) {
+        let Some(w) = &mut self.worker else { return };
+        if !w.in_flight {
+            return;
+        }
+        w.in_flight = false;
+        match w.done.recv() {
+            Ok((scene, fb)) => {
+                self.fb = Some(fb);
+                self.spare = Some(scene);
+            }
+            Err(_) => {
+                eprintln!(
+                    "softgl: internal error: the rasterizer thread stopped; the frame is lost"
+                );
+                self.fb = Some(Framebuffer::new(self.width, self.height, self.has_depth));
+                self.worker = None;
+            }
+        }
+    }
+
+    /// Rasterizes everything recorded and returns the framebuffer.
+    pub fn sync(&mut self) -> &mut Framebuffer {
+        self.wait();
+        let fb = self
+            .fb
+            .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.has_depth));
+        self.scene.flush(fb);
+        fb
+    }
+
+    /// Resizes the framebuffer (its contents become undefined: black, depth 1).
+    pub fn resize(&mut self, width: u32, height: u32) {
+        let fb = self.sync();
+        fb.resize(width, height);
+        let (w, h) = (fb.width(), fb.height());
+        self.width = w;
+        self.height = h;
+        self.scene.resize(h);
+        if let Some(s) = &mut self.spare {
+            s.resize(h);
+        }
+    }
+}
+
+impl Drop for Renderer {
+    fn drop(&mut self) {
+        if let Some(Worker { jobs, handle, .. }) = self.worker.take() {
+            // Closing the job channel ends the worker's loop.
+            drop(jobs);
+            if let Some(h) = handle {
+                let _ = h.join();
+            }
+        }
+    }
+}
+
+impl Worker {
+    fn spawn() -> Worker {
+        let (jobs, job_rx) = channel::<(Scene, Framebuffer)>();
+        let (done_tx, done) = channel();
+        let handle = std::thread::Builder::new()
+            .name("softgl-raster".into())
+            .spawn(move || {
+                for (mut scene, mut fb) in job_rx {
+                    scene.flush(&mut fb);
+                    if done_tx.send((scene, fb)).is_err() {
+                        break;
+                    }
+                }
+            })
+            .ok();
+        Worker {
+            jobs,
+            done,
+            in_flight: false,
+            handle,
+        }
+    }
+}
+
 fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
     for &i in bin {
         let e = &entries[i as usize];
@@ -242,6 +433,65 @@ mod tests {
         for n in [2, 3, 7] {
             assert!(scene_image(n, 123, 97) == one, "{n} threads differ from 1");
         }
+    }
+
+    #[test]
+    fn pipelined_renderer_equals_one_thread() {
+        let draw = |threads: usize| {
+            let mut r = Renderer::new(200, 150, true, threads);
+            let ops = RasterOps {
+                bounds: [0, 0, 200, 150],
+                depth_test: true,
+                depth_write: true,
+                depth_func: crate::state::fragment::CompareFunc::Less,
+                ..RasterOps::default()
+            };
+            r.record(
+                Command::Clear {
+                    color: Some([1, 2, 3, 255]),
+                    depth: Some(0xFFFFFF),
+                },
+                &ops,
+                0.0,
+                150.0,
+            );
+            // More than one scene's worth, so scenes go to the worker mid-stream.
+            for i in 0..(MAX_COMMANDS * 2 + 100) {
+                let f = i as f32;
+                let x = (f * 7.3) % 190.0;
+                let y = (f * 3.1) % 140.0;
+                let c = (i % 255) as f32 / 255.0;
+                let v = [
+                    RasterVertex {
+                        x,
+                        y,
+                        z: c,
+                        inv_w: 1.0,
+                        color: [c, 0.5, 1.0 - c, 1.0],
+                    },
+                    RasterVertex {
+                        x: x + 9.0,
+                        y,
+                        z: 0.5,
+                        inv_w: 1.0,
+                        color: [0.0, c, 0.0, 1.0],
+                    },
+                    RasterVertex {
+                        x,
+                        y: y + 9.0,
+                        z: 1.0 - c,
+                        inv_w: 1.0,
+                        color: [1.0, 1.0, c, 1.0],
+                    },
+                ];
+                r.record(Command::Triangle(v), &ops, y, y + 9.0);
+            }
+            let fb = r.sync();
+            (fb.color.clone(), fb.depth.clone())
+        };
+        let one = draw(1);
+        assert!(draw(2) == one);
+        assert!(draw(7) == one);
     }
 
     #[test]

@@ -181,16 +181,42 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
     };
 
     let width = fb.width;
+    // Each edge bounds the span on one side: the first (a > 0) or last (a < 0) pixel
+    // step k from min_x with E(min_x + k) = e_row + a * SUB * k >= 0. The step is
+    // estimated in floating point and corrected with exact integer evaluation, which
+    // avoids three 64-bit divisions per row.
+    let steps: [(i64, f64); 3] = std::array::from_fn(|i| {
+        let step = edges[i].a * SUB;
+        (step, if step != 0 { 1.0 / step as f64 } else { 0.0 })
+    });
+    let cx = min_x * SUB + HALF;
+    let mut e_row: [i64; 3] = std::array::from_fn(|i| edges[i].at(cx, min_y * SUB + HALF));
     for py in min_y..=max_y {
-        let cy = py * SUB + HALF;
-        let cx = min_x * SUB + HALF;
         let (mut lo, mut hi) = (min_x, max_x);
-        for e in &edges {
-            let e0 = e.at(cx, cy);
-            if e.a > 0 {
-                lo = lo.max(min_x + ceil_div(-e0, e.a * SUB));
-            } else if e.a < 0 {
-                hi = hi.min(min_x + floor_div(e0, -e.a * SUB));
+        for (i, e) in edges.iter().enumerate() {
+            let e0 = e_row[i];
+            e_row[i] += e.b * SUB;
+            let (step, inv) = steps[i];
+            if step > 0 {
+                // Smallest k with e0 + step * k >= 0.
+                let mut k = ((-e0) as f64 * inv) as i64;
+                while e0 + step * k < 0 {
+                    k += 1;
+                }
+                while e0 + step * (k - 1) >= 0 {
+                    k -= 1;
+                }
+                lo = lo.max(min_x + k);
+            } else if step < 0 {
+                // Largest k with e0 + step * k >= 0.
+                let mut k = ((-e0) as f64 * inv) as i64;
+                while e0 + step * k < 0 {
+                    k -= 1;
+                }
+                while e0 + step * (k + 1) >= 0 {
+                    k += 1;
+                }
+                hi = hi.min(min_x + k);
             } else if e0 < 0 {
                 hi = lo - 1;
             }
