@@ -105,8 +105,10 @@ impl Scene {
 
     /// Records a command that may touch rows `y_min..=y_max` (window y, conservative).
     pub fn push(&mut self, command: Command, ops: &RasterOps, y_min: f32, y_max: f32) {
-        let lo = (y_min.floor() as i64 - 1).max(ops.bounds[1] as i64).max(0);
-        let hi = (y_max.ceil() as i64 + 1).min(ops.bounds[3] as i64 - 1);
+        // Truncation with a two-row margin is conservative for either sign (and avoids
+        // libm's floor/ceil); rasterization itself is exact.
+        let lo = (y_min as i64 - 2).max(ops.bounds[1] as i64).max(0);
+        let hi = (y_max as i64 + 2).min(ops.bounds[3] as i64 - 1);
         if lo > hi || ops.bounds[0] >= ops.bounds[2] {
             return;
         }

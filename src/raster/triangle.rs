@@ -34,14 +34,16 @@ fn round_i64(v: f64) -> i64 {
     (v + 0.5f64.copysign(v)) as i64
 }
 
-#[inline]
-fn floor_div(a: i64, b: i64) -> i64 {
-    a.div_euclid(b)
+/// floor(a / SUB), by an arithmetic shift.
+#[inline(always)]
+fn floor_sub(a: i64) -> i64 {
+    a >> SUB_BITS
 }
 
-#[inline]
-fn ceil_div(a: i64, b: i64) -> i64 {
-    -(-a).div_euclid(b)
+/// ceil(a / SUB).
+#[inline(always)]
+fn ceil_sub(a: i64) -> i64 {
+    -((-a) >> SUB_BITS)
 }
 
 /// An edge function E(px, py) = a * px + b * py + c, in fixed point, with the fill-rule bias.
@@ -101,10 +103,10 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
         ys.swap(1, 2);
     }
     let [bx0, by0, bx1, by1] = ops.bounds_in(fb);
-    let min_x = floor_div(*xs.iter().min().expect("3") - HALF, SUB).max(bx0 as i64);
-    let max_x = ceil_div(*xs.iter().max().expect("3") - HALF, SUB).min(bx1 as i64 - 1);
-    let min_y = floor_div(*ys.iter().min().expect("3") - HALF, SUB).max(by0 as i64);
-    let max_y = ceil_div(*ys.iter().max().expect("3") - HALF, SUB).min(by1 as i64 - 1);
+    let min_x = floor_sub(xs[0].min(xs[1]).min(xs[2]) - HALF).max(bx0 as i64);
+    let max_x = ceil_sub(xs[0].max(xs[1]).max(xs[2]) - HALF).min(bx1 as i64 - 1);
+    let min_y = floor_sub(ys[0].min(ys[1]).min(ys[2]) - HALF).max(by0 as i64);
+    let max_y = ceil_sub(ys[0].max(ys[1]).max(ys[2]) - HALF).min(by1 as i64 - 1);
     if min_x > max_x || min_y > max_y {
         return;
     }
@@ -191,35 +193,30 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
     });
     let cx = min_x * SUB + HALF;
     let mut e_row: [i64; 3] = std::array::from_fn(|i| edges[i].at(cx, min_y * SUB + HALF));
+    // Narrow triangles: walk the row's pixels with three integer adds each (cheaper than
+    // solving for the span ends); wide ones: solve. Both test E >= 0 exactly.
+    let narrow = max_x - min_x < NARROW;
+    let a_sub: [i64; 3] = std::array::from_fn(|i| edges[i].a * SUB);
     for py in min_y..=max_y {
         let (mut lo, mut hi) = (min_x, max_x);
-        for (i, e) in edges.iter().enumerate() {
-            let e0 = e_row[i];
-            e_row[i] += e.b * SUB;
-            let (step, inv) = steps[i];
-            if step > 0 {
-                // Smallest k with e0 + step * k >= 0.
-                let mut k = ((-e0) as f64 * inv) as i64;
-                while e0 + step * k < 0 {
-                    k += 1;
-                }
-                while e0 + step * (k - 1) >= 0 {
-                    k -= 1;
-                }
-                lo = lo.max(min_x + k);
-            } else if step < 0 {
-                // Largest k with e0 + step * k >= 0.
-                let mut k = ((-e0) as f64 * inv) as i64;
-                while e0 + step * k < 0 {
-                    k -= 1;
-                }
-                while e0 + step * (k + 1) >= 0 {
-                    k += 1;
-                }
-                hi = hi.min(min_x + k);
-            } else if e0 < 0 {
-                hi = lo - 1;
+        if narrow {
+            let mut e = e_row;
+            for (i, edge) in edges.iter().enumerate() {
+                e_row[i] += edge.b * SUB;
             }
+            let (mut first, mut last) = (i64::MAX, i64::MIN);
+            for x in min_x..=max_x {
+                if (e[0] | e[1] | e[2]) >= 0 {
+                    first = first.min(x);
+                    last = x;
+                }
+                for i in 0..3 {
+                    e[i] += a_sub[i];
+                }
+            }
+            (lo, hi) = (first, last);
+        } else {
+            solve_span(&edges, &steps, &mut e_row, min_x, &mut lo, &mut hi);
         }
         if lo > hi {
             continue;
@@ -230,6 +227,53 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
             (true, false) => span::<true, false>(fb, ops, &setup, row, py, lo, hi),
             (false, true) => span::<false, true>(fb, ops, &setup, row, py, lo, hi),
             (false, false) => span::<false, false>(fb, ops, &setup, row, py, lo, hi),
+        }
+    }
+}
+
+/// Triangles narrower than this many pixels find their spans by walking the pixels.
+const NARROW: i64 = 24;
+
+/// The covered span [lo, hi] of a row from the edge values at its first pixel center
+/// (`e_row`, advanced to the next row here): each edge bounds it on one side, at the
+/// first (a > 0) or last (a < 0) step k from `min_x` with e + a * SUB * k >= 0. The
+/// step is estimated in floating point and corrected with exact integer evaluation,
+/// which avoids three 64-bit divisions per row.
+#[inline(always)]
+fn solve_span(
+    edges: &[Edge; 3],
+    steps: &[(i64, f64); 3],
+    e_row: &mut [i64; 3],
+    min_x: i64,
+    lo: &mut i64,
+    hi: &mut i64,
+) {
+    for (i, e) in edges.iter().enumerate() {
+        let e0 = e_row[i];
+        e_row[i] += e.b * SUB;
+        let (step, inv) = steps[i];
+        if step > 0 {
+            // Smallest k with e0 + step * k >= 0.
+            let mut k = ((-e0) as f64 * inv) as i64;
+            while e0 + step * k < 0 {
+                k += 1;
+            }
+            while e0 + step * (k - 1) >= 0 {
+                k -= 1;
+            }
+            *lo = (*lo).max(min_x + k);
+        } else if step < 0 {
+            // Largest k with e0 + step * k >= 0.
+            let mut k = ((-e0) as f64 * inv) as i64;
+            while e0 + step * k < 0 {
+                k -= 1;
+            }
+            while e0 + step * (k + 1) >= 0 {
+                k += 1;
+            }
+            *hi = (*hi).min(min_x + k);
+        } else if e0 < 0 {
+            *hi = *lo - 1;
         }
     }
 }
@@ -329,10 +373,14 @@ mod tests {
 
     #[test]
     fn mesh_covers_every_pixel_exactly_once() {
+        // Cells of about 9 pixels take the narrow path, of about 80 the wide one.
+        mesh_coverage(64, 48, 7);
+        mesh_coverage(240, 200, 3);
+    }
+
+    fn mesh_coverage(w: u32, h: u32, n: usize) {
         // A jittered grid of vertices (including some on pixel centers and some on exact
         // half-pixel lines), split into triangles both ways, covering the whole buffer.
-        let (w, h) = (64u32, 48u32);
-        let n = 7;
         let mut s = 1234567u32;
         let mut rnd = || {
             s ^= s << 13;
