@@ -208,10 +208,15 @@ pub struct Glut<W> {
     /// Idle calls since the last frame (a headless run whose idle callback never draws
     /// would spin forever; it is stopped with a message).
     pub idle_without_frame: u64,
+    /// Display calls since the last frame (likewise, for a display callback that posts
+    /// redisplays but never swaps or flushes).
+    pub displays_without_frame: u64,
 }
 
 /// Idle calls without a frame after which a headless run gives up.
 pub const MAX_IDLE_WITHOUT_FRAME: u64 = 1_000_000;
+/// Display calls without a frame after which a headless run gives up.
+pub const MAX_DISPLAYS_WITHOUT_FRAME: u64 = 10_000;
 
 impl<W: WindowCallbacks> Default for Glut<W> {
     fn default() -> Self {
@@ -228,6 +233,7 @@ impl<W: WindowCallbacks> Default for Glut<W> {
             start: Instant::now(),
             has_idle: false,
             idle_without_frame: 0,
+            displays_without_frame: 0,
         }
     }
 }
@@ -317,11 +323,16 @@ impl<W: WindowCallbacks> Glut<W> {
                 };
             }
         }
-        for w in self.windows.iter_mut().flatten() {
-            if w.needs_display && w.callbacks.has_display() {
-                w.needs_display = false;
-                return Action::Display { window: w.id };
+        if self.displays_without_frame < MAX_DISPLAYS_WITHOUT_FRAME {
+            for w in self.windows.iter_mut().flatten() {
+                if w.needs_display && w.callbacks.has_display() {
+                    w.needs_display = false;
+                    self.displays_without_frame += 1;
+                    return Action::Display { window: w.id };
+                }
             }
+        } else {
+            return Action::Stall;
         }
         if self.has_idle {
             self.idle_without_frame += 1;
@@ -347,6 +358,7 @@ impl<W: WindowCallbacks> Glut<W> {
         }
         self.frames += 1;
         self.idle_without_frame = 0;
+        self.displays_without_frame = 0;
         match &self.capture {
             Some(c) if c.frame == self.frames => Some(c.clone()),
             _ => None,
@@ -466,6 +478,27 @@ mod tests {
         g.post_redisplay();
         assert_eq!(g.next_action(), Action::Display { window: id });
         assert_eq!(g.next_action(), Action::Stall);
+    }
+
+    #[test]
+    fn a_display_that_never_ends_a_frame_stalls_instead_of_spinning() {
+        let mut g: Glut<Cb> = Glut::default();
+        let (id, _ctx) = g.create_window("t");
+        g.current = id;
+        g.window_mut(id).unwrap().callbacks.0 = true;
+        assert!(matches!(g.next_action(), Action::Reshape { .. }));
+        let mut displays = 0;
+        loop {
+            match g.next_action() {
+                Action::Display { .. } => {
+                    displays += 1;
+                    g.post_redisplay(); // as the display callback would
+                }
+                Action::Stall => break,
+                a => panic!("unexpected {a:?}"),
+            }
+        }
+        assert_eq!(displays, MAX_DISPLAYS_WITHOUT_FRAME);
     }
 
     #[test]
