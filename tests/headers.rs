@@ -267,12 +267,15 @@ fn the_declaration_reader_sees_every_function() {
         "compiling every header with -aux-info",
     );
     let inc = include_dir().display().to_string();
+    // softgl's own API (include/softgl.h, generated) is no GL/GLU/GLUT header: it has no
+    // system counterpart, and tests/offscreen.rs checks it against the library.
+    let own = include_dir().join("softgl.h").display().to_string();
     let mut seen = BTreeSet::new();
     for line in fs::read_to_string(&aux).unwrap().lines() {
         let Some((place, decl)) = line.strip_prefix("/* ").and_then(|l| l.split_once(" */")) else {
             continue;
         };
-        if place.starts_with(&inc) {
+        if place.starts_with(&inc) && !place.starts_with(&own) {
             let name = called_name(decl).unwrap_or_else(|| panic!("cannot read `{line}`"));
             seen.insert(name.to_string());
         }

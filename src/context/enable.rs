@@ -8,7 +8,7 @@ use crate::state::raster::{CullMode, PolygonMode};
 
 /// GL 1.x capabilities glEnable accepts that softgl does not implement yet, with what
 /// they would do (for the one-time warning).
-fn unimplemented_cap(cap: u32) -> Option<&'static str> {
+pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
     Some(match cap {
         gl::TEXTURE_1D | gl::TEXTURE_2D | gl::TEXTURE_3D | gl::TEXTURE_CUBE_MAP => "texturing",
         gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {

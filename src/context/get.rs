@@ -264,16 +264,11 @@ impl Context {
         })
     }
 
+    /// Every capability glEnable accepts can also be queried with the glGet commands (the
+    /// glGet reference page lists each as a pname), the ones softgl does not implement yet
+    /// included.
     fn unimplemented_caps_known(&self, pname: u32) -> bool {
-        matches!(
-            pname,
-            gl::TEXTURE_2D
-                | gl::TEXTURE_1D
-                | gl::FOG
-                | gl::BLEND
-                | gl::ALPHA_TEST
-                | gl::STENCIL_TEST
-        )
+        super::enable::unimplemented_cap(pname).is_some()
     }
 
     /// `glGetString`: GL_VENDOR, GL_RENDERER, GL_VERSION, GL_EXTENSIONS.

@@ -840,12 +840,26 @@ entry! {
         })
     }
     fn glFlush() {
-        call(|c| c.flush());
-        super::glut::frame_end(FrameEnd::Flush);
+        // A glFlush that fails (between glBegin and glEnd) or has no context is ignored:
+        // it ends no frame.
+        if with_ctx(|c| {
+            let r = c.flush();
+            c.record(r)
+        })
+        .is_some()
+        {
+            super::glut::frame_end(FrameEnd::Flush);
+        }
     }
     fn glFinish() {
-        call(|c| c.finish());
-        super::glut::frame_end(FrameEnd::Flush);
+        if with_ctx(|c| {
+            let r = c.finish();
+            c.record(r)
+        })
+        .is_some()
+        {
+            super::glut::frame_end(FrameEnd::Flush);
+        }
     }
     fn glReadPixels(x: i32, y: i32, width: i32, height: i32, format: u32, ty: u32, pixels: *mut c_void) {
         call(|c| {

@@ -41,6 +41,8 @@ struct State {
 
 thread_local! {
     static STATE: RefCell<State> = RefCell::new(State::default());
+    /// glutMainLoop is running (it never returns).
+    static IN_MAIN_LOOP: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
 fn with_state<R>(f: impl FnOnce(&mut State) -> R) -> R {
@@ -60,21 +62,44 @@ fn warn(msg: &str) {
     eprintln!("softgl ({program}): WARNING: {msg}");
 }
 
-/// Makes window `id` current: its context becomes the thread's current context.
+/// Makes window `id` current: its context becomes the thread's current context. A softgl
+/// offscreen context that was current goes back to its handle first (`ffi/softgl.rs`); the
+/// current window's context is then set aside in its window, and made current again here.
 fn set_current(id: i32) {
+    if with_state(|s| s.glut.window(id).is_none()) {
+        return;
+    }
+    super::softgl::release_current();
     with_state(|s| {
         let g = &mut s.glut;
-        if g.current == id || g.window(id).is_none() {
-            return;
-        }
         let old = g.current;
-        let incoming = g.window_mut(id).and_then(|w| w.ctx.take());
-        let outgoing = swap_current(incoming);
-        if let Some(w) = g.window_mut(old) {
-            w.ctx = outgoing;
+        let Some(incoming) = g.window_mut(id).and_then(|w| w.ctx.take()) else {
+            return; // already current
+        };
+        if let Some(outgoing) = swap_current(Some(incoming))
+            && let Some(w) = g.window_mut(old)
+        {
+            w.ctx = Some(outgoing);
         }
         g.current = id;
     });
+}
+
+/// For `softgl_make_current`: the current window's context, if current, goes back into its
+/// window (GLUT's current window stays the same).
+pub(crate) fn park_current_window() {
+    with_state(|s| {
+        if let Some(w) = s.glut.current_window_mut()
+            && w.ctx.is_none()
+        {
+            w.ctx = swap_current(None);
+        }
+    });
+}
+
+/// For `softgl_make_current(NULL)`: the current window's context is current again.
+pub(crate) fn resume_current_window() {
+    set_current(with_state(|s| s.glut.current));
 }
 
 /// Sets a callback of the current window (GLUT: callbacks belong to the current window).
@@ -95,6 +120,7 @@ fn set_callback(name: &str, f: impl FnOnce(&mut CCallbacks)) {
 
 /// Writes a captured frame and exits 0 (the capture contract), or exits 1 on failure.
 fn write_capture(c: &Capture) -> ! {
+    resume_current_window(); // the window's frame, not a softgl context's
     let result = with_ctx(|ctx| Some(ctx.framebuffer().write_image(&c.path)));
     // (None: no current context.)
     match result {
@@ -121,7 +147,15 @@ fn write_capture(c: &Capture) -> ! {
 
 /// Called at every glutSwapBuffers, glFlush and glFinish: counts frames, captures.
 pub(crate) fn frame_end(kind: FrameEnd) {
-    let capture = with_state(|s| s.glut.frame_end(kind));
+    if super::softgl::is_current() {
+        return; // a softgl offscreen context's glFlush: no window's frame
+    }
+    // Without a window there is no context and no frame (GL calls made before
+    // glutCreateWindow do nothing).
+    let capture = with_state(|s| {
+        s.glut.current_window()?;
+        s.glut.frame_end(kind)
+    });
     if let Some(c) = capture {
         write_capture(&c);
     }
@@ -186,13 +220,30 @@ fn apply_geometry(spec: &str) {
     };
     if let Some((w, h)) = size.split_once(['x', 'X']) {
         if let (Ok(w), Ok(h)) = (w.parse::<i32>(), h.parse::<i32>()) {
-            with_state(|s| s.glut.init_size = (w, h));
+            set_init_size(w, h);
         }
     }
     let nums: Vec<i32> = pos.split('+').filter_map(|p| p.parse().ok()).collect();
     if let [x, y] = nums[..] {
         with_state(|s| s.glut.init_pos = (x, y));
     }
+}
+
+/// The largest window: GL_MAX_VIEWPORT_DIMS. (A bigger framebuffer could not be drawn to
+/// in full, and one of, say, 100000 x 100000 pixels would abort the program when its
+/// memory cannot be had.)
+const MAX_WINDOW_DIM: i32 = crate::state::transform::MAX_VIEWPORT_DIM;
+
+/// Sets the initial window size, clamped to [`MAX_WINDOW_DIM`] (with a warning).
+fn set_init_size(width: i32, height: i32) {
+    let (w, h) = (width.min(MAX_WINDOW_DIM), height.min(MAX_WINDOW_DIM));
+    if (w, h) != (width, height) {
+        warn(&format!(
+            "window size {width} x {height} is larger than the largest window \
+             ({MAX_WINDOW_DIM} x {MAX_WINDOW_DIM}); using {w} x {h}"
+        ));
+    }
+    with_state(|s| s.glut.init_size = (w, h));
 }
 
 fn draw(batches: Vec<shapes::Batch>) {
@@ -218,7 +269,7 @@ entry! {
     }
     fn glutInitWindowSize(width: c_int, height: c_int) {
         if width > 0 && height > 0 {
-            with_state(|s| s.glut.init_size = (width, height));
+            set_init_size(width, height);
         }
     }
     fn glutCreateWindow(title: *const c_char) -> c_int {
@@ -231,16 +282,15 @@ entry! {
             // SAFETY: title is a NUL-terminated C string.
             unsafe { CStr::from_ptr(title) }.to_string_lossy().into_owned()
         };
-        let (id, ctx) = with_state(|s| s.glut.create_window(&title));
-        // The new window becomes current: park the old context in its window.
-        let previous = swap_current(Some(ctx));
-        with_state(|s| {
-            let old = s.glut.current;
-            if let Some(w) = s.glut.window_mut(old) {
-                w.ctx = previous;
+        let id = with_state(|s| {
+            let (id, ctx) = s.glut.create_window(&title);
+            if let Some(w) = s.glut.window_mut(id) {
+                w.ctx = Some(ctx);
             }
-            s.glut.current = id;
+            id
         });
+        // The new window becomes current (its context moves from the window to CURRENT).
+        set_current(id);
         id
     }
     fn glutGetWindow() -> c_int {
@@ -287,6 +337,7 @@ entry! {
         }
     }
     fn glutSwapBuffers() {
+        resume_current_window(); // swaps the window's buffers, not a softgl context's
         call(|c| c.finish());
         with_ctx(|c| with_state(|s| s.glut.present(c)));
         frame_end(FrameEnd::Swap);
@@ -301,6 +352,11 @@ entry! {
         }
     }
     fn glutMainLoop() {
+        // GLUT 3: "should be called at most once"; called again from a callback it would
+        // recurse without end (a stack overflow once a callback posts a redisplay).
+        if IN_MAIN_LOOP.with(|m| m.replace(true)) {
+            fatal("Function <glutMainLoop> called from inside the main loop (call it once)");
+        }
         main_loop();
     }
     fn glutSolidSphere(radius: f64, slices: c_int, stacks: c_int) {
@@ -389,10 +445,13 @@ fn stall() -> ! {
         // The program drew but never ended a frame (no swap, no flush): show what it drew.
         write_capture(&c);
     }
-    let why = if has_idle {
-        "its idle callback stopped producing frames"
+    let displays = with_state(|s| s.glut.displays_without_frame);
+    let why = if displays >= glut::MAX_DISPLAYS_WITHOUT_FRAME {
+        format!("it displayed {displays} times without ending a frame")
+    } else if has_idle {
+        "its idle callback stopped producing frames".to_string()
     } else {
-        "nothing more can happen without input"
+        "nothing more can happen without input".to_string()
     };
     eprintln!(
         "softgl: headless run: the program ended {frames} frame(s) and then {why}; frame {} never came",
