@@ -83,6 +83,11 @@ struct Plane {
 
 /// Draws one triangle (either winding; culling happened before).
 pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
+    draw_with(fb, ops, v, None);
+}
+
+/// [`draw`] with the span routine forced (tests compare the fast ones with the general one).
+fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Option<SpanFn>) {
     for p in v {
         if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
             return;
@@ -183,6 +188,7 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
     };
 
     let width = fb.width;
+    let span_fn = force.unwrap_or_else(|| choose_span(ops, perspective));
     // Each edge bounds the span on one side: the first (a > 0) or last (a < 0) pixel
     // step k from min_x with E(min_x + k) = e_row + a * SUB * k >= 0. The step is
     // estimated in floating point and corrected with exact integer evaluation, which
@@ -222,12 +228,7 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
             continue;
         }
         let row = (py - fb.y0 as i64) as usize * width;
-        match (ops.depth_test, perspective) {
-            (true, true) => span::<true, true>(fb, ops, &setup, row, py, lo, hi),
-            (true, false) => span::<true, false>(fb, ops, &setup, row, py, lo, hi),
-            (false, true) => span::<false, true>(fb, ops, &setup, row, py, lo, hi),
-            (false, false) => span::<false, false>(fb, ops, &setup, row, py, lo, hi),
-        }
+        span_fn(fb, ops, &setup, row, py, lo, hi);
     }
 }
 
@@ -295,8 +296,137 @@ struct Setup {
     color: ColorPlane,
 }
 
+/// A span routine: fills pixels `lo..=hi` of the row starting at index `row`.
+type SpanFn = fn(&mut Target, &RasterOps, &Setup, usize, i64, i64, i64);
+
+/// The depth "function" of a span routine that runs no depth test.
+const NO_DEPTH: u8 = 8;
+
+/// Picks the span routine for the state, once per triangle: straight-line code for every
+/// depth function with and without depth writes, with and without perspective
+/// correction; the general routine (any color mask) otherwise. Each is tested against the
+/// general one.
+fn choose_span(ops: &RasterOps, perspective: bool) -> SpanFn {
+    if ops.color_mask != [true; 4] {
+        return if perspective {
+            span_general::<true>
+        } else {
+            span_general::<false>
+        };
+    }
+    use crate::state::fragment::CompareFunc as F;
+    let f = if !ops.depth_test {
+        NO_DEPTH
+    } else {
+        match ops.depth_func {
+            F::Never => 0,
+            F::Less => 1,
+            F::Equal => 2,
+            F::LessEqual => 3,
+            F::Greater => 4,
+            F::NotEqual => 5,
+            F::GreaterEqual => 6,
+            F::Always => 7,
+        }
+    };
+    macro_rules! pick {
+        ($($f:literal)*) => {
+            match (f, ops.depth_write, perspective) {
+                $(
+                    ($f, true, true) => span_fast::<$f, true, true>,
+                    ($f, true, false) => span_fast::<$f, true, false>,
+                    ($f, false, true) => span_fast::<$f, false, true>,
+                    ($f, false, false) => span_fast::<$f, false, false>,
+                )*
+                _ => if perspective { span_general::<true> } else { span_general::<false> },
+            }
+        };
+    }
+    pick!(0 1 2 3 4 5 6 7 8)
+}
+
+/// The depth comparison `F` (numbered as in [`choose_span`]), resolved at compile time.
 #[inline(always)]
-fn span<const DEPTH: bool, const PERSP: bool>(
+fn passes<const F: u8>(incoming: u32, stored: u32) -> bool {
+    match F {
+        0 => false,
+        1 => incoming < stored,
+        2 => incoming == stored,
+        3 => incoming <= stored,
+        4 => incoming > stored,
+        5 => incoming != stored,
+        6 => incoming >= stored,
+        _ => true,
+    }
+}
+
+/// Where a span starts: depth in 24.16 fixed point, 1/w and color at the first pixel.
+#[inline(always)]
+fn span_start(s: &Setup, py: i64, lo: i64) -> (i64, f32, Vec4) {
+    const Z_SCALE: f64 = DEPTH_MAX as f64 * 65536.0;
+    let fy = py as f64 + 0.5 - s.y0;
+    let fx0 = lo as f64 + 0.5 - s.x0;
+    let zf = round_i64((s.z.0 + s.z.2 * fy + s.z.1 * fx0) * Z_SCALE);
+    let (fyf, fx0f) = (fy as f32, fx0 as f32);
+    let q_row = s.q.base + s.q.dy * fyf + s.q.dx * fx0f;
+    let c_row = s.color.base + s.color.dy * fyf + s.color.dx * fx0f;
+    (zf, q_row, c_row)
+}
+
+/// The stored depth of a fixed-point depth.
+#[inline(always)]
+fn depth24(zf: i64) -> u32 {
+    ((zf + 0x8000) >> 16).clamp(0, DEPTH_MAX as i64) as u32
+}
+
+/// The color at step `k` of a span.
+#[inline(always)]
+fn shade<const PERSP: bool>(s: &Setup, q_row: f32, c_row: Vec4, k: usize) -> [u8; 4] {
+    let kf = k as f32;
+    let mut c = c_row + s.color.dx * kf;
+    if PERSP {
+        c *= 1.0 / (q_row + s.q.dx * kf);
+    }
+    fragment::to_unorm8x4(c)
+}
+
+/// The fast span: all color channels written, depth function `F` (or none), depth
+/// writes `WRITE`, perspective correction `PERSP`. The row is sliced once, so the loop
+/// has no bounds checks and no state decisions.
+fn span_fast<const F: u8, const WRITE: bool, const PERSP: bool>(
+    fb: &mut Target,
+    _ops: &RasterOps,
+    s: &Setup,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+) {
+    let (mut zf, q_row, c_row) = span_start(s, py, lo);
+    let (a, b) = (row + lo as usize, row + hi as usize + 1);
+    let colors = &mut fb.color[a..b];
+    if F == NO_DEPTH {
+        for (k, px) in colors.iter_mut().enumerate() {
+            *px = shade::<PERSP>(s, q_row, c_row, k);
+        }
+        return;
+    }
+    let depths = &mut fb.depth[a..b];
+    for (k, (px, d)) in colors.iter_mut().zip(depths.iter_mut()).enumerate() {
+        let z = depth24(zf);
+        zf += s.dz_fixed;
+        if !passes::<F>(z, *d) {
+            continue;
+        }
+        if WRITE {
+            *d = z;
+        }
+        *px = shade::<PERSP>(s, q_row, c_row, k);
+    }
+}
+
+/// The general span: any state, through the fragment stage's per-pixel operations.
+fn span_general<const PERSP: bool>(
     fb: &mut Target,
     ops: &RasterOps,
     s: &Setup,
@@ -305,28 +435,17 @@ fn span<const DEPTH: bool, const PERSP: bool>(
     lo: i64,
     hi: i64,
 ) {
-    const Z_SCALE: f64 = DEPTH_MAX as f64 * 65536.0;
-    let fy = py as f64 + 0.5 - s.y0;
-    let fx0 = lo as f64 + 0.5 - s.x0;
-    let mut zf = round_i64((s.z.0 + s.z.2 * fy + s.z.1 * fx0) * Z_SCALE);
-    let (fyf, fx0f) = (fy as f32, fx0 as f32);
-    let q_row = s.q.base + s.q.dy * fyf + s.q.dx * fx0f;
-    let c_row = s.color.base + s.color.dy * fyf + s.color.dx * fx0f;
+    let (mut zf, q_row, c_row) = span_start(s, py, lo);
     let (lo, hi) = (lo as usize, hi as usize);
     for (k, idx) in (row + lo..=row + hi).enumerate() {
-        if DEPTH {
-            let z = ((zf + 0x8000) >> 16).clamp(0, DEPTH_MAX as i64) as u32;
+        if ops.depth_test {
+            let z = depth24(zf);
             zf += s.dz_fixed;
             if !fragment::depth_test(fb, ops, idx, z) {
                 continue;
             }
         }
-        let kf = k as f32;
-        let mut c = c_row + s.color.dx * kf;
-        if PERSP {
-            c *= 1.0 / (q_row + s.q.dx * kf);
-        }
-        fragment::write_color(fb, ops, idx, fragment::to_unorm8x4(c));
+        fragment::write_color(fb, ops, idx, shade::<PERSP>(s, q_row, c_row, k));
     }
 }
 
@@ -494,6 +613,94 @@ mod tests {
             (got - expected).abs() < 2.0 / 255.0,
             "got {got}, expected {expected}"
         );
+    }
+
+    #[test]
+    fn fast_spans_equal_the_general_span() {
+        use crate::state::fragment::CompareFunc as F;
+        let funcs = [
+            F::Never,
+            F::Less,
+            F::Equal,
+            F::LessEqual,
+            F::Greater,
+            F::NotEqual,
+            F::GreaterEqual,
+            F::Always,
+        ];
+        let mk = |x: f32, y: f32, z: f32, inv_w: f32, c: [f32; 4]| RasterVertex {
+            x,
+            y,
+            z,
+            inv_w,
+            color: c,
+        };
+        let tris = [
+            [
+                mk(1.0, 1.0, 0.2, 1.0, [1.0, 0.0, 0.0, 1.0]),
+                mk(60.0, 5.0, 0.7, 0.5, [0.0, 1.0, 0.0, 0.5]),
+                mk(20.0, 40.0, 0.4, 0.25, [0.0, 0.0, 1.0, 1.0]),
+            ],
+            [
+                mk(5.0, 30.0, 0.5, 1.0, [0.3, 0.3, 0.3, 1.0]),
+                mk(55.0, 2.0, 0.5, 1.0, [0.9, 0.1, 0.5, 1.0]),
+                mk(58.0, 44.0, 0.5, 1.0, [0.2, 0.8, 0.4, 1.0]),
+            ],
+        ];
+        for f in funcs {
+            for write in [false, true] {
+                for depth_test in [false, true] {
+                    let ops = RasterOps {
+                        bounds: [0, 0, 64, 48],
+                        depth_test,
+                        depth_func: f,
+                        depth_write: write && depth_test,
+                        ..RasterOps::default()
+                    };
+                    let run = |general: bool| {
+                        let mut fb = Framebuffer::new(64, 48, true);
+                        // A depth pattern so every comparison has both outcomes.
+                        for (i, d) in fb.depth.iter_mut().enumerate() {
+                            *d = (i as u32 * 2654435761) >> 8;
+                        }
+                        // First pass: the same triangles with LESS and depth writes, so the
+                        // second pass meets equal depths (EQUAL, LEQUAL, ... both ways).
+                        let prime = RasterOps {
+                            depth_test: true,
+                            depth_func: F::Less,
+                            depth_write: true,
+                            ..ops
+                        };
+                        for t in &tris {
+                            draw_with(
+                                &mut fb.target(),
+                                &prime,
+                                [&t[0], &t[1], &t[2]],
+                                Some(span_general::<false>),
+                            );
+                        }
+                        for t in &tris {
+                            if general {
+                                let persp = !(t[0].inv_w == t[1].inv_w && t[1].inv_w == t[2].inv_w);
+                                let g: SpanFn = if persp {
+                                    span_general::<true>
+                                } else {
+                                    span_general::<false>
+                                };
+                                draw_with(&mut fb.target(), &ops, [&t[0], &t[1], &t[2]], Some(g));
+                            } else {
+                                draw(&mut fb.target(), &ops, [&t[0], &t[1], &t[2]]);
+                            }
+                        }
+                        (fb.color.clone(), fb.depth.clone())
+                    };
+                    assert!(
+                        run(false) == run(true),
+                        "{f:?} write {write} test {depth_test}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]
