@@ -233,7 +233,7 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
 }
 
 /// Triangles narrower than this many pixels find their spans by walking the pixels.
-const NARROW: i64 = 24;
+const NARROW: i64 = 6;
 
 /// The covered span [lo, hi] of a row from the edge values at its first pixel center
 /// (`e_row`, advanced to the next row here): each edge bounds it on one side, at the
