@@ -38,7 +38,7 @@ trap 'kill $xvfb 2>/dev/null || true' EXIT
 sleep 1
 
 ms() { sed -n 's/.*ms_per_frame=\([0-9.]*\).*/\1/p'; }
-run_softgl() { SOFTGL_HEADLESS=1 "$out/glbench-softgl" "$1" "$2" 2>/dev/null | ms; }
+run_softgl() { SOFTGL_HEADLESS=1 SOFTGL_CAPTURE="$out/last.ppm" "$out/glbench-softgl" "$1" "$2" 2>/dev/null | ms; }
 run_mesa() { DISPLAY=$display LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=$1 "$out/glbench-mesa" "$2" "$3" 2>/dev/null | ms; }
 median() { sort -g | awk '{a[NR]=$1} END {if (NR == 0) print ""; else if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
 
