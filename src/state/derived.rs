@@ -24,6 +24,11 @@ pub struct PreparedLight {
     pub direction: Vec3,
     /// Whether the light is positional (w != 0).
     pub positional: bool,
+    /// For a positional light: its position divided by w.
+    pub point: Vec3,
+    /// For a directional light: the half vector for an infinite viewer,
+    /// normalize(direction + (0, 0, 1)).
+    pub half: Option<Vec3>,
     /// Unit spot direction, when a spot light (cutoff != 180).
     pub spot: Option<(Vec3, f32, f32)>, // (direction, cos cutoff, exponent)
     /// Attenuation factors (k0, k1, k2); only used for positional lights.
@@ -205,6 +210,14 @@ fn prepare_lights(l: &LightingState) -> LightSetup {
                 position: li.position,
                 direction: li.position.truncate().normalize_or_zero(),
                 positional,
+                point: if positional {
+                    li.position.truncate() / li.position.w
+                } else {
+                    Vec3::ZERO
+                },
+                half: (!positional).then(|| {
+                    (li.position.truncate().normalize_or_zero() + Vec3::Z).normalize_or_zero()
+                }),
                 spot,
                 attenuation: Vec3::new(
                     li.constant_attenuation,

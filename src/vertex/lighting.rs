@@ -1,6 +1,6 @@
 //! The lighting equation of GL 1.5 section 2.14.1, for one vertex and one face.
 
-use glam::{Vec3, Vec4};
+use glam::{Vec3, Vec3A, Vec4};
 
 use crate::state::derived::LightSetup;
 use crate::state::lighting::Material;
@@ -9,29 +9,35 @@ use crate::state::lighting::Material;
 /// material `m`. Returns the primary color plus, when the specular color is separate, the
 /// secondary color added (each clamped to [0, 1] first). Alpha is the material's diffuse alpha.
 pub fn shade(setup: &LightSetup, m: &Material, eye: Vec4, n: Vec3) -> Vec4 {
-    let v = if eye.w != 0.0 {
-        eye.truncate() / eye.w
+    // Vec3A: the 16-byte SIMD form, so dot products and normalization vectorize.
+    let n = Vec3A::from(n);
+    let v = if eye.w == 1.0 || eye.w == 0.0 {
+        Vec3A::from_vec4(eye)
     } else {
-        eye.truncate()
+        Vec3A::from_vec4(eye) / eye.w
     };
     let view_dir = if setup.local_viewer {
         (-v).normalize_or_zero()
     } else {
-        Vec3::Z
+        Vec3A::Z
     };
-    let mut color = m.emission.truncate() + m.ambient.truncate() * setup.model_ambient.truncate();
-    let mut spec_sum = Vec3::ZERO;
+    let (m_amb, m_dif, m_spe) = (
+        Vec3A::from_vec4(m.ambient),
+        Vec3A::from_vec4(m.diffuse),
+        Vec3A::from_vec4(m.specular),
+    );
+    let mut color = Vec3A::from_vec4(m.emission) + m_amb * Vec3A::from_vec4(setup.model_ambient);
+    let mut spec_sum = Vec3A::ZERO;
     for l in &setup.lights {
         let (to_light, factor) = if l.positional {
-            let p = l.position.truncate() / l.position.w;
-            let d = p - v;
+            let d = Vec3A::from(l.point) - v;
             let dist = d.length();
-            let unit = if dist > 0.0 { d / dist } else { Vec3::ZERO };
+            let unit = if dist > 0.0 { d / dist } else { Vec3A::ZERO };
             let k = l.attenuation;
             let denom = k.x + k.y * dist + k.z * dist * dist;
             let mut factor = if denom != 0.0 { 1.0 / denom } else { 0.0 };
             if let Some((dir, cos_cutoff, exponent)) = l.spot {
-                let cos_angle = (-unit).dot(dir);
+                let cos_angle = (-unit).dot(Vec3A::from(dir));
                 factor *= if cos_angle >= cos_cutoff {
                     spot_power(cos_angle.max(0.0), exponent)
                 } else {
@@ -40,20 +46,24 @@ pub fn shade(setup: &LightSetup, m: &Material, eye: Vec4, n: Vec3) -> Vec4 {
             }
             (unit, factor)
         } else {
-            (l.direction, 1.0)
+            (Vec3A::from(l.direction), 1.0)
         };
         if factor == 0.0 {
             continue;
         }
-        let mut term = m.ambient.truncate() * l.ambient.truncate();
+        let mut term = m_amb * Vec3A::from_vec4(l.ambient);
         let n_dot_l = n.dot(to_light);
         if n_dot_l > 0.0 {
-            term += n_dot_l * m.diffuse.truncate() * l.diffuse.truncate();
-            let h = (to_light + view_dir).normalize_or_zero();
+            term += n_dot_l * m_dif * Vec3A::from_vec4(l.diffuse);
+            // A directional light seen by an infinite viewer has one half vector.
+            let h = match l.half {
+                Some(h) if !setup.local_viewer => Vec3A::from(h),
+                _ => (to_light + view_dir).normalize_or_zero(),
+            };
             let n_dot_h = n.dot(h);
             if n_dot_h > 0.0 {
                 let s = spot_power(n_dot_h, m.shininess);
-                let spec = s * m.specular.truncate() * l.specular.truncate();
+                let spec = s * m_spe * Vec3A::from_vec4(l.specular);
                 if setup.separate_specular {
                     spec_sum += factor * spec;
                 } else {
@@ -63,17 +73,21 @@ pub fn shade(setup: &LightSetup, m: &Material, eye: Vec4, n: Vec3) -> Vec4 {
         }
         color += factor * term;
     }
-    let mut rgb = color.clamp(Vec3::ZERO, Vec3::ONE);
+    let mut rgb = color.clamp(Vec3A::ZERO, Vec3A::ONE);
     if setup.separate_specular {
-        rgb += spec_sum.clamp(Vec3::ZERO, Vec3::ONE);
+        rgb += spec_sum.clamp(Vec3A::ZERO, Vec3A::ONE);
     }
     rgb.extend(m.diffuse.w.clamp(0.0, 1.0))
 }
 
-/// `base^exponent` for base in [0, 1], with 0^0 = 1 as C's `pow`.
+/// `base^exponent` for base in [0, 1], with 0^0 = 1 as C's `pow`. Whole exponents (the
+/// usual shininess and spot exponents) are computed by repeated squaring, several times
+/// faster than `powf` and as accurate for these ranges.
 fn spot_power(base: f32, exponent: f32) -> f32 {
     if exponent == 0.0 {
         1.0
+    } else if exponent.fract() == 0.0 && exponent <= 128.0 {
+        base.powi(exponent as i32)
     } else {
         base.powf(exponent)
     }
