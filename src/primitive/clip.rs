@@ -72,6 +72,13 @@ fn outcode(p: Vec4, planes: &[Vec4; 7]) -> u32 {
     code
 }
 
+/// Whether a vertex needs no clipping: inside the near, far and w > 0 planes and within
+/// the guard band `gb` (multiples of w) in x and y.
+#[inline(always)]
+pub fn inside_guard_band(p: Vec4, gb: (f32, f32)) -> bool {
+    p.w > W_EPSILON && p.z.abs() <= p.w && p.x.abs() <= gb.0 * p.w && p.y.abs() <= gb.1 * p.w
+}
+
 /// Whether a point is inside the view volume (points are clipped whole).
 pub fn point_inside(p: Vec4) -> bool {
     p.x >= -p.w && p.x <= p.w && p.y >= -p.w && p.y <= p.w && p.z >= -p.w && p.z <= p.w && p.w > 0.0
@@ -82,9 +89,7 @@ pub fn point_inside(p: Vec4) -> bool {
 pub fn clip_triangle(tri: [ClipVertex; 3], gb: (f32, f32), s: &mut Scratch) -> &[ClipVertex] {
     s.a.clear();
     // The common case first: every vertex inside all planes, with plain comparisons.
-    let inside = |p: Vec4| {
-        p.w > W_EPSILON && p.z.abs() <= p.w && p.x.abs() <= gb.0 * p.w && p.y.abs() <= gb.1 * p.w
-    };
+    let inside = |p: Vec4| inside_guard_band(p, gb);
     if inside(tri[0].pos) && inside(tri[1].pos) && inside(tri[2].pos) {
         s.a.extend_from_slice(&tri);
         return &s.a;

@@ -68,16 +68,8 @@ impl Pipeline<'_> {
         self.record(Command::Point(v), v.y - half, v.y + half);
     }
 
-    fn guard_band(&self) -> (f32, f32) {
-        let s = self.derived.vp_scale;
-        (
-            clip::GUARD_BAND_PIXELS / s.x.abs().max(1.0),
-            clip::GUARD_BAND_PIXELS / s.y.abs().max(1.0),
-        )
-    }
-
     fn emit_line(&mut self, a: ClipVertex, b: ClipVertex) {
-        let gb = self.guard_band();
+        let gb = self.derived.guard_band;
         if let Some((a, b)) = clip::clip_line(a, b, gb) {
             let (ra, rb) = (to_window(self.derived, &a), to_window(self.derived, &b));
             let half = self.derived.ops.line_width * 0.5 + 1.0;
@@ -182,8 +174,20 @@ impl PrimitiveSink for Pipeline<'_> {
             }
             return;
         }
-        let gb = self.guard_band();
+        let gb = self.derived.guard_band;
         let d = self.derived;
+        if cv.iter().all(|c| clip::inside_guard_band(c.pos, gb)) {
+            // Nothing to clip (the common case): straight to window coordinates.
+            let t = [
+                to_window(d, &cv[0]),
+                to_window(d, &cv[1]),
+                to_window(d, &cv[2]),
+            ];
+            let y_min = t[0].y.min(t[1].y).min(t[2].y);
+            let y_max = t[0].y.max(t[1].y).max(t[2].y);
+            self.record(Command::Triangle(t), y_min, y_max);
+            return;
+        }
         let mut win = std::mem::take(&mut self.scratch.window);
         win.clear();
         for c in clip::clip_triangle(cv, gb, self.scratch) {

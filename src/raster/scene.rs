@@ -16,7 +16,7 @@ use crate::fragment;
 use crate::framebuffer::{Framebuffer, Target};
 
 /// Rows per band.
-pub const BAND_ROWS: usize = 32;
+pub const BAND_ROWS: usize = 64;
 
 /// Commands recorded before the scene is flushed anyway (bounds memory: about 120 bytes
 /// per command).

@@ -73,6 +73,8 @@ pub struct Derived {
     pub vp_offset: Vec3,
     /// Rasterizer state without GL enums.
     pub ops: RasterOps,
+    /// How far x and y may reach before clipping, as multiples of w (see `primitive::clip`).
+    pub guard_band: (f32, f32),
     /// What glClear touches: the framebuffer within the scissor box (not the viewport).
     pub clear_bounds: [i32; 4],
 }
@@ -90,6 +92,7 @@ impl Default for Derived {
             vp_scale: Vec3::ONE,
             vp_offset: Vec3::ZERO,
             ops: RasterOps::default(),
+            guard_band: (1.0, 1.0),
             clear_bounds: [0; 4],
         }
     }
@@ -147,6 +150,11 @@ impl Derived {
 
         // Geometry is clipped to x/y only beyond a guard band, so the viewport rectangle
         // bounds rasterization like a scissor (the view volume's sides).
+        let gb = crate::primitive::clip::GUARD_BAND_PIXELS;
+        self.guard_band = (
+            gb / self.vp_scale.x.abs().max(1.0),
+            gb / self.vp_scale.y.abs().max(1.0),
+        );
         let (w, h) = (fb_size.0 as i32, fb_size.1 as i32);
         let mut bounds = [
             vp.x.max(0),
