@@ -60,8 +60,10 @@ pub struct Assembler {
     count: usize,
     /// The first vertex (fans, polygons, line loops).
     first: Option<VertexOut>,
-    /// The most recent vertices, oldest first, as many as the mode needs.
-    recent: [Option<VertexOut>; 3],
+    /// The three most recent vertices, a ring written at `head` (see [`Assembler::back`]);
+    /// `count` says how many are real.
+    ring: [VertexOut; 3],
+    head: usize,
     /// A polygon's latest triangle, held back until we know whether its closing edge
     /// (back to the first vertex) is a boundary edge, i.e. whether it is the last one.
     pending: Option<([VertexOut; 3], [bool; 3])>,
@@ -74,7 +76,8 @@ impl Assembler {
             mode,
             count: 0,
             first: None,
-            recent: [None; 3],
+            ring: [VertexOut::ZERO; 3],
+            head: 0,
             pending: None,
         }
     }
@@ -84,8 +87,15 @@ impl Assembler {
         self.mode
     }
 
+    /// The k-th most recent vertex (1: the previous one), k in 1..=3.
+    #[inline(always)]
+    fn back(&self, k: usize) -> VertexOut {
+        self.ring[(self.head + 3 - k) % 3]
+    }
+
     fn push_recent(&mut self, v: VertexOut) {
-        self.recent = [self.recent[1], self.recent[2], Some(v)];
+        self.ring[self.head] = v;
+        self.head = (self.head + 1) % 3;
     }
 
     /// Adds one vertex, emitting whatever primitive it completes.
@@ -100,25 +110,25 @@ impl Assembler {
             Points => sink.point(&v),
             Lines => {
                 if i % 2 == 1 {
-                    let a = self.recent[2].expect("previous vertex");
+                    let a = self.back(1);
                     sink.line(&a, &v, &v);
                 }
             }
             LineStrip | LineLoop => {
                 if i >= 1 {
-                    let a = self.recent[2].expect("previous vertex");
+                    let a = self.back(1);
                     sink.line(&a, &v, &v);
                 }
             }
             Triangles => {
                 if i % 3 == 2 {
-                    let (a, b) = (self.recent[1].expect("v0"), self.recent[2].expect("v1"));
+                    let (a, b) = (self.back(2), self.back(1));
                     sink.triangle([&a, &b, &v], &v, [a.edge, b.edge, v.edge]);
                 }
             }
             TriangleStrip => {
                 if i >= 2 {
-                    let (a, b) = (self.recent[1].expect("v0"), self.recent[2].expect("v1"));
+                    let (a, b) = (self.back(2), self.back(1));
                     // Odd triangles swap the first two vertices to keep the winding.
                     if (i - 2) % 2 == 0 {
                         sink.triangle([&a, &b, &v], &v, [true; 3]);
@@ -129,16 +139,16 @@ impl Assembler {
             }
             TriangleFan => {
                 if i >= 2 {
-                    let (f, b) = (self.first.expect("first"), self.recent[2].expect("v1"));
+                    let (f, b) = (self.first.expect("first"), self.back(1));
                     sink.triangle([&f, &b, &v], &v, [true; 3]);
                 }
             }
             Quads => {
                 if i % 4 == 3 {
                     let (a, b, c) = (
-                        self.recent[0].expect("v0"),
-                        self.recent[1].expect("v1"),
-                        self.recent[2].expect("v2"),
+                        self.back(3),
+                        self.back(2),
+                        self.back(1),
                     );
                     // The spec leaves the split to the implementation. Mesa's llvmpipe
                     // splits along v0-v2 when nothing needs clipping and along v1-v3 on its
@@ -159,9 +169,9 @@ impl Assembler {
             QuadStrip => {
                 if i >= 3 && i % 2 == 1 {
                     let (a, b, c) = (
-                        self.recent[0].expect("v0"),
-                        self.recent[1].expect("v1"),
-                        self.recent[2].expect("v2"),
+                        self.back(3),
+                        self.back(2),
+                        self.back(1),
                     );
                     // The quad (a, b, v, c): triangles (c, a, v) and (a, b, v).
                     sink.triangle([&c, &a, &v], &v, [true, false, true]);
@@ -170,7 +180,7 @@ impl Assembler {
             }
             Polygon => {
                 if i >= 2 {
-                    let (f, b) = (self.first.expect("first"), self.recent[2].expect("v1"));
+                    let (f, b) = (self.first.expect("first"), self.back(1));
                     // A fan around the first vertex, which provokes (flat shading).
                     let first_edge = if i == 2 { f.edge } else { false };
                     if let Some((t, e)) = self.pending.take() {
@@ -186,7 +196,7 @@ impl Assembler {
     /// Ends the primitive (`glEnd`): closes a line loop; drops incomplete primitives.
     pub fn finish(&mut self, sink: &mut impl PrimitiveSink) {
         if self.mode == PrimitiveType::LineLoop && self.count >= 2 {
-            let (last, first) = (self.recent[2].expect("last"), self.first.expect("first"));
+            let (last, first) = (self.back(1), self.first.expect("first"));
             sink.line(&last, &first, &first);
         }
         if let Some((t, mut e)) = self.pending.take() {
@@ -195,6 +205,6 @@ impl Assembler {
         }
         self.count = 0;
         self.first = None;
-        self.recent = [None; 3];
+        self.head = 0;
     }
 }

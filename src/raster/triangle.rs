@@ -210,17 +210,21 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
             for (i, edge) in edges.iter().enumerate() {
                 e_row[i] += edge.b * SUB;
             }
-            let (mut first, mut last) = (i64::MAX, i64::MIN);
-            for x in min_x..=max_x {
-                if (e[0] | e[1] | e[2]) >= 0 {
-                    first = first.min(x);
-                    last = x;
-                }
+            // One bit per pixel center inside all three edges; a row's covered pixels
+            // are contiguous (the triangle is convex), so the lowest and highest set bits
+            // are the span's ends.
+            let mut bits = 0u32;
+            for k in 0..=(max_x - min_x) as u32 {
+                bits |= u32::from((e[0] | e[1] | e[2]) >= 0) << k;
                 for i in 0..3 {
                     e[i] += a_sub[i];
                 }
             }
-            (lo, hi) = (first, last);
+            (lo, hi) = if bits == 0 {
+                (1, 0)
+            } else {
+                (min_x + bits.trailing_zeros() as i64, min_x + 31 - bits.leading_zeros() as i64)
+            };
         } else {
             solve_span(&edges, &steps, &mut e_row, min_x, &mut lo, &mut hi);
         }

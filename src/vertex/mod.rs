@@ -43,6 +43,11 @@ pub struct VertexOut {
     pub edge: bool,
 }
 
+impl VertexOut {
+    /// All zeros (a placeholder, never drawn).
+    pub const ZERO: VertexOut = VertexOut { clip: Vec4::ZERO, colors: [Vec4::ZERO; 2], tex: Vec4::ZERO, edge: false };
+}
+
 /// Transforms and lights `input`, appending to `out`.
 pub fn process(
     derived: &Derived,
