@@ -145,11 +145,7 @@ impl Assembler {
             }
             Quads => {
                 if i % 4 == 3 {
-                    let (a, b, c) = (
-                        self.back(3),
-                        self.back(2),
-                        self.back(1),
-                    );
+                    let (a, b, c) = (self.back(3), self.back(2), self.back(1));
                     // The spec leaves the split to the implementation. Mesa's llvmpipe
                     // splits along v0-v2 when nothing needs clipping and along v1-v3 on its
                     // clipping path; smooth-shaded quads show the difference, so follow it.
@@ -168,11 +164,7 @@ impl Assembler {
             }
             QuadStrip => {
                 if i >= 3 && i % 2 == 1 {
-                    let (a, b, c) = (
-                        self.back(3),
-                        self.back(2),
-                        self.back(1),
-                    );
+                    let (a, b, c) = (self.back(3), self.back(2), self.back(1));
                     // The quad (a, b, v, c): triangles (c, a, v) and (a, b, v).
                     sink.triangle([&c, &a, &v], &v, [true, false, true]);
                     sink.triangle([&a, &b, &v], &v, [true, true, false]);

@@ -137,42 +137,48 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
             (d2 * x10 - d1 * x20) * inv_area,
         )
     };
-    let plane = |a0: f32, a1: f32, a2: f32| -> Plane {
-        let (b, dx, dy) = plane64(a0 as f64, a1 as f64, a2 as f64);
-        Plane {
-            base: b as f32,
-            dx: dx as f32,
-            dy: dy as f32,
-        }
-    };
     let z = plane64(v[0].z as f64, v[1].z as f64, v[2].z as f64);
 
     let flat_color = v[0].color == v[1].color && v[1].color == v[2].color;
     let perspective = !(v[0].inv_w == v[1].inv_w && v[1].inv_w == v[2].inv_w) && !flat_color;
-    let vec_plane = |a: [f32; 4], b: [f32; 4], c: [f32; 4]| -> ColorPlane {
-        let p: [Plane; 4] = std::array::from_fn(|i| plane(a[i], b[i], c[i]));
+    // 1/w and color planes in f32, four channels at once (depth keeps f64: 24 bits must
+    // survive).
+    let (fx10, fy10, fx20, fy20, finv) = (
+        x10 as f32,
+        y10 as f32,
+        x20 as f32,
+        y20 as f32,
+        inv_area as f32,
+    );
+    let vec_plane = |c0: Vec4, c1: Vec4, c2: Vec4| -> ColorPlane {
+        let (d1, d2) = (c1 - c0, c2 - c0);
         ColorPlane {
-            base: Vec4::new(p[0].base, p[1].base, p[2].base, p[3].base),
-            dx: Vec4::new(p[0].dx, p[1].dx, p[2].dx, p[3].dx),
-            dy: Vec4::new(p[0].dy, p[1].dy, p[2].dy, p[3].dy),
+            base: c0,
+            dx: (d1 * fy20 - d2 * fy10) * finv,
+            dy: (d2 * fx10 - d1 * fx20) * finv,
         }
     };
+    let c = |k: usize| Vec4::from_array(v[k].color);
     let (q, color) = if perspective {
-        let q = plane(v[0].inv_w, v[1].inv_w, v[2].inv_w);
-        let pre = |k: usize| v[k].color.map(|c| c * v[k].inv_w);
-        (q, vec_plane(pre(0), pre(1), pre(2)))
-    } else if flat_color {
-        let c = ColorPlane {
-            base: Vec4::from_array(v[0].color),
-            dx: Vec4::ZERO,
-            dy: Vec4::ZERO,
+        let w = Vec4::new(v[0].inv_w, v[1].inv_w, v[2].inv_w, 0.0);
+        let qp = vec_plane(Vec4::splat(w.x), Vec4::splat(w.y), Vec4::splat(w.z));
+        let q = Plane {
+            base: qp.base.x,
+            dx: qp.dx.x,
+            dy: qp.dy.x,
         };
-        (Plane::default(), c)
-    } else {
+        (q, vec_plane(c(0) * w.x, c(1) * w.y, c(2) * w.z))
+    } else if flat_color {
         (
             Plane::default(),
-            vec_plane(v[0].color, v[1].color, v[2].color),
+            ColorPlane {
+                base: c(0),
+                dx: Vec4::ZERO,
+                dy: Vec4::ZERO,
+            },
         )
+    } else {
+        (Plane::default(), vec_plane(c(0), c(1), c(2)))
     };
     // Depth in fixed point: 24-bit depth units with 16 more fractional bits, stepped
     // exactly in integers along a span (so the same triangle always gets the same depths,
@@ -223,7 +229,10 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
             (lo, hi) = if bits == 0 {
                 (1, 0)
             } else {
-                (min_x + bits.trailing_zeros() as i64, min_x + 31 - bits.leading_zeros() as i64)
+                (
+                    min_x + bits.trailing_zeros() as i64,
+                    min_x + 31 - bits.leading_zeros() as i64,
+                )
             };
         } else {
             solve_span(&edges, &steps, &mut e_row, min_x, &mut lo, &mut hi);

@@ -45,7 +45,12 @@ pub struct VertexOut {
 
 impl VertexOut {
     /// All zeros (a placeholder, never drawn).
-    pub const ZERO: VertexOut = VertexOut { clip: Vec4::ZERO, colors: [Vec4::ZERO; 2], tex: Vec4::ZERO, edge: false };
+    pub const ZERO: VertexOut = VertexOut {
+        clip: Vec4::ZERO,
+        colors: [Vec4::ZERO; 2],
+        tex: Vec4::ZERO,
+        edge: false,
+    };
 }
 
 /// Transforms and lights `input`, appending to `out`.
