@@ -20,7 +20,7 @@ pub const BAND_ROWS: usize = 64;
 
 /// Commands recorded before the scene is flushed anyway (bounds memory: about 120 bytes
 /// per command).
-pub const MAX_COMMANDS: usize = 16 * 1024;
+pub const MAX_COMMANDS: usize = 8 * 1024;
 
 /// One recorded drawing operation.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -132,6 +132,11 @@ impl Scene {
 
     /// Draws everything recorded into `fb` and empties the scene.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
+        self.flush_with(fb, self.threads);
+    }
+
+    /// [`Scene::flush`] on at most `threads` threads.
+    pub fn flush_with(&mut self, fb: &mut Framebuffer, threads: usize) {
         if self.entries.is_empty() {
             return;
         }
@@ -140,7 +145,7 @@ impl Scene {
         let targets = fb.bands(BAND_ROWS);
         let (entries, ops) = (&self.entries, &self.ops);
         let busy = self.bins.iter().filter(|b| !b.is_empty()).count();
-        let threads = self.threads.min(busy);
+        let threads = threads.min(busy);
         if threads <= 1 {
             for (mut t, bin) in targets.into_iter().zip(&self.bins) {
                 run_band(&mut t, bin, entries, ops);
@@ -242,6 +247,8 @@ impl Renderer {
     /// Sets the number of rasterizing threads; the output does not depend on it.
     pub fn set_threads(&mut self, n: usize) {
         self.sync();
+        // The worker was started for the old count: let it end (closing its channel).
+        self.worker = None;
         self.threads = n.max(1);
         self.scene.set_threads(self.threads);
         if let Some(s) = &mut self.spare {
@@ -265,7 +272,9 @@ impl Renderer {
         }
         self.wait();
         let threads = self.threads;
-        let worker = self.worker.get_or_insert_with(|| Worker::spawn());
+        let worker = self
+            .worker
+            .get_or_insert_with(|| Worker::spawn(threads - 1));
         let Some(fb) = self.fb.take() else { return };
         let next = self
             .spare
@@ -344,14 +353,16 @@ impl Drop for Renderer {
 }
 
 impl Worker {
-    fn spawn() -> Worker {
+    /// The worker draws with `threads` threads: the caller keeps a core for recording the
+    /// next scene, so with N rasterizing threads the worker uses N - 1.
+    fn spawn(threads: usize) -> Worker {
         let (jobs, job_rx) = channel::<(Scene, Framebuffer)>();
         let (done_tx, done) = channel();
         let handle = std::thread::Builder::new()
             .name("softgl-raster".into())
             .spawn(move || {
                 for (mut scene, mut fb) in job_rx {
-                    scene.flush(&mut fb);
+                    scene.flush_with(&mut fb, threads);
                     if done_tx.send((scene, fb)).is_err() {
                         break;
                     }
