@@ -246,8 +246,48 @@ fn set_init_size(width: i32, height: i32) {
     with_state(|s| s.glut.init_size = (w, h));
 }
 
-fn draw(batches: Vec<shapes::Batch>) {
+/// Which shape, with its arguments' bits: the key of the shape cache.
+type ShapeKey = (u8, [u64; 4]);
+
+/// Draws a GLUT shape. Programs draw the same few shapes every frame, so the geometry of
+/// the last [`SHAPE_CACHE`] distinct ones is kept rather than recomputed.
+fn draw(kind: u8, args: [u64; 4], make: impl FnOnce() -> Vec<shapes::Batch>) {
+    let key: ShapeKey = (kind, args);
+    let cached = SHAPES.with(|c| {
+        c.borrow()
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, b)| b.clone())
+    });
+    let batches = match cached {
+        Some(b) => b,
+        None => {
+            let b = std::rc::Rc::new(make());
+            let vertices: usize = b.iter().map(|x| x.vertices.len()).sum();
+            if vertices > SHAPE_CACHE_VERTICES {
+                call(|c| glut::draw_batches(c, &b));
+                return;
+            }
+            SHAPES.with(|c| {
+                let mut c = c.borrow_mut();
+                if c.len() >= SHAPE_CACHE {
+                    c.remove(0);
+                }
+                c.push((key, b.clone()));
+            });
+            b
+        }
+    };
     call(|c| glut::draw_batches(c, &batches));
+}
+
+/// Shapes kept by [`draw`].
+const SHAPE_CACHE: usize = 8;
+/// Shapes larger than this many vertices are not kept (bounds the cache's memory).
+const SHAPE_CACHE_VERTICES: usize = 1 << 16;
+
+thread_local! {
+    static SHAPES: RefCell<Vec<(ShapeKey, std::rc::Rc<Vec<shapes::Batch>>)>> = const { RefCell::new(Vec::new()) };
 }
 
 entry! {
@@ -360,28 +400,28 @@ entry! {
         main_loop();
     }
     fn glutSolidSphere(radius: f64, slices: c_int, stacks: c_int) {
-        draw(shapes::solid_sphere(radius, slices, stacks));
+        draw(0, [radius.to_bits(), slices as u64, stacks as u64, 0], || shapes::solid_sphere(radius, slices, stacks));
     }
     fn glutWireSphere(radius: f64, slices: c_int, stacks: c_int) {
-        draw(shapes::wire_sphere(radius, slices, stacks));
+        draw(1, [radius.to_bits(), slices as u64, stacks as u64, 0], || shapes::wire_sphere(radius, slices, stacks));
     }
     fn glutSolidCube(size: f64) {
-        draw(shapes::solid_cube(size));
+        draw(2, [size.to_bits(), 0, 0, 0], || shapes::solid_cube(size));
     }
     fn glutWireCube(size: f64) {
-        draw(shapes::wire_cube(size));
+        draw(3, [size.to_bits(), 0, 0, 0], || shapes::wire_cube(size));
     }
     fn glutSolidCone(base: f64, height: f64, slices: c_int, stacks: c_int) {
-        draw(shapes::solid_cone(base, height, slices, stacks));
+        draw(4, [base.to_bits(), height.to_bits(), slices as u64, stacks as u64], || shapes::solid_cone(base, height, slices, stacks));
     }
     fn glutWireCone(base: f64, height: f64, slices: c_int, stacks: c_int) {
-        draw(shapes::wire_cone(base, height, slices, stacks));
+        draw(5, [base.to_bits(), height.to_bits(), slices as u64, stacks as u64], || shapes::wire_cone(base, height, slices, stacks));
     }
     fn glutSolidTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
-        draw(shapes::solid_torus(inner, outer, sides, rings));
+        draw(6, [inner.to_bits(), outer.to_bits(), sides as u64, rings as u64], || shapes::solid_torus(inner, outer, sides, rings));
     }
     fn glutWireTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
-        draw(shapes::wire_torus(inner, outer, sides, rings));
+        draw(7, [inner.to_bits(), outer.to_bits(), sides as u64, rings as u64], || shapes::wire_torus(inner, outer, sides, rings));
     }
 }
 
