@@ -266,25 +266,21 @@ fn solve_span(
         let e0 = e_row[i];
         e_row[i] += e.b * SUB;
         let (step, inv) = steps[i];
+        // The f64 estimate is within one step of the exact value (|e0| < 2^53), so one
+        // exact evaluation decides between est - 1, est and est + 1, without branches.
         if step > 0 {
             // Smallest k with e0 + step * k >= 0.
-            let mut k = ((-e0) as f64 * inv) as i64;
-            while e0 + step * k < 0 {
-                k += 1;
-            }
-            while e0 + step * (k - 1) >= 0 {
-                k -= 1;
-            }
+            let est = ((-e0) as f64 * inv) as i64;
+            let v = e0 + step * est;
+            let k = est + i64::from(v < 0) - i64::from(v - step >= 0);
+            debug_assert!(e0 + step * k >= 0 && e0 + step * (k - 1) < 0);
             *lo = (*lo).max(min_x + k);
         } else if step < 0 {
             // Largest k with e0 + step * k >= 0.
-            let mut k = ((-e0) as f64 * inv) as i64;
-            while e0 + step * k < 0 {
-                k -= 1;
-            }
-            while e0 + step * (k + 1) >= 0 {
-                k += 1;
-            }
+            let est = ((-e0) as f64 * inv) as i64;
+            let v = e0 + step * est;
+            let k = est - i64::from(v < 0) + i64::from(v + step >= 0);
+            debug_assert!(e0 + step * k >= 0 && e0 + step * (k + 1) < 0);
             *hi = (*hi).min(min_x + k);
         } else if e0 < 0 {
             *hi = *lo - 1;
@@ -674,7 +670,7 @@ mod tests {
                         let mut fb = Framebuffer::new(64, 48, true);
                         // A depth pattern so every comparison has both outcomes.
                         for (i, d) in fb.depth.iter_mut().enumerate() {
-                            *d = (i as u32 * 2654435761) >> 8;
+                            *d = (i as u32).wrapping_mul(2654435761) >> 8;
                         }
                         // First pass: the same triangles with LESS and depth writes, so the
                         // second pass meets equal depths (EQUAL, LEQUAL, ... both ways).
