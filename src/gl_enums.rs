@@ -1,6 +1,5 @@
 //! GL enum values (the Khronos registry's numbers, as in every `GL/gl.h`).
 //! Named without the `GL_` prefix: `gl::TRIANGLES` is `GL_TRIANGLES`.
-#![allow(missing_docs)]
 
 pub type GLenum = u32;
 

@@ -4,6 +4,10 @@
 //! Integer color and normal components convert to float as the GL 1.5 spec's table 2.9
 //! says: unsigned values map [0, max] to [0, 1], signed ones (2c + 1) / (2^b - 1).
 
+// The attribute entry points are written uniformly over every C type, so some casts are
+// from a type to itself.
+#![allow(clippy::unnecessary_cast)]
+
 use std::ffi::c_void;
 
 use super::{call, entry, read_array, slice, slice_mut, with_ctx};
