@@ -34,6 +34,8 @@
 //! ```
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
+// `!(x >= 0.0)` and the like are how NaN arguments are rejected along with out-of-range ones.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod context;
 pub mod error;

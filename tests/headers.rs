@@ -515,10 +515,10 @@ fn prototypes_and_types_are_the_system_headers() {
                     let name = stmt.rsplit(' ').next().unwrap().to_string();
                     system_typedefs.entry(name).or_insert(stmt);
                 }
-            } else if !stmt.starts_with("static ") {
-                if let Some(name) = called_name(&stmt) {
-                    system_decls.entry(name.to_string()).or_insert(stmt.clone());
-                }
+            } else if !stmt.starts_with("static ")
+                && let Some(name) = called_name(&stmt)
+            {
+                system_decls.entry(name.to_string()).or_insert(stmt.clone());
             }
         }
     }

@@ -218,10 +218,10 @@ fn apply_geometry(spec: &str) {
         Some(k) => spec.split_at(k),
         None => (spec, ""),
     };
-    if let Some((w, h)) = size.split_once(['x', 'X']) {
-        if let (Ok(w), Ok(h)) = (w.parse::<i32>(), h.parse::<i32>()) {
-            set_init_size(w, h);
-        }
+    if let Some((w, h)) = size.split_once(['x', 'X'])
+        && let (Ok(w), Ok(h)) = (w.parse::<i32>(), h.parse::<i32>())
+    {
+        set_init_size(w, h);
     }
     let nums: Vec<i32> = pos.split('+').filter_map(|p| p.parse().ok()).collect();
     if let [x, y] = nums[..] {

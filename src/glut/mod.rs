@@ -445,6 +445,19 @@ impl<W: WindowCallbacks> Glut<W> {
     }
 }
 
+/// Draws shape batches with immediate-mode calls (normal, then vertex, per vertex).
+pub fn draw_batches(ctx: &mut Context, batches: &[shapes::Batch]) -> crate::GlResult {
+    for b in batches {
+        ctx.begin(b.mode)?;
+        for (v, n) in b.vertices.iter().zip(&b.normals) {
+            ctx.normal3f(n[0], n[1], n[2]);
+            ctx.vertex3f(v[0], v[1], v[2]);
+        }
+        ctx.end()?;
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -523,17 +536,4 @@ mod tests {
         g.frame_end(FrameEnd::Flush);
         assert_eq!(g.frames, 3);
     }
-}
-
-/// Draws shape batches with immediate-mode calls (normal, then vertex, per vertex).
-pub fn draw_batches(ctx: &mut Context, batches: &[shapes::Batch]) -> crate::GlResult {
-    for b in batches {
-        ctx.begin(b.mode)?;
-        for (v, n) in b.vertices.iter().zip(&b.normals) {
-            ctx.normal3f(n[0], n[1], n[2]);
-            ctx.vertex3f(v[0], v[1], v[2]);
-        }
-        ctx.end()?;
-    }
-    Ok(())
 }

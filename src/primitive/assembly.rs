@@ -130,7 +130,7 @@ impl Assembler {
                 if i >= 2 {
                     let (a, b) = (self.back(2), self.back(1));
                     // Odd triangles swap the first two vertices to keep the winding.
-                    if (i - 2) % 2 == 0 {
+                    if (i - 2).is_multiple_of(2) {
                         sink.triangle([&a, &b, &v], &v, [true; 3]);
                     } else {
                         sink.triangle([&b, &a, &v], &v, [true; 3]);

@@ -51,12 +51,11 @@ struct Entry {
 pub fn default_threads() -> usize {
     static N: OnceLock<usize> = OnceLock::new();
     *N.get_or_init(|| {
-        match std::env::var("SOFTGL_THREADS") {
-            Ok(s) => match s.trim().parse::<usize>() {
+        if let Ok(s) = std::env::var("SOFTGL_THREADS") {
+            match s.trim().parse::<usize>() {
                 Ok(n) if n >= 1 => return n.min(256),
                 _ => eprintln!("softgl: SOFTGL_THREADS must be a number from 1; using all cores"),
-            },
-            Err(_) => {}
+            }
         }
         std::thread::available_parallelism().map_or(1, |n| n.get())
     })

@@ -140,7 +140,8 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
     let z = plane64(v[0].z as f64, v[1].z as f64, v[2].z as f64);
 
     let flat_color = v[0].color == v[1].color && v[1].color == v[2].color;
-    let perspective = !(v[0].inv_w == v[1].inv_w && v[1].inv_w == v[2].inv_w) && !flat_color;
+    let same_w = v[0].inv_w == v[1].inv_w && v[1].inv_w == v[2].inv_w;
+    let perspective = !same_w && !flat_color;
     // 1/w and color planes in f32, four channels at once (depth keeps f64: 24 bits must
     // survive).
     let (fx10, fy10, fx20, fy20, finv) = (
