@@ -175,26 +175,16 @@ fn program(name: &str) -> PathBuf {
     let src = common::repo().join("tests/c").join(format!("{name}.c"));
     let exe = bin.join(name);
     let lib = private_lib();
-    let output = Command::new("cc")
-        .args(["-Wall", "-Wextra", "-std=c99", "-D_DEFAULT_SOURCE"])
-        .arg(&src)
-        .arg("-o")
-        .arg(&exe)
-        .arg(format!("-I{}", common::repo().join("include").display()))
-        .arg(format!("-L{}", lib.display()))
-        // DT_RPATH (not RUNPATH): it beats the LD_LIBRARY_PATH cargo sets for tests, which
-        // would load target/release's library instead of the copy.
-        .arg("-Wl,--disable-new-dtags")
-        .arg(format!("-Wl,-rpath,{}", lib.display()))
-        .args(["-lsoftgl", "-lm"])
-        .output()
-        .expect("running cc");
-    assert!(
-        output.status.success(),
-        "compiling {} failed:\n{}",
-        src.display(),
-        String::from_utf8_lossy(&output.stderr)
-    );
+    // DT_RPATH (not RUNPATH): it beats the LD_LIBRARY_PATH cargo sets for tests, which
+    // would load target/release's library instead of the copy.
+    let flags = [
+        "-Wall",
+        "-Wextra",
+        "-std=c99",
+        "-D_DEFAULT_SOURCE",
+        "-Wl,--disable-new-dtags",
+    ];
+    common::compile_c_with(&src, &exe, &common::repo().join("include"), &lib, &flags);
     built.insert(name.to_string(), exe.clone());
     exe
 }

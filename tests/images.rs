@@ -65,23 +65,7 @@ fn compile_with_system_headers(src: &Path, exe: &Path) {
         Path::new("/usr/include/GL/glut.h").exists(),
         "the system GLUT header is missing: apt-get install freeglut3-dev libglu1-mesa-dev"
     );
-    let lib = common::lib_dir();
-    let output = Command::new("cc")
-        .arg(format!("-I{}", system_shim().display()))
-        .arg(src)
-        .arg("-o")
-        .arg(exe)
-        .arg(format!("-L{}", lib.display()))
-        .arg(format!("-Wl,-rpath,{}", lib.display()))
-        .args(["-lsoftgl", "-lm"])
-        .output()
-        .expect("running cc");
-    assert!(
-        output.status.success(),
-        "compiling {} against the system headers failed:\n{}",
-        src.display(),
-        String::from_utf8_lossy(&output.stderr)
-    );
+    common::compile_c_with(src, exe, &system_shim(), common::lib_dir(), &[]);
 }
 
 #[derive(Clone, Copy)]

@@ -47,13 +47,18 @@ pub fn scratch(name: &str) -> PathBuf {
 /// links it to `libsoftgl.so`, as the README tells users to. `extra` goes before the source.
 /// Panics with the compiler's output on failure.
 pub fn compile_c(src: &Path, out: &Path, extra: &[&str]) {
-    let lib = lib_dir();
+    compile_c_with(src, out, &repo().join("include"), lib_dir(), extra);
+}
+
+/// [`compile_c`] with the header folder and the folder of `libsoftgl.so` given (the
+/// library is found there at run time too, through the rpath).
+pub fn compile_c_with(src: &Path, out: &Path, include: &Path, lib: &Path, extra: &[&str]) {
     let output = Command::new("cc")
         .args(extra)
         .arg(src)
         .arg("-o")
         .arg(out)
-        .arg(format!("-I{}", repo().join("include").display()))
+        .arg(format!("-I{}", include.display()))
         .arg(format!("-L{}", lib.display()))
         .arg(format!("-Wl,-rpath,{}", lib.display()))
         .args(["-lsoftgl", "-lm"])
