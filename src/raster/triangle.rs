@@ -209,6 +209,7 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
     // Narrow triangles: walk the row's pixels with three integer adds each (cheaper than
     // solving for the span ends); wide ones: solve. Both test E >= 0 exactly.
     let narrow = max_x - min_x < NARROW;
+    let narrow_mask = (1u32 << ((max_x - min_x + 1).clamp(0, 31) as u32)) - 1;
     let a_sub: [i64; 3] = std::array::from_fn(|i| edges[i].a * SUB);
     for py in min_y..=max_y {
         let (mut lo, mut hi) = (min_x, max_x);
@@ -220,13 +221,15 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
             // One bit per pixel center inside all three edges; a row's covered pixels
             // are contiguous (the triangle is convex), so the lowest and highest set bits
             // are the span's ends.
+            // A fixed trip count (unrolled), masked to the box's width.
             let mut bits = 0u32;
-            for k in 0..=(max_x - min_x) as u32 {
+            for k in 0..NARROW as u32 {
                 bits |= u32::from((e[0] | e[1] | e[2]) >= 0) << k;
                 for i in 0..3 {
                     e[i] += a_sub[i];
                 }
             }
+            bits &= narrow_mask;
             (lo, hi) = if bits == 0 {
                 (1, 0)
             } else {
