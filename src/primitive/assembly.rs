@@ -89,8 +89,8 @@ impl Assembler {
 
     /// The k-th most recent vertex (1: the previous one), k in 1..=3.
     #[inline(always)]
-    fn back(&self, k: usize) -> VertexOut {
-        self.ring[(self.head + 3 - k) % 3]
+    fn back(&self, k: usize) -> &VertexOut {
+        &self.ring[(self.head + 3 - k) % 3]
     }
 
     fn push_recent(&mut self, v: VertexOut) {
@@ -110,20 +110,18 @@ impl Assembler {
             Points => sink.point(&v),
             Lines => {
                 if i % 2 == 1 {
-                    let a = self.back(1);
-                    sink.line(&a, &v, &v);
+                    sink.line(self.back(1), &v, &v);
                 }
             }
             LineStrip | LineLoop => {
                 if i >= 1 {
-                    let a = self.back(1);
-                    sink.line(&a, &v, &v);
+                    sink.line(self.back(1), &v, &v);
                 }
             }
             Triangles => {
                 if i % 3 == 2 {
                     let (a, b) = (self.back(2), self.back(1));
-                    sink.triangle([&a, &b, &v], &v, [a.edge, b.edge, v.edge]);
+                    sink.triangle([a, b, &v], &v, [a.edge, b.edge, v.edge]);
                 }
             }
             TriangleStrip => {
@@ -131,16 +129,16 @@ impl Assembler {
                     let (a, b) = (self.back(2), self.back(1));
                     // Odd triangles swap the first two vertices to keep the winding.
                     if (i - 2).is_multiple_of(2) {
-                        sink.triangle([&a, &b, &v], &v, [true; 3]);
+                        sink.triangle([a, b, &v], &v, [true; 3]);
                     } else {
-                        sink.triangle([&b, &a, &v], &v, [true; 3]);
+                        sink.triangle([b, a, &v], &v, [true; 3]);
                     }
                 }
             }
             TriangleFan => {
                 if i >= 2 {
-                    let (f, b) = (self.first.expect("first"), self.back(1));
-                    sink.triangle([&f, &b, &v], &v, [true; 3]);
+                    let f = self.first.as_ref().expect("first");
+                    sink.triangle([f, self.back(1), &v], &v, [true; 3]);
                 }
             }
             Quads => {
@@ -150,15 +148,13 @@ impl Assembler {
                     // splits along v0-v2 when nothing needs clipping and along v1-v3 on its
                     // clipping path; smooth-shaded quads show the difference, so follow it.
                     // The last vertex provokes both halves either way.
-                    let inside = [&a, &b, &c, &v]
-                        .iter()
-                        .all(|p| super::clip::point_inside(p.clip));
+                    let inside = [a, b, c, &v].iter().all(|p| super::clip::point_inside(p.clip));
                     if inside {
-                        sink.triangle([&a, &b, &c], &v, [a.edge, b.edge, false]);
-                        sink.triangle([&a, &c, &v], &v, [false, c.edge, v.edge]);
+                        sink.triangle([a, b, c], &v, [a.edge, b.edge, false]);
+                        sink.triangle([a, c, &v], &v, [false, c.edge, v.edge]);
                     } else {
-                        sink.triangle([&a, &b, &v], &v, [a.edge, false, v.edge]);
-                        sink.triangle([&b, &c, &v], &v, [b.edge, c.edge, false]);
+                        sink.triangle([a, b, &v], &v, [a.edge, false, v.edge]);
+                        sink.triangle([b, c, &v], &v, [b.edge, c.edge, false]);
                     }
                 }
             }
@@ -166,13 +162,13 @@ impl Assembler {
                 if i >= 3 && i % 2 == 1 {
                     let (a, b, c) = (self.back(3), self.back(2), self.back(1));
                     // The quad (a, b, v, c): triangles (c, a, v) and (a, b, v).
-                    sink.triangle([&c, &a, &v], &v, [true, false, true]);
-                    sink.triangle([&a, &b, &v], &v, [true, true, false]);
+                    sink.triangle([c, a, &v], &v, [true, false, true]);
+                    sink.triangle([a, b, &v], &v, [true, true, false]);
                 }
             }
             Polygon => {
                 if i >= 2 {
-                    let (f, b) = (self.first.expect("first"), self.back(1));
+                    let (f, b) = (self.first.expect("first"), *self.back(1));
                     // A fan around the first vertex, which provokes (flat shading).
                     let first_edge = if i == 2 { f.edge } else { false };
                     if let Some((t, e)) = self.pending.take() {
@@ -188,7 +184,7 @@ impl Assembler {
     /// Ends the primitive (`glEnd`): closes a line loop; drops incomplete primitives.
     pub fn finish(&mut self, sink: &mut impl PrimitiveSink) {
         if self.mode == PrimitiveType::LineLoop && self.count >= 2 {
-            let (last, first) = (self.back(1), self.first.expect("first"));
+            let (last, first) = (*self.back(1), self.first.expect("first"));
             sink.line(&last, &first, &first);
         }
         if let Some((t, mut e)) = self.pending.take() {
