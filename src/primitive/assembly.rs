@@ -148,7 +148,9 @@ impl Assembler {
                     // splits along v0-v2 when nothing needs clipping and along v1-v3 on its
                     // clipping path; smooth-shaded quads show the difference, so follow it.
                     // The last vertex provokes both halves either way.
-                    let inside = [a, b, c, &v].iter().all(|p| super::clip::point_inside(p.clip));
+                    let inside = [a, b, c, &v]
+                        .iter()
+                        .all(|p| super::clip::point_inside(p.clip));
                     if inside {
                         sink.triangle([a, b, c], &v, [a.edge, b.edge, false]);
                         sink.triangle([a, c, &v], &v, [false, c.edge, v.edge]);

@@ -43,17 +43,18 @@ pub struct Pipeline<'a> {
     pub scratch: &'a mut clip::Scratch,
 }
 
-/// Perspective division and the viewport transform.
+/// Perspective division and the viewport transform (see [`crate::vertex::window`]).
 fn to_window(d: &Derived, v: &ClipVertex) -> RasterVertex {
-    let inv_w = 1.0 / v.pos.w;
-    let ndc = v.pos.truncate() * inv_w;
-    let win = ndc * d.vp_scale + d.vp_offset;
+    raster_vertex(crate::vertex::window(d, v.pos), v.color)
+}
+
+fn raster_vertex(win: Vec4, color: Vec4) -> RasterVertex {
     RasterVertex {
         x: win.x,
         y: win.y,
-        z: win.z.clamp(0.0, 1.0),
-        inv_w,
-        color: v.color.to_array(),
+        z: win.z,
+        inv_w: win.w,
+        color: color.to_array(),
     }
 }
 
@@ -178,10 +179,11 @@ impl PrimitiveSink for Pipeline<'_> {
         let d = self.derived;
         if cv.iter().all(|c| clip::inside_guard_band(c.pos, gb)) {
             // Nothing to clip (the common case): straight to window coordinates.
+            // Window coordinates were computed once per vertex.
             let t = [
-                to_window(d, &cv[0]),
-                to_window(d, &cv[1]),
-                to_window(d, &cv[2]),
+                raster_vertex(v[0].win, cv[0].color),
+                raster_vertex(v[1].win, cv[1].color),
+                raster_vertex(v[2].win, cv[2].color),
             ];
             let y_min = t[0].y.min(t[1].y).min(t[2].y);
             let y_max = t[0].y.max(t[1].y).max(t[2].y);

@@ -39,6 +39,9 @@ pub struct VertexOut {
     pub colors: [Vec4; 2],
     /// Texture coordinates (after the texture matrix).
     pub tex: Vec4,
+    /// Window coordinates (x, y, depth clamped to [0, 1]) and 1/w, computed once per
+    /// vertex; meaningful when the vertex needs no clipping (w > 0).
+    pub win: Vec4,
     /// Edge flag.
     pub edge: bool,
 }
@@ -49,8 +52,18 @@ impl VertexOut {
         clip: Vec4::ZERO,
         colors: [Vec4::ZERO; 2],
         tex: Vec4::ZERO,
+        win: Vec4::ZERO,
         edge: false,
     };
+}
+
+/// Perspective division and the viewport transform: window x, y, depth (clamped to
+/// [0, 1]) and 1/w. The one formula every primitive path uses.
+#[inline(always)]
+pub fn window(d: &Derived, clip: Vec4) -> Vec4 {
+    let inv_w = 1.0 / clip.w;
+    let win = clip.truncate() * inv_w * d.vp_scale + d.vp_offset;
+    Vec4::new(win.x, win.y, win.z.clamp(0.0, 1.0), inv_w)
 }
 
 /// Transforms and lights `input`, appending to `out`.
@@ -65,9 +78,11 @@ pub fn process(
     match &derived.lighting {
         None => {
             for v in input {
+                let clip = mvp * v.obj;
                 let c = v.color.clamp(Vec4::ZERO, Vec4::ONE);
                 out.push(VertexOut {
-                    clip: mvp * v.obj,
+                    clip,
+                    win: window(derived, clip),
                     colors: [c, c],
                     tex: v.tex,
                     edge: v.edge,
@@ -78,6 +93,7 @@ pub fn process(
             let mv = derived.modelview;
             let nm = derived.normal_matrix;
             for v in input {
+                let clip = mvp * v.obj;
                 let eye = mv * v.obj;
                 let mut n = nm * v.normal;
                 if derived.normalize {
@@ -97,7 +113,8 @@ pub fn process(
                     front
                 };
                 out.push(VertexOut {
-                    clip: mvp * v.obj,
+                    clip,
+                    win: window(derived, clip),
                     colors: [front, back],
                     tex: v.tex,
                     edge: v.edge,
