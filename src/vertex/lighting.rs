@@ -87,7 +87,16 @@ fn spot_power(base: f32, exponent: f32) -> f32 {
     if exponent == 0.0 {
         1.0
     } else if exponent.fract() == 0.0 && exponent <= 128.0 {
-        base.powi(exponent as i32)
+        // Exponentiation by squaring, inline (powi is a call into compiler-builtins).
+        let (mut result, mut square, mut e) = (1.0f32, base, exponent as u32);
+        while e != 0 {
+            if e & 1 != 0 {
+                result *= square;
+            }
+            square *= square;
+            e >>= 1;
+        }
+        result
     } else {
         base.powf(exponent)
     }

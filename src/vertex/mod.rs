@@ -101,10 +101,12 @@ pub fn process(
                 } else {
                     n *= derived.normal_scale;
                 }
+                let tracked;
                 let mats = if lighting.color_material {
-                    lighting.tracked_materials(v.color)
+                    tracked = lighting.tracked_materials(v.color);
+                    &tracked
                 } else {
-                    lighting.materials
+                    &lighting.materials
                 };
                 let front = lighting::shade(setup, &mats[0], eye, n);
                 let back = if setup.two_side {
