@@ -273,7 +273,7 @@ impl Renderer {
         let threads = self.threads;
         let worker = self
             .worker
-            .get_or_insert_with(|| Worker::spawn(threads - 1));
+            .get_or_insert_with(|| Worker::spawn(threads));
         let Some(fb) = self.fb.take() else { return };
         let next = self
             .spare
@@ -352,8 +352,8 @@ impl Drop for Renderer {
 }
 
 impl Worker {
-    /// The worker draws with `threads` threads: the caller keeps a core for recording the
-    /// next scene, so with N rasterizing threads the worker uses N - 1.
+    /// The worker draws with `threads` threads. (Leaving a core to the caller, N - 1,
+    /// measured slower for glbench tiny: 0.49 vs 0.42 of llvmpipe's time, same for lecture.)
     fn spawn(threads: usize) -> Worker {
         let (jobs, job_rx) = channel::<(Scene, Framebuffer)>();
         let (done_tx, done) = channel();
