@@ -271,9 +271,7 @@ impl Renderer {
         }
         self.wait();
         let threads = self.threads;
-        let worker = self
-            .worker
-            .get_or_insert_with(|| Worker::spawn(threads));
+        let worker = self.worker.get_or_insert_with(|| Worker::spawn(threads));
         let Some(fb) = self.fb.take() else { return };
         let next = self
             .spare
