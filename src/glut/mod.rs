@@ -185,7 +185,7 @@ pub trait WindowCallbacks: Default {
 pub struct Glut<W> {
     /// glutInit was called.
     pub initialized: bool,
-    /// The program name (from argv[0]), for messages and the default capture file.
+    /// The program name (from `argv[0]`), for messages and the default capture file.
     pub program: String,
     /// glutInitWindowPosition.
     pub init_pos: (i32, i32),
@@ -239,7 +239,7 @@ impl<W: WindowCallbacks> Default for Glut<W> {
 }
 
 impl<W: WindowCallbacks> Glut<W> {
-    /// `glutInit`: records the program name from argv[0] and reads the capture settings.
+    /// `glutInit`: records the program name from `argv[0]` and reads the capture settings.
     pub fn init(&mut self, argv0: Option<&str>) -> Result<(), String> {
         if let Some(a) = argv0 {
             let base = a.rsplit(['/', '\\']).next().unwrap_or(a);

@@ -6,17 +6,25 @@
 //!   the viewer sees the window), so triangles sharing an edge never both cover, and never
 //!   both miss, a pixel on it;
 //! - vertices are snapped to 1/256 pixel first, which makes the rule exact;
-//! - color is interpolated perspective-correctly (through 1/w), depth linearly in window
-//!   space, both from plane equations evaluated at each pixel center (no accumulated error).
+//! - color is interpolated perspective-correctly (through 1/w) from plane equations
+//!   evaluated at each row's first pixel and stepped per pixel; depth linearly in window
+//!   space, in 24.16 fixed point stepped exactly in integers.
 //!
-//! Each row's covered span is found with three integer divisions, so the inner loop only
-//! interpolates and runs the fragment operations; it is specialized by whether the depth
-//! test runs and whether the triangle needs perspective correction.
+//! Each row's covered span is found exactly: triangles under six pixels wide test their
+//! few pixel centers with the edge functions; wider ones solve each edge from a float
+//! estimate checked by one exact integer evaluation. The span loop then only interpolates
+//! and runs the fragment operations, in a routine chosen per triangle for the depth
+//! function, depth writes and perspective (`choose_span`).
 
 use super::{RasterOps, RasterVertex};
 use crate::fragment;
 use crate::framebuffer::{DEPTH_MAX, Target};
 use glam::Vec4;
+
+/// Depth in fixed point: 24-bit depth units with 16 more fractional bits, stepped exactly
+/// in integers along a span (so the same triangle always gets the same depths, whichever
+/// path draws it).
+const Z_SCALE: f64 = DEPTH_MAX as f64 * 65536.0;
 
 /// Sub-pixel bits.
 const SUB_BITS: u32 = 8;
@@ -181,10 +189,6 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
     } else {
         (Plane::default(), vec_plane(c(0), c(1), c(2)))
     };
-    // Depth in fixed point: 24-bit depth units with 16 more fractional bits, stepped
-    // exactly in integers along a span (so the same triangle always gets the same depths,
-    // whichever path draws it).
-    const Z_SCALE: f64 = DEPTH_MAX as f64 * 65536.0;
     let setup = Setup {
         x0,
         y0,
@@ -376,7 +380,6 @@ fn passes<const F: u8>(incoming: u32, stored: u32) -> bool {
 /// Where a span starts: depth in 24.16 fixed point, 1/w and color at the first pixel.
 #[inline(always)]
 fn span_start(s: &Setup, py: i64, lo: i64) -> (i64, f32, Vec4) {
-    const Z_SCALE: f64 = DEPTH_MAX as f64 * 65536.0;
     let fy = py as f64 + 0.5 - s.y0;
     let fx0 = lo as f64 + 0.5 - s.x0;
     let zf = round_i64((s.z.0 + s.z.2 * fy + s.z.1 * fx0) * Z_SCALE);
