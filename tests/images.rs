@@ -163,6 +163,45 @@ fn every_example_has_a_test_and_a_reference() {
 
 /// Without SOFTGL_CAPTURE a headless run writes `<program name>.png` into its working
 /// directory, exits 0 and says on stderr where it wrote it.
+/// The same program gives the same bytes whatever the number of rasterizing threads.
+#[test]
+fn output_is_identical_for_1_2_and_7_threads() {
+    for name in [
+        "four_spheres",
+        "primitives",
+        "clipping",
+        "depth_funcs",
+        "wire_shapes",
+    ] {
+        let dir = common::scratch(&format!("threads-{name}"));
+        let exe = dir.join(name);
+        common::compile_c(&source(name), &exe, &[]);
+        let frames: Vec<Vec<u8>> = ["1", "2", "7"]
+            .iter()
+            .map(|n| {
+                let out = dir.join(format!("threads-{n}.ppm"));
+                let run = common::run_headless(
+                    &exe,
+                    &dir,
+                    &[
+                        ("SOFTGL_CAPTURE", out.to_str().unwrap()),
+                        ("SOFTGL_THREADS", n),
+                    ],
+                );
+                assert!(
+                    run.status.success(),
+                    "{name} with {n} threads: {:?}",
+                    run.status
+                );
+                std::fs::read(&out).expect("the captured frame")
+            })
+            .collect();
+        assert!(frames[0].len() > 100);
+        assert!(frames[1] == frames[0], "{name}: 2 threads differ from 1");
+        assert!(frames[2] == frames[0], "{name}: 7 threads differ from 1");
+    }
+}
+
 #[test]
 fn default_capture_name() {
     let name = "light_sphere";
