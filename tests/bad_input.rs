@@ -184,7 +184,7 @@ fn program(name: &str) -> PathBuf {
         "-D_DEFAULT_SOURCE",
         "-Wl,--disable-new-dtags",
     ];
-    common::compile_c_with(&src, &exe, &common::repo().join("include"), &lib, &flags);
+    common::compile_c_with(&src, &exe, &common::repo().join("include"), lib, &flags);
     built.insert(name.to_string(), exe.clone());
     exe
 }

@@ -26,13 +26,13 @@ impl Context {
         }
         self.flush_vertices();
         if let Some(mut asm) = self.assembler.take() {
-            let mut sink = Pipeline {
-                derived: &self.derived,
-                raster: &self.raster,
-                two_side: self.lighting.enabled && self.lighting.two_side,
-                render: &mut self.render,
-                scratch: &mut self.clip_scratch,
-            };
+            let mut sink = Pipeline::new(
+                &self.derived,
+                &self.raster,
+                &self.lighting,
+                &mut self.render,
+                &mut self.clip_scratch,
+            );
             asm.finish(&mut sink);
         }
         Ok(())
@@ -57,13 +57,13 @@ impl Context {
             &mut self.processed,
         );
         self.pending.clear();
-        let mut sink = Pipeline {
-            derived: &self.derived,
-            raster: &self.raster,
-            two_side: self.lighting.enabled && self.lighting.two_side,
-            render: &mut self.render,
-            scratch: &mut self.clip_scratch,
-        };
+        let mut sink = Pipeline::new(
+            &self.derived,
+            &self.raster,
+            &self.lighting,
+            &mut self.render,
+            &mut self.clip_scratch,
+        );
         for v in &self.processed {
             asm.vertex(*v, &mut sink);
         }

@@ -67,6 +67,19 @@ fn int_params(pname: u32, v: &[i32]) -> Vec<f32> {
     }
 }
 
+/// Light and material values for glGet*iv: colors map onto the integer range, the rest round.
+fn params_to_ints(pname: u32, v: &[f32]) -> Vec<i32> {
+    v.iter()
+        .map(|&x| {
+            if is_color_param(pname) {
+                f2i_color(x)
+            } else {
+                x.round() as i32
+            }
+        })
+        .collect()
+}
+
 /// Copies query results to a C array of `T`.
 fn write_out<T: Copy>(dst: *mut T, values: &[T]) {
     // SAFETY: GL requires dst to have room for every value the query returns.
@@ -774,9 +787,7 @@ entry! {
         with_ctx(|c| {
             let r = c.get_light(light, pname);
             if let Some(v) = c.record(r) {
-                let ints: Vec<i32> =
-                    v.iter().map(|&x| if is_color_param(pname) { f2i_color(x) } else { x.round() as i32 }).collect();
-                write_out(params, &ints);
+                write_out(params, &params_to_ints(pname, &v));
             }
         });
     }
@@ -792,9 +803,7 @@ entry! {
         with_ctx(|c| {
             let r = c.get_material(face, pname);
             if let Some(v) = c.record(r) {
-                let ints: Vec<i32> =
-                    v.iter().map(|&x| if is_color_param(pname) { f2i_color(x) } else { x.round() as i32 }).collect();
-                write_out(params, &ints);
+                write_out(params, &params_to_ints(pname, &v));
             }
         });
     }

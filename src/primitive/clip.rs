@@ -87,13 +87,9 @@ pub fn point_inside(p: Vec4) -> bool {
 /// Clips a triangle; returns the clipped convex polygon (empty when nothing is left).
 /// `gb` is the guard band as multiples of w in x and y.
 pub fn clip_triangle(tri: [ClipVertex; 3], gb: (f32, f32), s: &mut Scratch) -> &[ClipVertex] {
+    // (The pipeline sends triangles here only when some vertex is outside the guard band;
+    // an inside triangle still comes back whole through the outcodes.)
     s.a.clear();
-    // The common case first: every vertex inside all planes, with plain comparisons.
-    let inside = |p: Vec4| inside_guard_band(p, gb);
-    if inside(tri[0].pos) && inside(tri[1].pos) && inside(tri[2].pos) {
-        s.a.extend_from_slice(&tri);
-        return &s.a;
-    }
     let planes = planes(gb);
     let codes = [
         outcode(tri[0].pos, &planes),

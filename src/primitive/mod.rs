@@ -58,7 +58,24 @@ fn raster_vertex(win: Vec4, color: Vec4) -> RasterVertex {
     }
 }
 
-impl Pipeline<'_> {
+impl<'a> Pipeline<'a> {
+    /// The pipeline for the current state.
+    pub fn new(
+        derived: &'a Derived,
+        raster: &'a RasterState,
+        lighting: &crate::state::LightingState,
+        render: &'a mut Renderer,
+        scratch: &'a mut clip::Scratch,
+    ) -> Pipeline<'a> {
+        Pipeline {
+            derived,
+            raster,
+            two_side: lighting.enabled && lighting.two_side,
+            render,
+            scratch,
+        }
+    }
+
     /// Records a command for rasterization, flushing the scene first when it is full.
     fn record(&mut self, command: Command, y_min: f32, y_max: f32) {
         self.render.record(command, &self.derived.ops, y_min, y_max);

@@ -164,19 +164,8 @@ impl Derived {
         ];
         let mut clear_bounds = [0, 0, w, h];
         if fragment.scissor_test {
-            let s = fragment.scissor;
-            clear_bounds = [
-                s.x.max(0),
-                s.y.max(0),
-                s.x.saturating_add(s.width).min(w),
-                s.y.saturating_add(s.height).min(h),
-            ];
-            bounds = [
-                bounds[0].max(s.x),
-                bounds[1].max(s.y),
-                bounds[2].min(s.x.saturating_add(s.width)),
-                bounds[3].min(s.y.saturating_add(s.height)),
-            ];
+            clear_bounds = intersect(clear_bounds, fragment.scissor);
+            bounds = intersect(bounds, fragment.scissor);
         }
         self.clear_bounds = clear_bounds;
         let depth_on = fragment.depth_test && has_depth;
@@ -195,6 +184,16 @@ impl Derived {
             line_width: raster.line_width,
         };
     }
+}
+
+/// The part of `[x0, y0, x1, y1)` inside the rectangle `r`.
+fn intersect(b: [i32; 4], r: super::fragment::Rect) -> [i32; 4] {
+    [
+        b[0].max(r.x),
+        b[1].max(r.y),
+        b[2].min(r.x.saturating_add(r.width)),
+        b[3].min(r.y.saturating_add(r.height)),
+    ]
 }
 
 fn prepare_lights(l: &LightingState) -> LightSetup {
