@@ -83,3 +83,60 @@ pub fn run_headless(exe: &Path, cwd: &Path, env: &[(&str, &str)]) -> std::proces
     }
     cmd.output().expect("running the program")
 }
+
+/// A private X server (`Xvfb`, 1280x1024 at 24 bits) for the tests of real windows, on a
+/// display number it picks itself (`-displayfd`); killed when dropped.
+pub struct Xvfb {
+    child: std::process::Child,
+    display: String,
+}
+
+impl Xvfb {
+    /// Starts the server and waits until it accepts connections. Panics (the test fails)
+    /// when it cannot be started: `scripts/deps.sh` installs it.
+    pub fn start() -> Xvfb {
+        use std::io::BufRead;
+        use std::process::Stdio;
+        let mut child = Command::new("Xvfb")
+            .args(["-displayfd", "1", "-screen", "0", "1280x1024x24"])
+            .args(["-nolisten", "tcp", "-noreset"])
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("starting Xvfb (scripts/deps.sh installs it)");
+        // Xvfb writes its display number on that descriptor once it is ready.
+        let stdout = child.stdout.take().unwrap();
+        let (send, receive) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut line = String::new();
+            let _ = std::io::BufReader::new(stdout).read_line(&mut line);
+            let _ = send.send(line);
+        });
+        let line = receive
+            .recv_timeout(std::time::Duration::from_secs(60))
+            .unwrap_or_default();
+        let number = line.trim();
+        if number.is_empty() || !number.bytes().all(|b| b.is_ascii_digit()) {
+            let _ = child.kill();
+            let status = child.wait();
+            panic!("Xvfb did not start (said {line:?}, exit {status:?})");
+        }
+        Xvfb {
+            child,
+            display: format!(":{number}"),
+        }
+    }
+
+    /// The `DISPLAY` value for it (`:N`).
+    pub fn display(&self) -> &str {
+        &self.display
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
