@@ -124,6 +124,19 @@ impl Framebuffer {
         out
     }
 
+    /// The whole color buffer as `0x00RRGGBB` values, top row first (what a window shows),
+    /// into `out` (resized to fit).
+    pub fn to_xrgb_top_down(&self, out: &mut Vec<u32>) {
+        out.clear();
+        out.reserve(self.width * self.height);
+        for row in self.color.chunks_exact(self.width.max(1)).rev() {
+            out.extend(
+                row.iter()
+                    .map(|p| (u32::from(p[0]) << 16) | (u32::from(p[1]) << 8) | u32::from(p[2])),
+            );
+        }
+    }
+
     /// Writes the color buffer as a PNG (8-bit RGB) or, for a `.ppm` path, a binary PPM.
     pub fn write_image(&self, path: &Path) -> std::io::Result<()> {
         let is_ppm = path

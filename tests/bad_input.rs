@@ -409,9 +409,10 @@ fn glut_main_loop_without_display_callback() {
 #[test]
 fn glut_main_loop_without_window() {
     fatal("mainloop-no-window", "glutMainLoop called with no windows");
+    // freeglut's words for a call before glutInit.
     fatal(
         "mainloop-before-init",
-        "glutMainLoop called with no windows",
+        "Function <glutMainLoop> called without first calling 'glutInit'.",
     );
 }
 

@@ -525,7 +525,9 @@ fn prototypes_and_types_are_the_system_headers() {
 
     let declared = declared_functions();
     let mut unknown = Vec::new();
-    let mut c = String::from("#include <GL/glut.h>\n#include <KHR/khrplatform.h>\n\n/* types */\n");
+    // freeglut.h: freeglut_std.h and freeglut_ext.h (glut.h has only the former).
+    let mut c =
+        String::from("#include <GL/freeglut.h>\n#include <KHR/khrplatform.h>\n\n/* types */\n");
     let gl_h = fs::read_to_string(include_dir().join("GL/gl.h")).unwrap();
     let our_types: BTreeSet<String> = statements(&gl_h)
         .into_iter()

@@ -130,6 +130,35 @@
 #define GLUT_BORDERLESS                      0x0800
 #define GLUT_SRGB                            0x1000
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * Functions. Only what softgl implements is declared.
+ */
+
+/* Event loop */
+FGAPI void FGAPIENTRY glutMainLoopEvent (void);
+FGAPI void FGAPIENTRY glutLeaveMainLoop (void);
+FGAPI void FGAPIENTRY glutExit (void);
+
+/* Windows */
+FGAPI void FGAPIENTRY glutFullScreenToggle (void);
+FGAPI void FGAPIENTRY glutLeaveFullScreen (void);
+
+/* Callbacks */
+FGAPI void FGAPIENTRY glutMouseWheelFunc (void (* callback)( int, int, int, int ));
+FGAPI void FGAPIENTRY glutCloseFunc (void (* callback)( void ));
+FGAPI void FGAPIENTRY glutWMCloseFunc (void (* callback)( void ));
+
+/* State */
+FGAPI void FGAPIENTRY glutSetOption (GLenum option_flag, int value);
+
+#ifdef __cplusplus
+}
+#endif
+
 /* As freeglut's header (for the va_list of glutInitErrorFunc). */
 #include <stdarg.h>
 

@@ -291,6 +291,58 @@ FGAPI void FGAPIENTRY glutPassiveMotionFunc (void (*callback)(int, int));
 /* State */
 FGAPI int FGAPIENTRY glutGet (GLenum query);
 
+/* Windows (more) */
+FGAPI void FGAPIENTRY glutDestroyWindow (int window);
+FGAPI void FGAPIENTRY glutSetWindow (int window);
+FGAPI void FGAPIENTRY glutSetWindowTitle (const char* title);
+FGAPI void FGAPIENTRY glutSetIconTitle (const char* title);
+FGAPI void FGAPIENTRY glutReshapeWindow (int width, int height);
+FGAPI void FGAPIENTRY glutPositionWindow (int x, int y);
+FGAPI void FGAPIENTRY glutShowWindow (void);
+FGAPI void FGAPIENTRY glutHideWindow (void);
+FGAPI void FGAPIENTRY glutIconifyWindow (void);
+FGAPI void FGAPIENTRY glutPushWindow (void);
+FGAPI void FGAPIENTRY glutPopWindow (void);
+FGAPI void FGAPIENTRY glutFullScreen (void);
+
+/* Display (more) */
+FGAPI void FGAPIENTRY glutPostWindowRedisplay (int window);
+
+/* Mouse cursor */
+FGAPI void FGAPIENTRY glutWarpPointer (int x, int y);
+FGAPI void FGAPIENTRY glutSetCursor (int cursor);
+
+/* Menus */
+FGAPI int FGAPIENTRY glutCreateMenu (void (* callback)( int menu ));
+FGAPI void FGAPIENTRY glutDestroyMenu (int menu);
+FGAPI int FGAPIENTRY glutGetMenu (void);
+FGAPI void FGAPIENTRY glutSetMenu (int menu);
+FGAPI void FGAPIENTRY glutAddMenuEntry (const char* label, int value);
+FGAPI void FGAPIENTRY glutAddSubMenu (const char* label, int subMenu);
+FGAPI void FGAPIENTRY glutChangeToMenuEntry (int item, const char* label, int value);
+FGAPI void FGAPIENTRY glutChangeToSubMenu (int item, const char* label, int value);
+FGAPI void FGAPIENTRY glutRemoveMenuItem (int item);
+FGAPI void FGAPIENTRY glutAttachMenu (int button);
+FGAPI void FGAPIENTRY glutDetachMenu (int button);
+
+/* Callbacks (more) */
+FGAPI void FGAPIENTRY glutTimerFunc (unsigned int time, void (* callback)( int ), int value);
+FGAPI void FGAPIENTRY glutKeyboardUpFunc (void (* callback)( unsigned char, int, int ));
+FGAPI void FGAPIENTRY glutSpecialUpFunc (void (* callback)( int, int, int ));
+FGAPI void FGAPIENTRY glutEntryFunc (void (* callback)( int ));
+FGAPI void FGAPIENTRY glutVisibilityFunc (void (* callback)( int ));
+FGAPI void FGAPIENTRY glutWindowStatusFunc (void (* callback)( int ));
+FGAPI void FGAPIENTRY glutMenuStatusFunc (void (* callback)( int, int, int ));
+FGAPI void FGAPIENTRY glutMenuStateFunc (void (* callback)( int ));
+
+/* State (more) */
+FGAPI int FGAPIENTRY glutDeviceGet (GLenum query);
+FGAPI int FGAPIENTRY glutGetModifiers (void);
+
+/* Keyboard repeat */
+FGAPI void FGAPIENTRY glutIgnoreKeyRepeat (int ignore);
+FGAPI void FGAPIENTRY glutSetKeyRepeat (int repeatMode);
+
 /* Geometry */
 FGAPI void FGAPIENTRY glutWireCube (double size);
 FGAPI void FGAPIENTRY glutSolidCube (double size);

@@ -1,12 +1,13 @@
 //! GLUT entry points. The GLUT state ([`Glut`]) is thread-local here with the C callbacks;
-//! [`glutMainLoop`] asks it what to do next and calls user code with no borrow held, so
-//! callbacks may call any GL or GLUT function.
+//! the main loop ([`glutMainLoop`], [`glutMainLoopEvent`]) asks it what to do next and calls
+//! user code with no borrow held, so callbacks may call any GL or GLUT function.
 
 use std::cell::RefCell;
+use std::collections::HashMap;
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint};
 
 use super::{call, entry, swap_current, with_ctx};
-use crate::glut::{self, Action, Capture, FrameEnd, Glut, WindowCallbacks, shapes};
+use crate::glut::{self, Action, Capture, FrameEnd, Glut, OnClose, WindowCallbacks, shapes};
 
 type DisplayFn = extern "C" fn();
 type ReshapeFn = extern "C" fn(c_int, c_int);
@@ -14,6 +15,8 @@ type KeyboardFn = extern "C" fn(c_uchar, c_int, c_int);
 type SpecialFn = extern "C" fn(c_int, c_int, c_int);
 type MouseFn = extern "C" fn(c_int, c_int, c_int, c_int);
 type MotionFn = extern "C" fn(c_int, c_int);
+type IntFn = extern "C" fn(c_int);
+type MenuStatusFn = extern "C" fn(c_int, c_int, c_int);
 
 /// A window's C callbacks.
 #[derive(Default, Clone, Copy)]
@@ -21,15 +24,25 @@ pub struct CCallbacks {
     display: Option<DisplayFn>,
     reshape: Option<ReshapeFn>,
     keyboard: Option<KeyboardFn>,
+    keyboard_up: Option<KeyboardFn>,
     special: Option<SpecialFn>,
+    special_up: Option<SpecialFn>,
     mouse: Option<MouseFn>,
+    wheel: Option<MouseFn>,
     motion: Option<MotionFn>,
     passive_motion: Option<MotionFn>,
+    entry: Option<IntFn>,
+    visibility: Option<IntFn>,
+    window_status: Option<IntFn>,
+    close: Option<DisplayFn>,
 }
 
 impl WindowCallbacks for CCallbacks {
     fn has_display(&self) -> bool {
         self.display.is_some()
+    }
+    fn has_wheel(&self) -> bool {
+        self.wheel.is_some()
     }
 }
 
@@ -37,11 +50,19 @@ impl WindowCallbacks for CCallbacks {
 struct State {
     glut: Glut<CCallbacks>,
     idle: Option<DisplayFn>,
+    /// Pending timers by id: callback and value.
+    timers: HashMap<u64, (IntFn, c_int)>,
+    /// Menu callbacks by menu id.
+    menu_fns: HashMap<i32, IntFn>,
+    menu_status: Option<MenuStatusFn>,
+    menu_state: Option<IntFn>,
+    /// `glutGetModifiers` inside an input callback.
+    modifiers: Option<i32>,
 }
 
 thread_local! {
     static STATE: RefCell<State> = RefCell::new(State::default());
-    /// glutMainLoop is running (it never returns).
+    /// glutMainLoop is running.
     static IN_MAIN_LOOP: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
@@ -60,6 +81,45 @@ fn fatal(msg: &str) -> ! {
 fn warn(msg: &str) {
     let program = with_state(|s| s.glut.program.clone());
     eprintln!("softgl ({program}): WARNING: {msg}");
+}
+
+/// freeglut's rule for most calls: glutInit first.
+fn require_init(name: &str) {
+    if !with_state(|s| s.glut.initialized) {
+        fatal(&format!(
+            "Function <{name}> called without first calling 'glutInit'."
+        ));
+    }
+}
+
+/// freeglut's rule for window calls: a current window.
+fn require_window(name: &str) {
+    require_init(name);
+    if with_state(|s| s.glut.current_window().is_none()) {
+        fatal(&format!(
+            "Function <{name}> called with no current window defined."
+        ));
+    }
+}
+
+/// The current menu, or a fatal error as freeglut's.
+fn require_menu(name: &str) {
+    require_init(name);
+    if with_state(|s| s.glut.menu(s.glut.current_menu).is_none()) {
+        fatal(&format!(
+            "Function <{name}> called with no current menu defined."
+        ));
+    }
+}
+
+/// A C string argument (NULL: empty).
+fn text(p: *const c_char) -> String {
+    if p.is_null() {
+        String::new()
+    } else {
+        // SAFETY: GLUT's string arguments are NUL-terminated C strings.
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    }
 }
 
 /// Makes window `id` current: its context becomes the thread's current context. A softgl
@@ -102,6 +162,16 @@ pub(crate) fn resume_current_window() {
     set_current(with_state(|s| s.glut.current));
 }
 
+/// Destroys window `id` with its context.
+fn destroy_window(id: i32) {
+    let is_current = with_state(|s| s.glut.current == id && s.glut.window(id).is_some());
+    if is_current {
+        park_current_window();
+    }
+    let gone = with_state(|s| s.glut.destroy_window(id));
+    drop(gone);
+}
+
 /// Sets a callback of the current window (GLUT: callbacks belong to the current window).
 fn set_callback(name: &str, f: impl FnOnce(&mut CCallbacks)) {
     let ok = with_state(|s| match s.glut.current_window_mut() {
@@ -118,13 +188,23 @@ fn set_callback(name: &str, f: impl FnOnce(&mut CCallbacks)) {
     }
 }
 
+/// Writes window `window`'s current frame to `path`.
+fn write_frame(window: i32, path: &std::path::Path) -> Result<(), String> {
+    set_current(window);
+    let result = with_ctx(|ctx| Some(ctx.framebuffer().write_image(path)));
+    match result {
+        Some(Ok(())) => Ok(()),
+        Some(Err(e)) => Err(format!("cannot write {}: {e}", path.display())),
+        None => Err("nothing to capture: no current window".into()),
+    }
+}
+
 /// Writes a captured frame and exits 0 (the capture contract), or exits 1 on failure.
 fn write_capture(c: &Capture) -> ! {
     resume_current_window(); // the window's frame, not a softgl context's
-    let result = with_ctx(|ctx| Some(ctx.framebuffer().write_image(&c.path)));
-    // (None: no current context.)
-    match result {
-        Some(Ok(())) => {
+    let window = with_state(|s| s.glut.current);
+    match write_frame(window, &c.path) {
+        Ok(()) => {
             if !c.explicit {
                 eprintln!(
                     "softgl: headless run: wrote frame {} to {}",
@@ -134,29 +214,29 @@ fn write_capture(c: &Capture) -> ! {
             }
             std::process::exit(0);
         }
-        Some(Err(e)) => {
-            eprintln!("softgl: cannot write {}: {e}", c.path.display());
-            std::process::exit(1);
-        }
-        None => {
-            eprintln!("softgl: nothing to capture: no current window");
+        Err(e) => {
+            eprintln!("softgl: {e}");
             std::process::exit(1);
         }
     }
 }
 
-/// Called at every glutSwapBuffers, glFlush and glFinish: counts frames, captures.
+/// Called at every glutSwapBuffers, glFlush and glFinish: shows the frame, counts it,
+/// captures.
 pub(crate) fn frame_end(kind: FrameEnd) {
     if super::softgl::is_current() {
         return; // a softgl offscreen context's glFlush: no window's frame
     }
     // Without a window there is no context and no frame (GL calls made before
     // glutCreateWindow do nothing).
-    let capture = with_state(|s| {
-        s.glut.current_window()?;
-        s.glut.frame_end(kind)
+    if !with_state(|s| s.glut.ends_frame(kind)) {
+        return;
+    }
+    with_ctx(|c| {
+        let fb = c.framebuffer();
+        with_state(|s| s.glut.present(fb));
     });
-    if let Some(c) = capture {
+    if let Some(c) = with_state(|s| s.glut.frame_end(kind)) {
         write_capture(&c);
     }
 }
@@ -290,6 +370,23 @@ thread_local! {
     static SHAPES: RefCell<Vec<(ShapeKey, std::rc::Rc<Vec<shapes::Batch>>)>> = const { RefCell::new(Vec::new()) };
 }
 
+/// The window system for glutInit: none with `SOFTGL_HEADLESS` set (to anything but 0)
+/// or without the `window` feature; otherwise a real one if a display can be opened.
+fn open_backend() -> Option<Box<dyn glut::backend::Backend>> {
+    let forced = std::env::var_os("SOFTGL_HEADLESS").is_some_and(|v| !v.is_empty() && v != "0");
+    if forced {
+        return None;
+    }
+    #[cfg(feature = "window")]
+    {
+        glut::window::open()
+    }
+    #[cfg(not(feature = "window"))]
+    {
+        None
+    }
+}
+
 entry! {
     fn glutInit(argcp: *mut c_int, argv: *mut *mut c_char) {
         if with_state(|s| s.glut.initialized) {
@@ -297,8 +394,11 @@ entry! {
             return;
         }
         let argv0 = parse_args(argcp, argv);
-        if let Err(e) = with_state(|s| s.glut.init(argv0.as_deref())) {
-            fatal(&e);
+        let backend = open_backend();
+        if let Err(e) = with_state(|s| s.glut.init(argv0.as_deref(), backend)) {
+            let program = with_state(|s| s.glut.program.clone());
+            eprintln!("softgl ({program}): ERROR: {}", e.message);
+            std::process::exit(e.status);
         }
     }
     fn glutInitDisplayMode(mode: c_uint) {
@@ -313,28 +413,133 @@ entry! {
         }
     }
     fn glutCreateWindow(title: *const c_char) -> c_int {
-        if !with_state(|s| s.glut.initialized) {
-            fatal("Function <glutCreateWindow> called without first calling 'glutInit'.");
-        }
-        let title = if title.is_null() {
-            String::new()
-        } else {
-            // SAFETY: title is a NUL-terminated C string.
-            unsafe { CStr::from_ptr(title) }.to_string_lossy().into_owned()
-        };
-        let id = with_state(|s| {
-            let (id, ctx) = s.glut.create_window(&title);
+        require_init("glutCreateWindow");
+        let title = text(title);
+        let made = with_state(|s| {
+            let (id, ctx) = s.glut.create_window(&title)?;
             if let Some(w) = s.glut.window_mut(id) {
                 w.ctx = Some(ctx);
             }
-            id
+            Ok::<i32, String>(id)
         });
-        // The new window becomes current (its context moves from the window to CURRENT).
-        set_current(id);
-        id
+        match made {
+            Ok(id) => {
+                // The new window becomes current (its context moves from the window to CURRENT).
+                set_current(id);
+                id
+            }
+            Err(e) => fatal(&format!("glutCreateWindow: the window system refused a window: {e}")),
+        }
+    }
+    fn glutDestroyWindow(window: c_int) {
+        require_init("glutDestroyWindow");
+        if with_state(|s| s.glut.window(window).is_none()) {
+            warn(&format!("glutDestroyWindow(): window ID {window} not found"));
+            return;
+        }
+        destroy_window(window);
     }
     fn glutGetWindow() -> c_int {
         with_state(|s| s.glut.current)
+    }
+    fn glutSetWindow(window: c_int) {
+        require_init("glutSetWindow");
+        if with_state(|s| s.glut.window(window).is_none()) {
+            warn(&format!("glutSetWindow(): window ID {window} not found; ignored"));
+            return;
+        }
+        set_current(window);
+    }
+    fn glutSetWindowTitle(title: *const c_char) {
+        require_window("glutSetWindowTitle");
+        let t = text(title);
+        with_state(|s| s.glut.set_title(&t));
+    }
+    fn glutSetIconTitle(title: *const c_char) {
+        // Icon titles: a documented no-op (neither winit nor today's desktops show them).
+        require_window("glutSetIconTitle");
+        let _ = title;
+    }
+    fn glutReshapeWindow(width: c_int, height: c_int) {
+        require_window("glutReshapeWindow");
+        if width <= 0 || height <= 0 {
+            warn(&format!("glutReshapeWindow({width}, {height}): sizes must be positive; ignored"));
+            return;
+        }
+        let (w, h) = (width.min(MAX_WINDOW_DIM), height.min(MAX_WINDOW_DIM));
+        with_state(|s| s.glut.reshape_window(w, h));
+    }
+    fn glutPositionWindow(x: c_int, y: c_int) {
+        require_window("glutPositionWindow");
+        with_state(|s| s.glut.position_window(x, y));
+    }
+    fn glutFullScreen() {
+        require_window("glutFullScreen");
+        with_state(|s| s.glut.full_screen(true));
+    }
+    fn glutLeaveFullScreen() {
+        require_window("glutLeaveFullScreen");
+        with_state(|s| s.glut.full_screen(false));
+    }
+    fn glutFullScreenToggle() {
+        require_window("glutFullScreenToggle");
+        with_state(|s| {
+            let on = !s.glut.is_full_screen();
+            s.glut.full_screen(on)
+        });
+    }
+    fn glutShowWindow() {
+        require_window("glutShowWindow");
+        with_state(|s| s.glut.show_window(true, false));
+    }
+    fn glutHideWindow() {
+        require_window("glutHideWindow");
+        with_state(|s| s.glut.show_window(false, false));
+    }
+    fn glutIconifyWindow() {
+        require_window("glutIconifyWindow");
+        with_state(|s| s.glut.show_window(false, true));
+    }
+    fn glutPushWindow() {
+        // Stacking order: a documented no-op (winit has no raise/lower).
+        require_window("glutPushWindow");
+    }
+    fn glutPopWindow() {
+        // Stacking order: a documented no-op (winit has no raise/lower).
+        require_window("glutPopWindow");
+    }
+    fn glutSetCursor(cursor: c_int) {
+        require_window("glutSetCursor");
+        with_state(|s| s.glut.set_cursor(cursor));
+    }
+    fn glutWarpPointer(x: c_int, y: c_int) {
+        require_window("glutWarpPointer");
+        with_state(|s| s.glut.warp_pointer(x, y));
+    }
+    fn glutIgnoreKeyRepeat(ignore: c_int) {
+        require_window("glutIgnoreKeyRepeat");
+        with_state(|s| {
+            if let Some(w) = s.glut.current_window_mut() {
+                w.ignore_key_repeat = ignore != 0;
+            }
+        });
+    }
+    fn glutSetKeyRepeat(mode: c_int) {
+        require_init("glutSetKeyRepeat");
+        if !(0..=2).contains(&mode) {
+            warn(&format!("glutSetKeyRepeat(): invalid mode {mode}; ignored"));
+            return;
+        }
+        with_state(|s| s.glut.key_repeat = mode);
+    }
+    fn glutGetModifiers() -> c_int {
+        match with_state(|s| s.modifiers) {
+            Some(m) => m,
+            None => {
+                warn("glutGetModifiers() called outside an input callback");
+                -1
+            }
+        }
     }
     fn glutDisplayFunc(f: Option<DisplayFn>) {
         if f.is_none() {
@@ -348,11 +553,20 @@ entry! {
     fn glutKeyboardFunc(f: Option<KeyboardFn>) {
         set_callback("glutKeyboardFunc", |c| c.keyboard = f);
     }
+    fn glutKeyboardUpFunc(f: Option<KeyboardFn>) {
+        set_callback("glutKeyboardUpFunc", |c| c.keyboard_up = f);
+    }
     fn glutSpecialFunc(f: Option<SpecialFn>) {
         set_callback("glutSpecialFunc", |c| c.special = f);
     }
+    fn glutSpecialUpFunc(f: Option<SpecialFn>) {
+        set_callback("glutSpecialUpFunc", |c| c.special_up = f);
+    }
     fn glutMouseFunc(f: Option<MouseFn>) {
         set_callback("glutMouseFunc", |c| c.mouse = f);
+    }
+    fn glutMouseWheelFunc(f: Option<MouseFn>) {
+        set_callback("glutMouseWheelFunc", |c| c.wheel = f);
     }
     fn glutMotionFunc(f: Option<MotionFn>) {
         set_callback("glutMotionFunc", |c| c.motion = f);
@@ -360,11 +574,43 @@ entry! {
     fn glutPassiveMotionFunc(f: Option<MotionFn>) {
         set_callback("glutPassiveMotionFunc", |c| c.passive_motion = f);
     }
+    fn glutEntryFunc(f: Option<IntFn>) {
+        set_callback("glutEntryFunc", |c| c.entry = f);
+    }
+    fn glutVisibilityFunc(f: Option<IntFn>) {
+        set_callback("glutVisibilityFunc", |c| c.visibility = f);
+    }
+    fn glutWindowStatusFunc(f: Option<IntFn>) {
+        set_callback("glutWindowStatusFunc", |c| c.window_status = f);
+    }
+    fn glutCloseFunc(f: Option<DisplayFn>) {
+        set_callback("glutCloseFunc", |c| c.close = f);
+    }
+    fn glutWMCloseFunc(f: Option<DisplayFn>) {
+        set_callback("glutWMCloseFunc", |c| c.close = f);
+    }
     fn glutIdleFunc(f: Option<DisplayFn>) {
         with_state(|s| {
             s.idle = f;
             s.glut.has_idle = f.is_some();
         });
+    }
+    fn glutTimerFunc(ms: c_uint, f: Option<IntFn>, value: c_int) {
+        require_init("glutTimerFunc");
+        let Some(f) = f else {
+            warn("glutTimerFunc(): NULL callback; ignored");
+            return;
+        };
+        with_state(|s| {
+            let id = s.glut.add_timer(ms);
+            s.timers.insert(id, (f, value));
+        });
+    }
+    fn glutMenuStatusFunc(f: Option<MenuStatusFn>) {
+        with_state(|s| s.menu_status = f);
+    }
+    fn glutMenuStateFunc(f: Option<IntFn>) {
+        with_state(|s| s.menu_state = f);
     }
     fn glutPostRedisplay() {
         let ok = with_state(|s| {
@@ -376,10 +622,16 @@ entry! {
             fatal("Function <glutPostRedisplay> called with no current window defined.");
         }
     }
+    fn glutPostWindowRedisplay(window: c_int) {
+        with_state(|s| {
+            if let Some(w) = s.glut.window_mut(window) {
+                w.needs_display = true;
+            }
+        });
+    }
     fn glutSwapBuffers() {
         resume_current_window(); // swaps the window's buffers, not a softgl context's
         call(|c| c.finish());
-        with_ctx(|c| with_state(|s| s.glut.present(c)));
         frame_end(FrameEnd::Swap);
     }
     fn glutGet(what: u32) -> c_int {
@@ -391,13 +643,180 @@ entry! {
             }
         }
     }
+    fn glutDeviceGet(what: u32) -> c_int {
+        match with_state(|s| s.glut.device_get(what)) {
+            Some(v) => v,
+            None => {
+                warn(&format!("glutDeviceGet(): missing enum handle {what}"));
+                -1
+            }
+        }
+    }
+    fn glutSetOption(what: u32, value: c_int) {
+        use glut::get;
+        use glut::get2;
+        with_state(|s| {
+            let g = &mut s.glut;
+            match what {
+                get2::ACTION_ON_WINDOW_CLOSE => {
+                    g.on_close = match value {
+                        0 => OnClose::Exit,
+                        1 => OnClose::MainLoopReturns,
+                        2 => OnClose::Continue,
+                        _ => return Err(format!("glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, {value}): invalid action; ignored")),
+                    };
+                }
+                get::INIT_WINDOW_X => g.init_pos.0 = value,
+                get::INIT_WINDOW_Y => g.init_pos.1 = value,
+                get::INIT_WINDOW_WIDTH if value > 0 => g.init_size.0 = value.min(MAX_WINDOW_DIM),
+                get::INIT_WINDOW_HEIGHT if value > 0 => g.init_size.1 = value.min(MAX_WINDOW_DIM),
+                get::INIT_DISPLAY_MODE => g.init_mode = value as u32,
+                // Accepted, without effect here (documented): one context kind, direct
+                // rendering, no multisampling, every motion event delivered.
+                get2::RENDERING_CONTEXT
+                | get2::DIRECT_RENDERING
+                | get2::MULTISAMPLE
+                | get2::SKIP_STALE_MOTION_EVENTS
+                | get2::GEOMETRY_VISUALIZE_NORMALS
+                | get2::STROKE_FONT_DRAW_JOIN_DOTS
+                | get2::ALLOW_NEGATIVE_WINDOW_POSITION
+                | get2::AUX
+                | get2::INIT_MAJOR_VERSION
+                | get2::INIT_MINOR_VERSION
+                | get2::INIT_FLAGS
+                | get2::INIT_PROFILE => {}
+                _ => return Err(format!("glutSetOption(): missing enum handle {what}")),
+            }
+            Ok(())
+        })
+        .unwrap_or_else(|e| warn(&e));
+    }
     fn glutMainLoop() {
+        require_init("glutMainLoop");
         // GLUT 3: "should be called at most once"; called again from a callback it would
         // recurse without end (a stack overflow once a callback posts a redisplay).
         if IN_MAIN_LOOP.with(|m| m.replace(true)) {
             fatal("Function <glutMainLoop> called from inside the main loop (call it once)");
         }
         main_loop();
+        IN_MAIN_LOOP.with(|m| m.set(false));
+        // freeglut: everything goes; with GLUT_ACTION_EXIT the program ends here.
+        let exit = with_state(|s| s.glut.on_close == OnClose::Exit);
+        glut_exit();
+        if exit {
+            std::process::exit(0);
+        }
+    }
+    fn glutMainLoopEvent() {
+        require_init("glutMainLoopEvent");
+        check_windows();
+        with_state(|s| s.glut.start_loop());
+        loop {
+            let action = with_state(|s| s.glut.next_action(true));
+            match dispatch(action) {
+                Flow::Continue => {}
+                Flow::Leave | Flow::RoundDone => break,
+            }
+        }
+    }
+    fn glutLeaveMainLoop() {
+        with_state(|s| s.glut.leave_main_loop());
+    }
+    fn glutExit() {
+        glut_exit();
+    }
+    fn glutCreateMenu(f: Option<IntFn>) -> c_int {
+        require_init("glutCreateMenu");
+        with_state(|s| {
+            let id = s.glut.create_menu();
+            if let Some(f) = f {
+                s.menu_fns.insert(id, f);
+            }
+            id
+        })
+    }
+    fn glutDestroyMenu(menu: c_int) {
+        require_init("glutDestroyMenu");
+        let ok = with_state(|s| {
+            s.menu_fns.remove(&menu);
+            s.glut.destroy_menu(menu)
+        });
+        if !ok {
+            warn(&format!("glutDestroyMenu(): menu ID {menu} not found; ignored"));
+        }
+    }
+    fn glutGetMenu() -> c_int {
+        with_state(|s| s.glut.current_menu)
+    }
+    fn glutSetMenu(menu: c_int) {
+        require_init("glutSetMenu");
+        let ok = with_state(|s| {
+            let ok = s.glut.menu(menu).is_some();
+            if ok {
+                s.glut.current_menu = menu;
+            }
+            ok
+        });
+        if !ok {
+            warn(&format!("glutSetMenu(): menu ID {menu} not found; ignored"));
+        }
+    }
+    fn glutAddMenuEntry(label: *const c_char, value: c_int) {
+        require_menu("glutAddMenuEntry");
+        let label = text(label);
+        with_state(|s| {
+            if let Some(m) = s.glut.current_menu_mut() {
+                m.items.push(glut::menu::Item { label, kind: glut::menu::ItemKind::Entry(value) });
+            }
+        });
+    }
+    fn glutAddSubMenu(label: *const c_char, submenu: c_int) {
+        require_menu("glutAddSubMenu");
+        let label = text(label);
+        change_item("glutAddSubMenu", None, label, glut::menu::ItemKind::Sub(submenu));
+    }
+    fn glutChangeToMenuEntry(item: c_int, label: *const c_char, value: c_int) {
+        require_menu("glutChangeToMenuEntry");
+        let label = text(label);
+        change_item("glutChangeToMenuEntry", Some(item), label, glut::menu::ItemKind::Entry(value));
+    }
+    fn glutChangeToSubMenu(item: c_int, label: *const c_char, submenu: c_int) {
+        require_menu("glutChangeToSubMenu");
+        let label = text(label);
+        change_item("glutChangeToSubMenu", Some(item), label, glut::menu::ItemKind::Sub(submenu));
+    }
+    fn glutRemoveMenuItem(item: c_int) {
+        require_menu("glutRemoveMenuItem");
+        let ok = with_state(|s| match s.glut.current_menu_mut() {
+            Some(m) if item >= 1 && item as usize <= m.items.len() => {
+                m.items.remove(item as usize - 1);
+                true
+            }
+            _ => false,
+        });
+        if !ok {
+            warn(&format!("glutRemoveMenuItem(): no item {item} in the current menu; ignored"));
+        }
+    }
+    fn glutAttachMenu(button: c_int) {
+        require_window("glutAttachMenu");
+        require_menu("glutAttachMenu");
+        if !(0..3).contains(&button) {
+            warn(&format!("glutAttachMenu(): invalid button {button}; ignored"));
+            return;
+        }
+        with_state(|s| {
+            let m = s.glut.current_menu;
+            s.glut.attach_menu(button, Some(m));
+        });
+    }
+    fn glutDetachMenu(button: c_int) {
+        require_window("glutDetachMenu");
+        if !(0..3).contains(&button) {
+            warn(&format!("glutDetachMenu(): invalid button {button}; ignored"));
+            return;
+        }
+        with_state(|s| s.glut.attach_menu(button, None));
     }
     fn glutSolidSphere(radius: f64, slices: c_int, stacks: c_int) {
         draw(0, [radius.to_bits(), slices as u64, stacks as u64, 0], || shapes::solid_sphere(radius, slices, stacks));
@@ -425,9 +844,58 @@ entry! {
     }
 }
 
-/// The main loop: reshape, display, idle as GLUT orders them; headless, it ends when the
-/// frame to capture is written, or when nothing more can happen.
-fn main_loop() {
+/// Adds (`item` None) or replaces item `item` (from 1) of the current menu.
+fn change_item(name: &str, item: Option<c_int>, label: String, kind: glut::menu::ItemKind) {
+    if let glut::menu::ItemKind::Sub(sub) = kind
+        && with_state(|s| s.glut.menu(sub).is_none())
+    {
+        warn(&format!("{name}(): submenu ID {sub} not found; ignored"));
+        return;
+    }
+    let ok = with_state(|s| {
+        let Some(m) = s.glut.current_menu_mut() else {
+            return false;
+        };
+        let new = glut::menu::Item { label, kind };
+        match item {
+            None => {
+                m.items.push(new);
+                true
+            }
+            Some(i) if i >= 1 && i as usize <= m.items.len() => {
+                m.items[i as usize - 1] = new;
+                true
+            }
+            Some(_) => false,
+        }
+    });
+    if !ok {
+        warn(&format!(
+            "{name}(): no item {} in the current menu; ignored",
+            item.unwrap_or(0)
+        ));
+    }
+}
+
+/// freeglut's `fgDeinitialize`: windows, menus, timers and callbacks go.
+fn glut_exit() {
+    let ids = with_state(|s| s.glut.window_ids());
+    for id in ids {
+        destroy_window(id);
+    }
+    with_state(|s| {
+        drop(s.glut.deinit());
+        s.idle = None;
+        s.timers.clear();
+        s.menu_fns.clear();
+        s.menu_status = None;
+        s.menu_state = None;
+        s.modifiers = None;
+    });
+}
+
+/// Every window has a display callback, and there is a window.
+fn check_windows() {
     let missing = with_state(|s| {
         s.glut
             .windows
@@ -442,36 +910,225 @@ fn main_loop() {
     if with_state(|s| s.glut.windows.is_empty()) {
         fatal("glutMainLoop called with no windows");
     }
+}
+
+/// The main loop: events, timers, reshape, display, idle as GLUT orders them; headless, it
+/// ends when the frame to capture is written, or when nothing more can happen.
+fn main_loop() {
+    check_windows();
+    with_state(|s| s.glut.start_loop());
     loop {
-        let action = with_state(|s| s.glut.next_action());
-        match action {
-            Action::Reshape {
-                window,
-                width,
-                height,
-            } => {
-                set_current(window);
-                let cb = with_state(|s| s.glut.window(window).and_then(|w| w.callbacks.reshape));
-                match cb {
-                    Some(f) => f(width, height),
-                    None => call(|c| c.viewport(0, 0, width, height)),
-                }
-            }
-            Action::Display { window } => {
-                set_current(window);
-                let cb = with_state(|s| s.glut.window(window).and_then(|w| w.callbacks.display));
-                if let Some(f) = cb {
-                    f();
-                }
-            }
-            Action::Idle => {
-                if let Some(f) = with_state(|s| s.idle) {
-                    f();
-                }
-            }
-            Action::Stall => stall(),
+        let action = with_state(|s| s.glut.next_action(false));
+        match dispatch(action) {
+            Flow::Continue | Flow::RoundDone => {}
+            Flow::Leave => return,
         }
     }
+}
+
+/// What the loop does after an action.
+enum Flow {
+    Continue,
+    Leave,
+    RoundDone,
+}
+
+/// Runs an input callback with `glutGetModifiers` answering `modifiers`.
+fn with_modifiers(modifiers: i32, f: impl FnOnce()) {
+    let before = with_state(|s| s.modifiers.replace(modifiers));
+    f();
+    with_state(|s| s.modifiers = before);
+}
+
+/// The callbacks of `window` (after making it current), if it still exists.
+fn callbacks_of(window: i32) -> Option<CCallbacks> {
+    set_current(window);
+    with_state(|s| s.glut.window(window).map(|w| w.callbacks))
+}
+
+/// Carries out one action of the main loop.
+fn dispatch(action: Action) -> Flow {
+    match action {
+        Action::Reshape {
+            window,
+            width,
+            height,
+        } => {
+            let Some(cb) = callbacks_of(window) else {
+                return Flow::Continue;
+            };
+            with_ctx(|c| {
+                let cfg = c.config();
+                if (cfg.width, cfg.height) != (width as u32, height as u32) {
+                    c.resize(width as u32, height as u32);
+                }
+            });
+            match cb.reshape {
+                Some(f) => f(width, height),
+                None => call(|c| c.viewport(0, 0, width, height)),
+            }
+        }
+        Action::Display { window } => {
+            if let Some(f) = callbacks_of(window).and_then(|c| c.display) {
+                f();
+            }
+        }
+        Action::Idle => {
+            if let Some(f) = with_state(|s| s.idle) {
+                f();
+            }
+        }
+        Action::Keyboard {
+            window,
+            key,
+            up,
+            x,
+            y,
+            modifiers,
+        } => {
+            let cb = callbacks_of(window).and_then(|c| if up { c.keyboard_up } else { c.keyboard });
+            if let Some(f) = cb {
+                with_modifiers(modifiers, || f(key, x, y));
+            }
+        }
+        Action::Special {
+            window,
+            key,
+            up,
+            x,
+            y,
+            modifiers,
+        } => {
+            let cb = callbacks_of(window).and_then(|c| if up { c.special_up } else { c.special });
+            if let Some(f) = cb {
+                with_modifiers(modifiers, || f(key, x, y));
+            }
+        }
+        Action::Mouse {
+            window,
+            button,
+            state,
+            x,
+            y,
+            modifiers,
+        } => {
+            if let Some(f) = callbacks_of(window).and_then(|c| c.mouse) {
+                with_modifiers(modifiers, || f(button, state, x, y));
+            }
+        }
+        Action::Wheel {
+            window,
+            wheel,
+            direction,
+            x,
+            y,
+            modifiers,
+        } => {
+            if let Some(f) = callbacks_of(window).and_then(|c| c.wheel) {
+                with_modifiers(modifiers, || f(wheel, direction, x, y));
+            }
+        }
+        Action::Motion { window, x, y } => {
+            if let Some(f) = callbacks_of(window).and_then(|c| c.motion) {
+                f(x, y);
+            }
+        }
+        Action::PassiveMotion { window, x, y } => {
+            if let Some(f) = callbacks_of(window).and_then(|c| c.passive_motion) {
+                f(x, y);
+            }
+        }
+        Action::Entry { window, state } => {
+            if let Some(f) = callbacks_of(window).and_then(|c| c.entry) {
+                f(state);
+            }
+        }
+        Action::WindowStatus { window, status } => {
+            let Some(cb) = callbacks_of(window) else {
+                return Flow::Continue;
+            };
+            if let Some(f) = cb.window_status {
+                f(status);
+            }
+            if let Some(f) = cb.visibility {
+                let hidden =
+                    status == glut::status::HIDDEN || status == glut::status::FULLY_COVERED;
+                f(c_int::from(!hidden));
+            }
+        }
+        Action::Timer { id } => {
+            if let Some((f, value)) = with_state(|s| s.timers.remove(&id)) {
+                f(value);
+            }
+        }
+        Action::MenuStatus {
+            window,
+            status,
+            x,
+            y,
+        } => {
+            if callbacks_of(window).is_none() {
+                return Flow::Continue;
+            }
+            let (full, simple) = with_state(|s| (s.menu_status, s.menu_state));
+            if let Some(f) = full {
+                f(status, x, y);
+            } else if let Some(f) = simple {
+                f(status);
+            }
+        }
+        Action::Menu {
+            window,
+            menu,
+            value,
+        } => {
+            if callbacks_of(window).is_none() {
+                return Flow::Continue;
+            }
+            let f = with_state(|s| {
+                s.glut.current_menu = menu;
+                s.menu_fns.get(&menu).copied()
+            });
+            if let Some(f) = f {
+                f(value);
+            }
+        }
+        Action::Close { window } => {
+            let Some(cb) = callbacks_of(window) else {
+                return Flow::Continue;
+            };
+            if let Some(f) = cb.close {
+                f();
+            }
+            if with_state(|s| s.glut.closed()) {
+                glut_exit();
+                std::process::exit(0);
+            }
+            destroy_window(window);
+        }
+        Action::Capture { window, path } => {
+            if let Err(e) = write_frame(window, &path) {
+                eprintln!("softgl: SOFTGL_EVENTS capture: {e}");
+                std::process::exit(1);
+            }
+        }
+        Action::ScriptDone => match with_state(|s| s.glut.final_capture()) {
+            Ok(Some(c)) => write_capture(&c),
+            Ok(None) => std::process::exit(0),
+            Err(e) => {
+                eprintln!("softgl: {e}");
+                std::process::exit(1);
+            }
+        },
+        Action::ScriptError(msg) => {
+            eprintln!("softgl: {msg}");
+            std::process::exit(2);
+        }
+        Action::Leave => return Flow::Leave,
+        Action::RoundDone => return Flow::RoundDone,
+        Action::Stall => stall(),
+    }
+    Flow::Continue
 }
 
 /// Headless and nothing left to do: write what there is, or say why not.
@@ -485,9 +1142,12 @@ fn stall() -> ! {
         // The program drew but never ended a frame (no swap, no flush): show what it drew.
         write_capture(&c);
     }
-    let displays = with_state(|s| s.glut.displays_without_frame);
+    let (displays, timers) =
+        with_state(|s| (s.glut.displays_without_frame, s.glut.timers_without_frame));
     let why = if displays >= glut::MAX_DISPLAYS_WITHOUT_FRAME {
         format!("it displayed {displays} times without ending a frame")
+    } else if timers > glut::MAX_TIMERS_WITHOUT_FRAME {
+        "its timers stopped producing frames".to_string()
     } else if has_idle {
         "its idle callback stopped producing frames".to_string()
     } else {

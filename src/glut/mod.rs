@@ -1,17 +1,29 @@
-//! GLUT in safe Rust: windows, display modes, the main loop's decisions, frame counting
-//! and headless capture. The C layer (`ffi/glut.rs`) owns the callbacks (C function
-//! pointers) and calls them; this module decides *what* happens next ([`Glut::next_action`]),
-//! so the loop itself holds no borrow while user code runs.
+//! GLUT in safe Rust: windows, display modes, input, timers, menus, the main loop's
+//! decisions, frame counting and headless capture. The C layer (`ffi/glut.rs`) owns the
+//! callbacks (C function pointers) and calls them; this module decides *what* happens next
+//! ([`Glut::next_action`]), so the loop itself holds no borrow while user code runs.
 //!
-//! Backends: this issue has the headless one only; a window backend plugs in at
-//! [`Glut::present`] and as a source of events in [`Glut::next_action`].
+//! Input comes from a window system ([`backend::Backend`]; [`window`] with the `window`
+//! feature) or from a `SOFTGL_EVENTS` script ([`script`]); both become [`event::Event`]s,
+//! which [`Glut::translate`] turns into callbacks by GLUT's rules (motion or passive
+//! motion, wheel as buttons 3/4, menu buttons, key repeat).
 
+pub mod backend;
+pub mod clock;
+pub mod event;
+pub mod menu;
+pub mod script;
 pub mod shapes;
+#[cfg(feature = "window")]
+pub mod window;
 
 use std::path::PathBuf;
-use std::time::Instant;
 
 use crate::context::{Context, ContextConfig};
+use backend::{Backend, WindowSpec};
+use clock::{Clock, FRAME_MS, Timers};
+use event::{Event, Input, Key, special};
+use menu::{ItemKind, Menu, MenuOutcome, OpenMenu};
 
 /// `GLUT_DOUBLE`
 pub const GLUT_DOUBLE: u32 = 0x0002;
@@ -75,6 +87,56 @@ pub mod get {
     pub const ELAPSED_TIME: u32 = 0x02BC;
 }
 
+/// More glutGet / glutDeviceGet / glutSetOption names.
+#[allow(missing_docs)]
+pub mod get2 {
+    pub const ACTION_ON_WINDOW_CLOSE: u32 = 0x01F9;
+    pub const RENDERING_CONTEXT: u32 = 0x01FD;
+    pub const DIRECT_RENDERING: u32 = 0x01FE;
+    pub const INIT_MAJOR_VERSION: u32 = 0x0200;
+    pub const INIT_MINOR_VERSION: u32 = 0x0201;
+    pub const INIT_FLAGS: u32 = 0x0202;
+    pub const INIT_PROFILE: u32 = 0x0203;
+    pub const SKIP_STALE_MOTION_EVENTS: u32 = 0x0204;
+    pub const GEOMETRY_VISUALIZE_NORMALS: u32 = 0x0205;
+    pub const STROKE_FONT_DRAW_JOIN_DOTS: u32 = 0x0206;
+    pub const ALLOW_NEGATIVE_WINDOW_POSITION: u32 = 0x0207;
+    pub const MULTISAMPLE: u32 = 0x0080;
+    pub const AUX: u32 = 0x1000;
+    pub const HAS_KEYBOARD: u32 = 0x0258;
+    pub const HAS_MOUSE: u32 = 0x0259;
+    pub const NUM_MOUSE_BUTTONS: u32 = 0x025D;
+    pub const DEVICE_IGNORE_KEY_REPEAT: u32 = 0x0262;
+    pub const DEVICE_KEY_REPEAT: u32 = 0x0263;
+    pub const JOYSTICK_POLL_RATE: u32 = 0x0268;
+    pub const HAS_OVERLAY: u32 = 0x0322;
+}
+
+/// `GLUT_ACTION_EXIT`, `GLUT_ACTION_GLUTMAINLOOP_RETURNS`, `GLUT_ACTION_CONTINUE_EXECUTION`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OnClose {
+    /// The program exits (GLUT's behaviour, freeglut's default).
+    Exit,
+    /// `glutMainLoop` returns.
+    MainLoopReturns,
+    /// The window closes; the program goes on (glutMainLoop returns when none is left).
+    Continue,
+}
+
+/// `GLUT_KEY_REPEAT_OFF` / `_ON` / `_DEFAULT`.
+pub const KEY_REPEAT_OFF: i32 = 0;
+/// `GLUT_KEY_REPEAT_DEFAULT`
+pub const KEY_REPEAT_DEFAULT: i32 = 2;
+
+/// `GLUT_FULLY_RETAINED` etc.
+#[allow(missing_docs)]
+pub mod status {
+    pub const HIDDEN: i32 = 0;
+    pub const FULLY_RETAINED: i32 = 1;
+    pub const PARTIALLY_RETAINED: i32 = 2;
+    pub const FULLY_COVERED: i32 = 3;
+}
+
 /// The screen size reported headless.
 pub const HEADLESS_SCREEN: (i32, i32) = (1920, 1080);
 
@@ -96,33 +158,37 @@ pub struct Capture {
     pub frame: u64,
     /// Whether the path was given (otherwise it is the default `<program>.png`).
     pub explicit: bool,
+    /// Whether the frame number was given.
+    pub frame_explicit: bool,
 }
 
 impl Capture {
     /// Reads the environment. `program` names the default output file. An unparsable
     /// frame number is an error message.
     pub fn from_env(program: &str) -> Result<Capture, String> {
-        let frame = match std::env::var("SOFTGL_CAPTURE_FRAME") {
+        let (frame, frame_explicit) = match std::env::var("SOFTGL_CAPTURE_FRAME") {
             Ok(s) => match s.trim().parse::<u64>() {
-                Ok(n) if n >= 1 => n,
+                Ok(n) if n >= 1 => (n, true),
                 _ => {
                     return Err(format!(
                         "SOFTGL_CAPTURE_FRAME must be a frame number from 1, not '{s}'"
                     ));
                 }
             },
-            Err(_) => 1,
+            Err(_) => (1, false),
         };
         Ok(match std::env::var_os("SOFTGL_CAPTURE") {
             Some(p) if !p.is_empty() => Capture {
                 path: PathBuf::from(p),
                 frame,
                 explicit: true,
+                frame_explicit,
             },
             _ => Capture {
                 path: PathBuf::from(format!("{program}.png")),
                 frame,
                 explicit: false,
+                frame_explicit,
             },
         })
     }
@@ -149,13 +215,34 @@ pub struct Window<W> {
     pub needs_display: bool,
     /// A reshape is pending (set at creation, as GLUT calls reshape before the first display).
     pub needs_reshape: bool,
+    /// A window status to report (`status::*`), before the next display.
+    pub status_pending: Option<i32>,
+    /// Shown (not hidden by `glutHideWindow`).
+    pub visible: bool,
+    /// Mouse buttons held (bit per GLUT button).
+    pub buttons: u32,
+    /// The pointer's last position in the window.
+    pub pointer: (i32, i32),
+    /// Menus attached to the left, middle and right buttons (0: none).
+    pub menus: [i32; 3],
+    /// `glutIgnoreKeyRepeat`.
+    pub ignore_key_repeat: bool,
+    /// `glutSetCursor`.
+    pub cursor: i32,
+    /// Full screen, with the position and size to go back to.
+    pub full_screen: Option<((i32, i32), (i32, i32))>,
+    /// The last frame shown (real windows only), to draw an open menu over.
+    pub frame: Vec<u32>,
+    /// The size of `frame`.
+    pub frame_size: (i32, i32),
 }
 
-/// What the main loop should do next.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// What the main loop should do next. Input actions carry the modifiers for
+/// `glutGetModifiers`.
+#[derive(Clone, Debug, PartialEq)]
 pub enum Action {
-    /// Make `window` current and call its reshape callback (or the default reshape,
-    /// `glViewport(0, 0, w, h)`).
+    /// Make `window` current, size its framebuffer to (width, height) and call its reshape
+    /// callback (or the default reshape, `glViewport(0, 0, w, h)`).
     Reshape {
         /// Window id.
         window: i32,
@@ -171,6 +258,145 @@ pub enum Action {
     },
     /// Call the idle callback.
     Idle,
+    /// Keyboard (or keyboard-up) callback.
+    Keyboard {
+        /// Window id.
+        window: i32,
+        /// The character.
+        key: u8,
+        /// Released (keyboard-up).
+        up: bool,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+        /// `glutGetModifiers`.
+        modifiers: i32,
+    },
+    /// Special (or special-up) callback.
+    Special {
+        /// Window id.
+        window: i32,
+        /// `GLUT_KEY_*`.
+        key: i32,
+        /// Released (special-up).
+        up: bool,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+        /// `glutGetModifiers`.
+        modifiers: i32,
+    },
+    /// Mouse callback.
+    Mouse {
+        /// Window id.
+        window: i32,
+        /// GLUT button.
+        button: i32,
+        /// `GLUT_DOWN` (0) or `GLUT_UP` (1).
+        state: i32,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+        /// `glutGetModifiers`.
+        modifiers: i32,
+    },
+    /// Mouse wheel callback (`glutMouseWheelFunc`).
+    Wheel {
+        /// Window id.
+        window: i32,
+        /// Wheel number (0 vertical).
+        wheel: i32,
+        /// +1 or -1.
+        direction: i32,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+        /// `glutGetModifiers`.
+        modifiers: i32,
+    },
+    /// Motion callback (a button held).
+    Motion {
+        /// Window id.
+        window: i32,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+    },
+    /// Passive motion callback.
+    PassiveMotion {
+        /// Window id.
+        window: i32,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+    },
+    /// Entry callback.
+    Entry {
+        /// Window id.
+        window: i32,
+        /// `GLUT_ENTERED` (1) or `GLUT_LEFT` (0).
+        state: i32,
+    },
+    /// Window status callback (and visibility callback, derived).
+    WindowStatus {
+        /// Window id.
+        window: i32,
+        /// `status::*`.
+        status: i32,
+    },
+    /// A timer fired: call the callback registered as `id`.
+    Timer {
+        /// Timer id (from [`Glut::add_timer`]).
+        id: u64,
+    },
+    /// Menu status callback.
+    MenuStatus {
+        /// Window id.
+        window: i32,
+        /// `GLUT_MENU_IN_USE` (1) or `GLUT_MENU_NOT_IN_USE` (0).
+        status: i32,
+        /// Pointer x.
+        x: i32,
+        /// Pointer y.
+        y: i32,
+    },
+    /// A menu entry was chosen: call menu `menu`'s callback with `value` (with `window`
+    /// and `menu` current).
+    Menu {
+        /// Window id.
+        window: i32,
+        /// Menu id.
+        menu: i32,
+        /// The entry's value.
+        value: i32,
+    },
+    /// The window is being closed: call its close callback, then [`Glut::closed`].
+    Close {
+        /// Window id.
+        window: i32,
+    },
+    /// Write `window`'s current frame to `path` (a script's `capture` step).
+    Capture {
+        /// Window id.
+        window: i32,
+        /// Output path.
+        path: PathBuf,
+    },
+    /// The script is done: write the capture if one is due ([`Glut::final_capture`]),
+    /// then exit 0.
+    ScriptDone,
+    /// The script cannot go on: print the message, exit 2.
+    ScriptError(String),
+    /// `glutMainLoop` returns.
+    Leave,
+    /// `glutMainLoopEvent`'s round is over.
+    RoundDone,
     /// Nothing can happen any more (headless, no pending work, no idle callback).
     Stall,
 }
@@ -179,7 +405,37 @@ pub enum Action {
 pub trait WindowCallbacks: Default {
     /// A display callback is registered.
     fn has_display(&self) -> bool;
+    /// A mouse wheel callback is registered (otherwise the wheel is buttons 3 and 4).
+    fn has_wheel(&self) -> bool {
+        false
+    }
 }
+
+/// Where the main loop is in its round: window-system events (or a script step), timers,
+/// reshapes and redisplays, then idle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Phase {
+    Events,
+    Timers,
+    Display,
+    Idle,
+}
+
+/// A running `SOFTGL_EVENTS` script.
+struct Script {
+    steps: std::collections::VecDeque<script::Numbered>,
+    /// Idle calls left of an `idle N` step.
+    idle_left: u32,
+    /// The end of a `wait` step.
+    wait_until: Option<u64>,
+    /// Timers fired in the current wait (a guard against timers that re-arm at 0 ms).
+    fired: u64,
+    /// The window input goes to (`window N`; 0: the first window still open).
+    window: i32,
+}
+
+/// Timers fired at one virtual time, with no frame, after which a run gives up.
+pub const MAX_TIMERS_WITHOUT_FRAME: u64 = 1_000_000;
 
 /// GLUT's state.
 pub struct Glut<W> {
@@ -201,8 +457,10 @@ pub struct Glut<W> {
     pub frames: u64,
     /// What to capture, once known (at glutInit).
     pub capture: Option<Capture>,
-    /// The clock's start (glutInit).
-    pub start: Instant,
+    /// The clock (virtual headless or with a script).
+    pub clock: Clock,
+    /// Pending timers.
+    pub timers: Timers,
     /// The idle callback is set.
     pub has_idle: bool,
     /// Idle calls since the last frame (a headless run whose idle callback never draws
@@ -211,6 +469,27 @@ pub struct Glut<W> {
     /// Display calls since the last frame (likewise, for a display callback that posts
     /// redisplays but never swaps or flushes).
     pub displays_without_frame: u64,
+    /// Timer callbacks since the last frame (likewise).
+    pub timers_without_frame: u64,
+    /// Menus by id - 1 (None once destroyed).
+    pub menus: Vec<Option<Menu>>,
+    /// The current menu (0: none).
+    pub current_menu: i32,
+    /// The menu open in a real window.
+    pub open_menu: Option<OpenMenu>,
+    /// `GLUT_ACTION_ON_WINDOW_CLOSE`.
+    pub on_close: OnClose,
+    /// `glutSetKeyRepeat`.
+    pub key_repeat: i32,
+    /// The window system (None: headless).
+    pub backend: Option<Box<dyn Backend>>,
+    script: Option<Script>,
+    phase: Phase,
+    queue: std::collections::VecDeque<Action>,
+    leave: bool,
+    displayed: bool,
+    /// glutMainLoopEvent ran its script step this round.
+    stepped: bool,
 }
 
 /// Idle calls without a frame after which a headless run gives up.
@@ -230,17 +509,45 @@ impl<W: WindowCallbacks> Default for Glut<W> {
             current: 0,
             frames: 0,
             capture: None,
-            start: Instant::now(),
+            clock: Clock::virtual_clock(),
+            timers: Timers::default(),
             has_idle: false,
             idle_without_frame: 0,
             displays_without_frame: 0,
+            timers_without_frame: 0,
+            menus: Vec::new(),
+            current_menu: 0,
+            open_menu: None,
+            on_close: OnClose::Exit,
+            key_repeat: KEY_REPEAT_DEFAULT,
+            backend: None,
+            script: None,
+            phase: Phase::Events,
+            queue: Default::default(),
+            leave: false,
+            displayed: false,
+            stepped: false,
         }
     }
 }
 
+/// How `glutInit` failed: the message and the exit status.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct InitError {
+    /// What is wrong.
+    pub message: String,
+    /// 2 for a malformed `SOFTGL_EVENTS`, 1 otherwise.
+    pub status: i32,
+}
+
 impl<W: WindowCallbacks> Glut<W> {
-    /// `glutInit`: records the program name from `argv[0]` and reads the capture settings.
-    pub fn init(&mut self, argv0: Option<&str>) -> Result<(), String> {
+    /// `glutInit`: records the program name from `argv[0]`, reads the capture settings and
+    /// the script, and takes the window system `backend` (None: headless).
+    pub fn init(
+        &mut self,
+        argv0: Option<&str>,
+        backend: Option<Box<dyn Backend>>,
+    ) -> Result<(), InitError> {
         if let Some(a) = argv0 {
             let base = a.rsplit(['/', '\\']).next().unwrap_or(a);
             let base = base.strip_suffix(".exe").unwrap_or(base);
@@ -248,18 +555,88 @@ impl<W: WindowCallbacks> Glut<W> {
                 self.program = base.to_string();
             }
         }
+        self.capture = Some(
+            Capture::from_env(&self.program).map_err(|message| InitError { message, status: 1 })?,
+        );
+        self.script = match std::env::var("SOFTGL_EVENTS") {
+            Ok(text) if !text.trim().is_empty() => {
+                let steps = script::parse_numbered(&text)
+                    .map_err(|message| InitError { message, status: 2 })?;
+                Some(Script {
+                    steps: steps.into(),
+                    idle_left: 0,
+                    wait_until: None,
+                    fired: 0,
+                    window: 0,
+                })
+            }
+            _ => None,
+        };
+        self.set_backend(backend);
         self.initialized = true;
-        self.start = Instant::now();
-        self.capture = Some(Capture::from_env(&self.program)?);
         Ok(())
     }
 
+    /// Sets the window system (None: headless) and the clock to go with it: virtual
+    /// headless or with a script, the wall clock otherwise.
+    pub fn set_backend(&mut self, backend: Option<Box<dyn Backend>>) {
+        self.backend = backend;
+        self.clock = if self.backend.is_none() || self.script.is_some() {
+            Clock::virtual_clock()
+        } else {
+            Clock::real()
+        };
+    }
+
+    /// Whether a script drives the input.
+    pub fn scripted(&self) -> bool {
+        self.script.is_some()
+    }
+
+    /// The frame whose end writes the capture and exits, if any: the given capture frame,
+    /// or frame 1 to `<program>.png` in a headless run with neither a capture path nor a
+    /// script. With a script and a path but no frame number, the capture is written when
+    /// the script ends instead ([`Glut::final_capture`]).
+    fn capture_frame(&self) -> Option<u64> {
+        let c = self.capture.as_ref()?;
+        if c.explicit {
+            (self.script.is_none() || c.frame_explicit).then_some(c.frame)
+        } else {
+            (self.backend.is_none() && self.script.is_none()).then_some(c.frame)
+        }
+    }
+
+    /// At the end of a script: the capture to write, if `SOFTGL_CAPTURE` was given without
+    /// a frame number; an error if it was given with one that never came.
+    pub fn final_capture(&self) -> Result<Option<Capture>, String> {
+        match &self.capture {
+            Some(c) if c.explicit && !c.frame_explicit => Ok(Some(c.clone())),
+            Some(c) if c.explicit && c.frame > self.frames => Err(format!(
+                "the script ended after {} frame(s); SOFTGL_CAPTURE_FRAME={} never came",
+                self.frames, c.frame
+            )),
+            _ => Ok(None),
+        }
+    }
+
     /// `glutCreateWindow`: a new window with the init size, position and mode, whose
-    /// context is returned to be made current. Returns (id, context).
-    pub fn create_window(&mut self, title: &str) -> (i32, Context) {
+    /// context is returned to be made current. Returns (id, context), or the window
+    /// system's error.
+    pub fn create_window(&mut self, title: &str) -> Result<(i32, Context), String> {
         let id = self.windows.len() as i32 + 1;
         let (w, h) = (self.init_size.0.max(1), self.init_size.1.max(1));
         let mode = self.init_mode;
+        let position = (self.init_pos.0 >= 0 && self.init_pos.1 >= 0).then_some(self.init_pos);
+        if let Some(b) = &mut self.backend {
+            b.create_window(
+                id,
+                &WindowSpec {
+                    title: title.to_string(),
+                    position,
+                    size: (w, h),
+                },
+            )?;
+        }
         let cfg = ContextConfig {
             width: w as u32,
             height: h as u32,
@@ -270,15 +647,50 @@ impl<W: WindowCallbacks> Glut<W> {
         self.windows.push(Some(Window {
             id,
             title: title.to_string(),
-            pos: (self.init_pos.0.max(0), self.init_pos.1.max(0)),
+            pos: position.unwrap_or((0, 0)),
             size: (w, h),
             mode,
             callbacks: W::default(),
             ctx: None,
             needs_display: true,
             needs_reshape: true,
+            status_pending: Some(status::FULLY_RETAINED),
+            visible: true,
+            buttons: 0,
+            pointer: (0, 0),
+            menus: [0; 3],
+            ignore_key_repeat: false,
+            cursor: event::cursor::INHERIT,
+            full_screen: None,
+            frame: Vec::new(),
+            frame_size: (0, 0),
         }));
-        (id, Context::new(cfg))
+        Ok((id, Context::new(cfg)))
+    }
+
+    /// `glutDestroyWindow`: removes the window and returns it (its context, if it was
+    /// not current, inside). The current window becomes none if it was this one.
+    pub fn destroy_window(&mut self, id: i32) -> Option<Window<W>> {
+        let w = self
+            .windows
+            .get_mut((id as usize).wrapping_sub(1))?
+            .take()?;
+        if let Some(b) = &mut self.backend {
+            b.destroy_window(id);
+        }
+        if self.current == id {
+            self.current = 0;
+        }
+        if self.open_menu.as_ref().is_some_and(|m| m.window == id) {
+            self.open_menu = None;
+        }
+        self.queue.retain(|a| action_window(a) != Some(id));
+        Some(w)
+    }
+
+    /// The live windows' ids.
+    pub fn window_ids(&self) -> Vec<i32> {
+        self.windows.iter().flatten().map(|w| w.id).collect()
     }
 
     /// The window with this id.
@@ -311,70 +723,911 @@ impl<W: WindowCallbacks> Glut<W> {
         }
     }
 
-    /// The main loop's next step.
-    pub fn next_action(&mut self) -> Action {
+    /// `glutSetWindowTitle` / `glutSetIconTitle` of the current window.
+    pub fn set_title(&mut self, title: &str) {
+        let id = self.current;
+        if let Some(w) = self.window_mut(id) {
+            w.title = title.to_string();
+            if let Some(b) = &mut self.backend {
+                b.set_title(id, title);
+            }
+        }
+    }
+
+    /// `glutReshapeWindow`: headless, the new size takes effect at once (a reshape and a
+    /// redisplay follow in the main loop); in a real window, when the window system grants
+    /// it.
+    pub fn reshape_window(&mut self, width: i32, height: i32) {
+        let id = self.current;
+        if let Some(w) = self.window_mut(id) {
+            w.full_screen = None;
+        }
+        match &mut self.backend {
+            Some(b) => b.request_size(id, width, height),
+            None => self.resized(id, width, height),
+        }
+    }
+
+    /// The window's size changed to (width, height).
+    fn resized(&mut self, id: i32, width: i32, height: i32) {
+        if let Some(w) = self.window_mut(id) {
+            let size = (width.max(1), height.max(1));
+            if w.size != size {
+                w.size = size;
+                w.needs_reshape = true;
+                w.needs_display = true;
+            }
+        }
+    }
+
+    /// `glutPositionWindow`.
+    pub fn position_window(&mut self, x: i32, y: i32) {
+        let id = self.current;
+        if let Some(w) = self.window_mut(id) {
+            w.pos = (x, y);
+            w.full_screen = None;
+            if let Some(b) = &mut self.backend {
+                b.set_position(id, x, y);
+            }
+        }
+    }
+
+    /// The screen's size in pixels and millimetres.
+    pub fn screen(&self) -> ((i32, i32), (i32, i32)) {
+        match &self.backend {
+            Some(b) => b.screen_size(),
+            None => (
+                HEADLESS_SCREEN,
+                (HEADLESS_SCREEN.0 * 254 / 960, HEADLESS_SCREEN.1 * 254 / 960),
+            ),
+        }
+    }
+
+    /// `glutFullScreen` (true) / `glutLeaveFullScreen` (false) / `glutFullScreenToggle`.
+    pub fn full_screen(&mut self, on: bool) {
+        let id = self.current;
+        let (screen, _) = self.screen();
+        let headless = self.backend.is_none();
+        let Some(w) = self.window_mut(id) else { return };
+        let target = match (on, w.full_screen) {
+            (true, None) => {
+                w.full_screen = Some((w.pos, w.size));
+                w.pos = (0, 0);
+                Some(screen)
+            }
+            (false, Some((pos, size))) => {
+                w.full_screen = None;
+                w.pos = pos;
+                Some(size)
+            }
+            _ => None,
+        };
+        if let Some(b) = &mut self.backend {
+            b.set_fullscreen(id, on);
+        }
+        if headless && let Some((width, height)) = target {
+            self.resized(id, width, height);
+        }
+    }
+
+    /// Whether the current window is full screen.
+    pub fn is_full_screen(&self) -> bool {
+        self.current_window()
+            .is_some_and(|w| w.full_screen.is_some())
+    }
+
+    /// `glutShowWindow` (true) / `glutHideWindow` (false) / `glutIconifyWindow` (hide, iconic).
+    pub fn show_window(&mut self, visible: bool, iconify: bool) {
+        let id = self.current;
+        let Some(w) = self.window_mut(id) else { return };
+        if w.visible != visible {
+            w.visible = visible;
+            w.status_pending = Some(if visible {
+                status::FULLY_RETAINED
+            } else {
+                status::HIDDEN
+            });
+            if visible {
+                w.needs_display = true;
+            }
+        }
+        if let Some(b) = &mut self.backend {
+            if iconify {
+                b.iconify(id);
+            } else {
+                b.set_visible(id, visible);
+            }
+        }
+        if self.backend.is_none()
+            && let Some(s) = self.window_mut(id).and_then(|w| w.status_pending.take())
+        {
+            // Headless, the window system answers at once.
+            self.queue.push_back(Action::WindowStatus {
+                window: id,
+                status: s,
+            });
+        }
+    }
+
+    /// `glutSetCursor`.
+    pub fn set_cursor(&mut self, cursor: i32) {
+        let id = self.current;
+        if let Some(w) = self.window_mut(id) {
+            w.cursor = cursor;
+            if let Some(b) = &mut self.backend {
+                b.set_cursor(id, cursor);
+            }
+        }
+    }
+
+    /// `glutWarpPointer`: the pointer moves (headless: a motion event follows, as X sends).
+    pub fn warp_pointer(&mut self, x: i32, y: i32) {
+        let id = self.current;
+        if self.window(id).is_none() {
+            return;
+        }
+        match &mut self.backend {
+            Some(b) => b.warp_pointer(id, x, y),
+            None => self.translate(Event {
+                window: id,
+                input: Input::Move { x, y },
+                modifiers: 0,
+            }),
+        }
+    }
+
+    /// `glutMainLoop` starts (or `glutMainLoopEvent` is first called).
+    pub fn start_loop(&mut self) {
+        self.leave = false;
+    }
+
+    /// `glutLeaveMainLoop`.
+    pub fn leave_main_loop(&mut self) {
+        self.leave = true;
+    }
+
+    /// `glutTimerFunc`: a timer `ms` from now; returns its id.
+    pub fn add_timer(&mut self, ms: u32) -> u64 {
+        let due = self.clock.now().saturating_add(u64::from(ms));
+        self.timers.add(due)
+    }
+
+    /// The window's close callback has run: what happens now, by
+    /// `GLUT_ACTION_ON_WINDOW_CLOSE`. Returns true if the program must exit, false when
+    /// the window is gone (destroyed by the caller, [`Glut::destroy_window`]) and the loop
+    /// goes on or returns.
+    pub fn closed(&mut self) -> bool {
+        match self.on_close {
+            OnClose::Exit => true,
+            OnClose::MainLoopReturns => {
+                self.leave = true;
+                false
+            }
+            OnClose::Continue => false,
+        }
+    }
+
+    /// The main loop's next step. `round_only`: for `glutMainLoopEvent`, one round with no
+    /// idle call and no waiting ([`Action::RoundDone`] ends it).
+    pub fn next_action(&mut self, round_only: bool) -> Action {
+        loop {
+            if self.leave {
+                self.leave = false;
+                self.phase = Phase::Events;
+                return Action::Leave;
+            }
+            if let Some(a) = self.queue.pop_front() {
+                return a;
+            }
+            if self.initialized && self.windows.iter().flatten().next().is_none() {
+                // The last window closed (GLUT_ACTION_CONTINUE_EXECUTION): the loop ends.
+                return Action::Leave;
+            }
+            match self.phase {
+                Phase::Events => {
+                    self.phase = Phase::Timers;
+                    self.poll_backend(Some(std::time::Duration::ZERO));
+                }
+                Phase::Timers => {
+                    self.phase = Phase::Display;
+                    if self.script.is_none() {
+                        self.fire_due_timers();
+                    }
+                }
+                Phase::Display => {
+                    if let Some(a) = self.display_step() {
+                        return a;
+                    }
+                    self.phase = Phase::Idle;
+                }
+                Phase::Idle => {
+                    self.phase = Phase::Events;
+                    if round_only {
+                        // glutMainLoopEvent: no idle callback, no waiting; a script moves
+                        // on by one step per call.
+                        if self.script.is_some() && !self.stepped {
+                            self.stepped = true;
+                            if let Some(a) = self.script_step() {
+                                return a;
+                            }
+                            continue;
+                        }
+                        self.stepped = false;
+                        return Action::RoundDone;
+                    }
+                    if let Some(a) = self.idle_step() {
+                        return a;
+                    }
+                }
+            }
+        }
+    }
+
+    fn poll_backend(&mut self, timeout: Option<std::time::Duration>) {
+        let Some(b) = &mut self.backend else { return };
+        let mut events = Vec::new();
+        b.poll(timeout, &mut events);
+        for e in events {
+            self.translate(e);
+        }
+    }
+
+    fn fire_due_timers(&mut self) {
+        let now = self.clock.now();
+        while let Some(id) = self.timers.pop_due(now) {
+            self.queue.push_back(Action::Timer { id });
+        }
+    }
+
+    /// A reshape, a window status or a redisplay, in that order, of the first window that
+    /// needs one.
+    fn display_step(&mut self) -> Option<Action> {
         for w in self.windows.iter_mut().flatten() {
             if w.needs_reshape {
                 w.needs_reshape = false;
-                return Action::Reshape {
+                return Some(Action::Reshape {
                     window: w.id,
                     width: w.size.0,
                     height: w.size.1,
-                };
+                });
             }
         }
-        if self.displays_without_frame < MAX_DISPLAYS_WITHOUT_FRAME {
-            for w in self.windows.iter_mut().flatten() {
-                if w.needs_display && w.callbacks.has_display() {
-                    w.needs_display = false;
-                    self.displays_without_frame += 1;
-                    return Action::Display { window: w.id };
-                }
+        for w in self.windows.iter_mut().flatten() {
+            if let Some(status) = w.status_pending.take() {
+                return Some(Action::WindowStatus {
+                    window: w.id,
+                    status,
+                });
             }
-        } else {
-            return Action::Stall;
+        }
+        for w in self.windows.iter_mut().flatten() {
+            if w.needs_display && w.visible && w.callbacks.has_display() {
+                if self.displays_without_frame >= MAX_DISPLAYS_WITHOUT_FRAME
+                    && self.backend.is_none()
+                {
+                    return Some(Action::Stall);
+                }
+                w.needs_display = false;
+                self.displays_without_frame += 1;
+                self.displayed = true;
+                return Some(Action::Display { window: w.id });
+            }
+        }
+        None
+    }
+
+    /// Nothing is pending: a script step, the idle callback, a timer, waiting for events,
+    /// or the end.
+    fn idle_step(&mut self) -> Option<Action> {
+        if self.script.is_some() {
+            return self.script_step();
         }
         if self.has_idle {
             self.idle_without_frame += 1;
-            if self.idle_without_frame <= MAX_IDLE_WITHOUT_FRAME {
-                return Action::Idle;
+            if self.idle_without_frame <= MAX_IDLE_WITHOUT_FRAME || self.backend.is_some() {
+                return Some(Action::Idle);
+            }
+            return Some(Action::Stall);
+        }
+        if self.backend.is_some() {
+            if self.window_ids().is_empty() {
+                return Some(Action::Leave);
+            }
+            let timeout = self
+                .timers
+                .next_due()
+                .map(|due| std::time::Duration::from_millis(due.saturating_sub(self.clock.now())));
+            self.poll_backend(timeout);
+            return None;
+        }
+        // Headless: time jumps to the next timer.
+        if let Some(due) = self.timers.next_due() {
+            self.timers_without_frame += 1;
+            if self.timers_without_frame > MAX_TIMERS_WITHOUT_FRAME {
+                return Some(Action::Stall);
+            }
+            self.clock.advance_to(due);
+            return None;
+        }
+        Some(Action::Stall)
+    }
+
+    /// The script's next move: an idle call or timer of the step under way, or the next
+    /// step's events.
+    fn script_step(&mut self) -> Option<Action> {
+        let has_idle = self.has_idle;
+        let s = self.script.as_mut()?;
+        if s.idle_left > 0 {
+            s.idle_left -= 1;
+            return has_idle.then_some(Action::Idle);
+        }
+        if let Some(until) = s.wait_until {
+            match self.timers.next_due() {
+                Some(due) if due <= until => {
+                    s.fired += 1;
+                    if s.fired > MAX_TIMERS_WITHOUT_FRAME {
+                        return Some(Action::ScriptError(
+                            "SOFTGL_EVENTS: timers kept firing without the clock moving \
+                             (a timer re-armed at 0 ms that never draws?)"
+                                .into(),
+                        ));
+                    }
+                    self.clock.advance_to(due);
+                    let id = self.timers.pop_due(due)?;
+                    return Some(Action::Timer { id });
+                }
+                _ => {
+                    self.clock.advance_to(until);
+                    s.wait_until = None;
+                }
             }
         }
-        Action::Stall
+        let Some(step) = s.steps.pop_front() else {
+            return Some(Action::ScriptDone);
+        };
+        match self.run_step(&step) {
+            Ok(()) => None,
+            Err(e) => Some(Action::ScriptError(step.error(&e))),
+        }
+    }
+
+    /// The window a script step acts on: the current one, else the first.
+    fn script_window(&self) -> Option<i32> {
+        let chosen = self.script.as_ref().map_or(0, |s| s.window);
+        if self.window(chosen).is_some() {
+            return Some(chosen);
+        }
+        self.window_ids().first().copied()
+    }
+
+    fn run_step(&mut self, step: &script::Numbered) -> Result<(), String> {
+        use script::{ButtonAction, Step};
+        let window = self
+            .script_window()
+            .ok_or("there is no window to send input to")?;
+        let ev = |input, modifiers| Event {
+            window,
+            input,
+            modifiers,
+        };
+        let pointer = self.window(window).map_or((0, 0), |w| w.pointer);
+        match &step.step {
+            Step::Key { key, modifiers } => {
+                self.with_modifiers(window, *modifiers, pointer, |g, held| {
+                    for down in [true, false] {
+                        g.translate(ev(
+                            Input::Key {
+                                key: *key,
+                                down,
+                                repeat: false,
+                                x: pointer.0,
+                                y: pointer.1,
+                            },
+                            held,
+                        ));
+                    }
+                });
+            }
+            &Step::Button {
+                button,
+                kind,
+                x,
+                y,
+                modifiers,
+            } => {
+                if pointer != (x, y) {
+                    self.translate(ev(Input::Move { x, y }, 0));
+                }
+                let downs: &[bool] = match kind {
+                    ButtonAction::Press => &[true],
+                    ButtonAction::Release => &[false],
+                    ButtonAction::Click => &[true, false],
+                };
+                self.with_modifiers(window, modifiers, (x, y), |g, held| {
+                    for &down in downs {
+                        g.translate(ev(Input::Button { button, down, x, y }, held));
+                    }
+                });
+            }
+            &Step::Wheel {
+                up,
+                x,
+                y,
+                modifiers,
+            } => {
+                if pointer != (x, y) {
+                    self.translate(ev(Input::Move { x, y }, 0));
+                }
+                self.with_modifiers(window, modifiers, (x, y), |g, held| {
+                    g.translate(ev(
+                        Input::Wheel {
+                            axis: 0,
+                            clicks: if up { 1 } else { -1 },
+                            x,
+                            y,
+                        },
+                        held,
+                    ));
+                });
+            }
+            &Step::Move { x, y } => self.translate(ev(Input::Move { x, y }, 0)),
+            Step::Menu { button, path } => {
+                let (menu, value) = self.menu_entry(window, *button, path)?;
+                let (x, y) = pointer;
+                self.queue.push_back(Action::MenuStatus {
+                    window,
+                    status: 1,
+                    x,
+                    y,
+                });
+                self.queue.push_back(Action::Menu {
+                    window,
+                    menu,
+                    value,
+                });
+                self.queue.push_back(Action::MenuStatus {
+                    window,
+                    status: 0,
+                    x,
+                    y,
+                });
+            }
+            &Step::Reshape { width, height } => {
+                if let Some(b) = &mut self.backend {
+                    b.request_size(window, width, height);
+                }
+                self.translate(ev(Input::Resized { width, height }, 0));
+            }
+            &Step::Idle(n) => {
+                if let Some(s) = &mut self.script {
+                    s.idle_left = n;
+                }
+            }
+            &Step::Wait(ms) => {
+                let until = self.clock.now().saturating_add(ms);
+                if let Some(s) = &mut self.script {
+                    s.wait_until = Some(until);
+                    s.fired = 0;
+                }
+            }
+            Step::Capture(path) => self.queue.push_back(Action::Capture {
+                window,
+                path: path.clone(),
+            }),
+            Step::Quit => self.queue.push_back(Action::Close { window }),
+            &Step::Window(n) => {
+                if self.window(n).is_none() {
+                    return Err(format!("there is no window {n}"));
+                }
+                if let Some(s) = &mut self.script {
+                    s.window = n;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Runs `f` with the modifier keys of `modifiers` held: each is pressed (a special
+    /// key, as freeglut reports it) before and released after, in reverse order.
+    fn with_modifiers(
+        &mut self,
+        window: i32,
+        modifiers: i32,
+        at: (i32, i32),
+        f: impl FnOnce(&mut Self, i32),
+    ) {
+        const KEYS: [(i32, i32); 3] = [
+            (event::ACTIVE_SHIFT, special::SHIFT_L),
+            (event::ACTIVE_CTRL, special::CTRL_L),
+            (event::ACTIVE_ALT, special::ALT_L),
+        ];
+        let key = |code, down| Input::Key {
+            key: Key::Special(code),
+            down,
+            repeat: false,
+            x: at.0,
+            y: at.1,
+        };
+        let mut held = 0;
+        for (bit, code) in KEYS {
+            if modifiers & bit != 0 {
+                self.translate(Event {
+                    window,
+                    input: key(code, true),
+                    modifiers: held,
+                });
+                held |= bit;
+            }
+        }
+        f(self, held);
+        for (bit, code) in KEYS.into_iter().rev() {
+            if modifiers & bit != 0 {
+                self.translate(Event {
+                    window,
+                    input: key(code, false),
+                    modifiers: held,
+                });
+                held &= !bit;
+            }
+        }
+    }
+
+    /// The entry at `path` of the menu attached to `button` in `window`: (menu, value).
+    fn menu_entry(&self, window: i32, button: i32, path: &[usize]) -> Result<(i32, i32), String> {
+        let names = ["left", "middle", "right"];
+        let name = names.get(button as usize).copied().unwrap_or("?");
+        let mut menu = self
+            .window(window)
+            .and_then(|w| w.menus.get(button as usize).copied())
+            .filter(|&m| m != 0)
+            .ok_or(format!("no menu is attached to the {name} button"))?;
+        for (depth, &n) in path.iter().enumerate() {
+            let m = self.menu(menu).ok_or("the menu was destroyed")?;
+            let item = m
+                .items
+                .get(n - 1)
+                .ok_or(format!("the menu has {} item(s), not {n}", m.items.len()))?;
+            match (item.kind, depth + 1 == path.len()) {
+                (ItemKind::Entry(value), true) => return Ok((menu, value)),
+                (ItemKind::Sub(sub), false) => menu = sub,
+                (ItemKind::Entry(_), false) => {
+                    return Err(format!("item {n} ('{}') is not a submenu", item.label));
+                }
+                (ItemKind::Sub(_), true) => {
+                    return Err(format!(
+                        "item {n} ('{}') is a submenu: choose one of its items ({n}.1 ...)",
+                        item.label
+                    ));
+                }
+            }
+        }
+        Err("no entry given".into())
+    }
+
+    /// Turns a window-system (or script) event into callbacks, by GLUT's rules.
+    pub fn translate(&mut self, e: Event) {
+        let id = e.window;
+        let mods = e.modifiers;
+        let has_wheel = match self.window(id) {
+            Some(w) => w.callbacks.has_wheel(),
+            None => return,
+        };
+        match e.input {
+            Input::Key {
+                key,
+                down,
+                repeat,
+                x,
+                y,
+            } => {
+                let ignore = self.window(id).is_some_and(|w| w.ignore_key_repeat)
+                    || self.key_repeat == KEY_REPEAT_OFF;
+                if repeat && ignore {
+                    return;
+                }
+                self.queue.push_back(match key {
+                    Key::Char(c) => Action::Keyboard {
+                        window: id,
+                        key: c,
+                        up: !down,
+                        x,
+                        y,
+                        modifiers: mods,
+                    },
+                    Key::Special(k) => Action::Special {
+                        window: id,
+                        key: k,
+                        up: !down,
+                        x,
+                        y,
+                        modifiers: mods,
+                    },
+                });
+            }
+            Input::Button { button, down, x, y } => {
+                self.set_pointer(id, x, y);
+                if let Some(mut m) = self.open_menu.take() {
+                    if !down {
+                        let menus = |i| self.menu(i).cloned();
+                        match m.release(&menus, x, y) {
+                            MenuOutcome::Open => self.open_menu = Some(m),
+                            outcome => {
+                                if let MenuOutcome::Chosen { menu, value } = outcome {
+                                    self.queue.push_back(Action::Menu {
+                                        window: m.window,
+                                        menu,
+                                        value,
+                                    });
+                                }
+                                self.queue.push_back(Action::MenuStatus {
+                                    window: m.window,
+                                    status: 0,
+                                    x,
+                                    y,
+                                });
+                            }
+                        }
+                    } else {
+                        m.moved = true;
+                        self.open_menu = Some(m);
+                    }
+                    self.show_menu(id);
+                    return;
+                }
+                let attached = self
+                    .window(id)
+                    .and_then(|w| w.menus.get(button as usize).copied())
+                    .unwrap_or(0);
+                if down && attached != 0 && self.backend.is_some() {
+                    let size = self.window(id).map_or((1, 1), |w| w.size);
+                    let menus = |i| self.menu(i).cloned();
+                    self.open_menu = OpenMenu::open(&menus, id, button, attached, (x, y), size);
+                    self.queue.push_back(Action::MenuStatus {
+                        window: id,
+                        status: 1,
+                        x,
+                        y,
+                    });
+                    self.show_menu(id);
+                    return;
+                }
+                if attached != 0 {
+                    return; // a menu button: no mouse callback (scripts use `menu`)
+                }
+                if let Some(w) = self.window_mut(id)
+                    && (0..32).contains(&button)
+                {
+                    if down {
+                        w.buttons |= 1 << button;
+                    } else {
+                        w.buttons &= !(1 << button);
+                    }
+                }
+                self.queue.push_back(Action::Mouse {
+                    window: id,
+                    button,
+                    state: i32::from(!down),
+                    x,
+                    y,
+                    modifiers: mods,
+                });
+            }
+            Input::Wheel { axis, clicks, x, y } => {
+                self.set_pointer(id, x, y);
+                for _ in 0..clicks.unsigned_abs().min(100) {
+                    let direction = clicks.signum();
+                    if has_wheel {
+                        self.queue.push_back(Action::Wheel {
+                            window: id,
+                            wheel: axis,
+                            direction,
+                            x,
+                            y,
+                            modifiers: mods,
+                        });
+                    } else {
+                        // freeglut: X buttons 4/5 (vertical), 6/7 (horizontal) as GLUT
+                        // buttons 3/4 and 5/6, pressed and released.
+                        let button = match (axis, direction > 0) {
+                            (0, true) => event::WHEEL_UP_BUTTON,
+                            (0, false) => event::WHEEL_DOWN_BUTTON,
+                            (_, true) => 6,
+                            (_, false) => 5,
+                        };
+                        for state in [0, 1] {
+                            self.queue.push_back(Action::Mouse {
+                                window: id,
+                                button,
+                                state,
+                                x,
+                                y,
+                                modifiers: mods,
+                            });
+                        }
+                    }
+                }
+            }
+            Input::Move { x, y } => {
+                let Some(w) = self.window(id) else { return };
+                if w.pointer == (x, y) {
+                    return;
+                }
+                let held = w.buttons != 0;
+                self.set_pointer(id, x, y);
+                if let Some(mut m) = self.open_menu.take() {
+                    let menus = |i| self.menu(i).cloned();
+                    m.hover(&menus, x, y);
+                    m.moved = true;
+                    self.open_menu = Some(m);
+                    self.show_menu(id);
+                    return;
+                }
+                self.queue.push_back(if held {
+                    Action::Motion { window: id, x, y }
+                } else {
+                    Action::PassiveMotion { window: id, x, y }
+                });
+            }
+            Input::Entry(entered) => self.queue.push_back(Action::Entry {
+                window: id,
+                state: i32::from(entered),
+            }),
+            Input::Resized { width, height } => self.resized(id, width, height),
+            Input::Moved { x, y } => {
+                if let Some(w) = self.window_mut(id) {
+                    w.pos = (x, y);
+                }
+            }
+            Input::Expose => {
+                if let Some(w) = self.window_mut(id) {
+                    w.needs_display = true;
+                }
+            }
+            Input::Visible(v) => self.queue.push_back(Action::WindowStatus {
+                window: id,
+                status: if v {
+                    status::FULLY_RETAINED
+                } else {
+                    status::FULLY_COVERED
+                },
+            }),
+            Input::CloseRequested => self.queue.push_back(Action::Close { window: id }),
+        }
+    }
+
+    fn set_pointer(&mut self, id: i32, x: i32, y: i32) {
+        if let Some(w) = self.window_mut(id) {
+            w.pointer = (x, y);
+        }
     }
 
     /// A frame may have ended (`glutSwapBuffers`, `glFlush`, `glFinish` in the current
     /// window). Returns the capture to write now, if this is the frame to capture.
     pub fn frame_end(&mut self, kind: FrameEnd) -> Option<Capture> {
-        let double = self
-            .current_window()
-            .is_some_and(|w| w.mode & GLUT_DOUBLE != 0);
-        let counts = match kind {
-            FrameEnd::Swap => double,
-            FrameEnd::Flush => !double,
-        };
-        if !counts {
+        if !self.ends_frame(kind) {
             return None;
         }
         self.frames += 1;
         self.idle_without_frame = 0;
         self.displays_without_frame = 0;
-        match &self.capture {
-            Some(c) if c.frame == self.frames => Some(c.clone()),
+        self.timers_without_frame = 0;
+        self.clock.advance(FRAME_MS);
+        match (self.capture_frame(), &self.capture) {
+            (Some(n), Some(c)) if n == self.frames => Some(c.clone()),
             _ => None,
         }
     }
 
-    /// Shows a finished frame (headless: nothing to show).
-    pub fn present(&mut self, _ctx: &Context) {}
+    /// Whether this call ends a frame of the current window: swaps of double-buffered
+    /// windows, flushes of single-buffered ones.
+    pub fn ends_frame(&self, kind: FrameEnd) -> bool {
+        let Some(w) = self.current_window() else {
+            return false;
+        };
+        let double = w.mode & GLUT_DOUBLE != 0;
+        match kind {
+            FrameEnd::Swap => double,
+            FrameEnd::Flush => !double,
+        }
+    }
 
-    /// `glutGet` for state not needing the GL context. Unknown names give -1 (as freeglut,
-    /// which also warns).
+    /// Shows a finished frame of the current window (headless: nothing to show).
+    pub fn present(&mut self, fb: &crate::framebuffer::Framebuffer) {
+        let id = self.current;
+        if self.backend.is_none() {
+            return;
+        }
+        let Some(w) = self.window_mut(id) else { return };
+        fb.to_xrgb_top_down(&mut w.frame);
+        w.frame_size = (fb.width() as i32, fb.height() as i32);
+        self.show_menu(id);
+    }
+
+    /// Shows window `id`'s last frame with the open menu, if any, drawn over it.
+    fn show_menu(&mut self, id: i32) {
+        let Some(w) = self.window(id) else { return };
+        if w.frame.is_empty() {
+            return;
+        }
+        let (width, height) = w.frame_size;
+        let mut pixels = w.frame.clone();
+        if let Some(m) = self.open_menu.as_ref().filter(|m| m.window == id) {
+            let menus = |i| self.menu(i).cloned();
+            m.draw(&menus, &mut pixels, width, height);
+        }
+        if let Some(b) = &mut self.backend {
+            b.present(id, width, height, &pixels);
+        }
+    }
+
+    // ---- menus ----
+
+    /// The menu with this id.
+    pub fn menu(&self, id: i32) -> Option<&Menu> {
+        self.menus.get((id as usize).wrapping_sub(1))?.as_ref()
+    }
+
+    /// The current menu, for changing it.
+    pub fn current_menu_mut(&mut self) -> Option<&mut Menu> {
+        let id = self.current_menu;
+        self.menus.get_mut((id as usize).wrapping_sub(1))?.as_mut()
+    }
+
+    /// `glutCreateMenu`: a new, empty menu, made current. Returns its id.
+    pub fn create_menu(&mut self) -> i32 {
+        self.menus.push(Some(Menu::default()));
+        self.current_menu = self.menus.len() as i32;
+        self.current_menu
+    }
+
+    /// `glutDestroyMenu`: the menu goes, with its attachments and the submenu items that
+    /// lead to it.
+    pub fn destroy_menu(&mut self, id: i32) -> bool {
+        let Some(slot) = self.menus.get_mut((id as usize).wrapping_sub(1)) else {
+            return false;
+        };
+        if slot.take().is_none() {
+            return false;
+        }
+        for m in self.menus.iter_mut().flatten() {
+            m.items.retain(|i| i.kind != ItemKind::Sub(id));
+        }
+        for w in self.windows.iter_mut().flatten() {
+            for a in &mut w.menus {
+                if *a == id {
+                    *a = 0;
+                }
+            }
+        }
+        if self.open_menu.is_some() {
+            self.open_menu = None;
+        }
+        if self.current_menu == id {
+            self.current_menu = 0;
+        }
+        true
+    }
+
+    /// `glutAttachMenu` (Some(current menu)) / `glutDetachMenu` (None) on the current window.
+    pub fn attach_menu(&mut self, button: i32, menu: Option<i32>) {
+        let Some(w) = self.current_window_mut() else {
+            return;
+        };
+        if let Some(a) = w.menus.get_mut(button as usize) {
+            *a = menu.unwrap_or(0);
+        }
+    }
+
+    // ---- queries ----
+
+    /// `glutGet` for state not needing the GL context. Unknown names give None (freeglut
+    /// warns and returns -1).
     pub fn get(&self, what: u32) -> Option<i32> {
         let w = self.current_window();
         let mode = w.map_or(self.init_mode, |w| w.mode);
         let bit = |b: u32| i32::from(mode & b != 0);
         let wv = |f: fn(&Window<W>) -> i32| w.map_or(0, f);
+        let (screen, screen_mm) = self.screen();
         Some(match what {
             get::WINDOW_X => wv(|w| w.pos.0),
             get::WINDOW_Y => wv(|w| w.pos.1),
@@ -417,17 +1670,17 @@ impl<W: WindowCallbacks> Glut<W> {
             }
             get::WINDOW_RGBA => i32::from(w.is_some()),
             get::WINDOW_PARENT | get::WINDOW_NUM_CHILDREN | get::WINDOW_COLORMAP_SIZE => 0,
-            get::WINDOW_NUM_SAMPLES
-            | get::WINDOW_STEREO
-            | get::WINDOW_CURSOR
-            | get::WINDOW_FORMAT_ID => 0,
+            get::WINDOW_NUM_SAMPLES | get::WINDOW_STEREO | get::WINDOW_FORMAT_ID => 0,
+            get::WINDOW_CURSOR => wv(|w| w.cursor),
             get::WINDOW_SRGB => 0,
             get::INIT_STATE => i32::from(self.initialized),
-            get::SCREEN_WIDTH => HEADLESS_SCREEN.0,
-            get::SCREEN_HEIGHT => HEADLESS_SCREEN.1,
-            get::SCREEN_WIDTH_MM => HEADLESS_SCREEN.0 * 254 / 960,
-            get::SCREEN_HEIGHT_MM => HEADLESS_SCREEN.1 * 254 / 960,
-            get::MENU_NUM_ITEMS => 0,
+            get::SCREEN_WIDTH => screen.0,
+            get::SCREEN_HEIGHT => screen.1,
+            get::SCREEN_WIDTH_MM => screen_mm.0,
+            get::SCREEN_HEIGHT_MM => screen_mm.1,
+            get::MENU_NUM_ITEMS => self
+                .menu(self.current_menu)
+                .map_or(0, |m| m.items.len() as i32),
             get::DISPLAY_MODE_POSSIBLE => i32::from(
                 mode & (GLUT_INDEX | GLUT_STENCIL | GLUT_ACCUM | GLUT_STEREO | GLUT_MULTISAMPLE)
                     == 0,
@@ -437,11 +1690,80 @@ impl<W: WindowCallbacks> Glut<W> {
             get::INIT_WINDOW_WIDTH => self.init_size.0,
             get::INIT_WINDOW_HEIGHT => self.init_size.1,
             get::INIT_DISPLAY_MODE => self.init_mode as i32,
-            get::WINDOW_BORDER_WIDTH | get::WINDOW_HEADER_HEIGHT | get::FULL_SCREEN => 0,
+            get::WINDOW_BORDER_WIDTH | get::WINDOW_HEADER_HEIGHT => 0,
+            get::FULL_SCREEN => i32::from(self.is_full_screen()),
             get::VERSION => 30400,
-            get::ELAPSED_TIME => self.start.elapsed().as_millis().min(i32::MAX as u128) as i32,
+            get::ELAPSED_TIME => self.clock.now().min(i32::MAX as u64) as i32,
+            get2::ACTION_ON_WINDOW_CLOSE => match self.on_close {
+                OnClose::Exit => 0,
+                OnClose::MainLoopReturns => 1,
+                OnClose::Continue => 2,
+            },
+            get2::RENDERING_CONTEXT => 0, // GLUT_CREATE_NEW_CONTEXT
+            get2::DIRECT_RENDERING => 0,
+            get2::INIT_MAJOR_VERSION => 1,
+            get2::INIT_MINOR_VERSION => 0,
+            get2::INIT_FLAGS | get2::INIT_PROFILE => 0,
+            get2::SKIP_STALE_MOTION_EVENTS
+            | get2::GEOMETRY_VISUALIZE_NORMALS
+            | get2::STROKE_FONT_DRAW_JOIN_DOTS
+            | get2::ALLOW_NEGATIVE_WINDOW_POSITION => 0,
+            get2::HAS_OVERLAY => 0,
             _ => return None,
         })
+    }
+
+    /// `glutDeviceGet`. Unknown names give None.
+    pub fn device_get(&self, what: u32) -> Option<i32> {
+        Some(match what {
+            get2::HAS_KEYBOARD | get2::HAS_MOUSE => 1,
+            get2::NUM_MOUSE_BUTTONS => 3,
+            0x025A..=0x025C | 0x025E..=0x0261 | 0x0264..=0x0267 => 0,
+            get2::JOYSTICK_POLL_RATE => 0,
+            get2::DEVICE_IGNORE_KEY_REPEAT => {
+                i32::from(self.current_window().is_some_and(|w| w.ignore_key_repeat))
+            }
+            get2::DEVICE_KEY_REPEAT => self.key_repeat,
+            _ => return None,
+        })
+    }
+
+    /// `glutExit`: windows, menus and timers go; GLUT is uninitialized. Returns the
+    /// windows (with their contexts) for the caller to drop.
+    pub fn deinit(&mut self) -> Vec<Window<W>> {
+        let ids = self.window_ids();
+        let windows = ids
+            .into_iter()
+            .filter_map(|id| self.destroy_window(id))
+            .collect();
+        let backend = self.backend.take();
+        *self = Glut {
+            backend,
+            ..Glut::default()
+        };
+        windows
+    }
+}
+
+/// The window an action is for.
+fn action_window(a: &Action) -> Option<i32> {
+    use Action::*;
+    match *a {
+        Reshape { window, .. }
+        | Display { window }
+        | Keyboard { window, .. }
+        | Special { window, .. }
+        | Mouse { window, .. }
+        | Wheel { window, .. }
+        | Motion { window, .. }
+        | PassiveMotion { window, .. }
+        | Entry { window, .. }
+        | WindowStatus { window, .. }
+        | MenuStatus { window, .. }
+        | Menu { window, .. }
+        | Close { window }
+        | Capture { window, .. } => Some(window),
+        _ => None,
     }
 }
 
@@ -474,35 +1796,43 @@ mod tests {
     fn main_loop_reshapes_then_displays_then_stalls() {
         let mut g: Glut<Cb> = Glut::default();
         g.init_size = (200, 100);
-        let (id, _ctx) = g.create_window("t");
+        let (id, _ctx) = g.create_window("t").unwrap();
         g.current = id;
         g.window_mut(id).unwrap().callbacks.0 = true;
         assert_eq!(
-            g.next_action(),
+            g.next_action(false),
             Action::Reshape {
                 window: id,
                 width: 200,
                 height: 100
             }
         );
-        assert_eq!(g.next_action(), Action::Display { window: id });
-        assert_eq!(g.next_action(), Action::Stall);
+        assert_eq!(
+            g.next_action(false),
+            Action::WindowStatus {
+                window: id,
+                status: status::FULLY_RETAINED
+            }
+        );
+        assert_eq!(g.next_action(false), Action::Display { window: id });
+        assert_eq!(g.next_action(false), Action::Stall);
         g.post_redisplay();
         g.post_redisplay();
-        assert_eq!(g.next_action(), Action::Display { window: id });
-        assert_eq!(g.next_action(), Action::Stall);
+        assert_eq!(g.next_action(false), Action::Display { window: id });
+        assert_eq!(g.next_action(false), Action::Stall);
     }
 
     #[test]
     fn a_display_that_never_ends_a_frame_stalls_instead_of_spinning() {
         let mut g: Glut<Cb> = Glut::default();
-        let (id, _ctx) = g.create_window("t");
+        let (id, _ctx) = g.create_window("t").unwrap();
         g.current = id;
         g.window_mut(id).unwrap().callbacks.0 = true;
-        assert!(matches!(g.next_action(), Action::Reshape { .. }));
+        assert!(matches!(g.next_action(false), Action::Reshape { .. }));
+        assert!(matches!(g.next_action(false), Action::WindowStatus { .. }));
         let mut displays = 0;
         loop {
-            match g.next_action() {
+            match g.next_action(false) {
                 Action::Display { .. } => {
                     displays += 1;
                     g.post_redisplay(); // as the display callback would
@@ -521,15 +1851,16 @@ mod tests {
             path: "x.png".into(),
             frame: 2,
             explicit: true,
+            frame_explicit: true,
         });
         g.init_mode = GLUT_DOUBLE;
-        let (id, _) = g.create_window("d");
+        let (id, _) = g.create_window("d").unwrap();
         g.current = id;
         assert_eq!(g.frame_end(FrameEnd::Flush), None);
         assert_eq!(g.frame_end(FrameEnd::Swap), None);
         assert!(g.frame_end(FrameEnd::Swap).is_some());
         g.init_mode = 0;
-        let (id2, _) = g.create_window("s");
+        let (id2, _) = g.create_window("s").unwrap();
         g.current = id2;
         assert_eq!(g.frame_end(FrameEnd::Swap), None);
         assert_eq!(g.frames, 2);
