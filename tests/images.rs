@@ -24,7 +24,11 @@ use std::process::Command;
 
 use compare::Image;
 
-/// Every program in `c_examples/` (checked by `every_example_has_a_test_and_a_reference`).
+/// Programs in `c_examples/` that are not still pictures: `tests/interactive.rs` tests them
+/// (scripted input against Mesa references, and the clock).
+const TESTED_ELSEWHERE: &[&str] = &["animated", "interactive"];
+
+/// Every other program in `c_examples/` (checked by `every_example_has_a_test_and_a_reference`).
 const EXAMPLES: &[&str] = &[
     "attribute_forms",
     "clipping",
@@ -142,6 +146,7 @@ fn every_example_has_a_test_and_a_reference() {
             let p = e.ok()?.path();
             (p.extension()? == "c").then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
         })
+        .filter(|name| !TESTED_ELSEWHERE.contains(&name.as_str()))
         .collect();
     found.sort();
     let mut listed: Vec<String> = EXAMPLES.iter().map(|s| s.to_string()).collect();
