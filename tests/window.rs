@@ -28,7 +28,7 @@ fn run_child(role: &str, env: &[(&str, &str)]) -> Output {
     for (k, v) in env {
         cmd.env(k, v);
     }
-    let output = cmd.output().expect("running the test binary");
+    let output = output_within(cmd, Duration::from_secs(180));
     assert!(
         output.status.success(),
         "child {role} failed ({}):\n--- stdout\n{}\n--- stderr\n{}",
@@ -37,6 +37,42 @@ fn run_child(role: &str, env: &[(&str, &str)]) -> Output {
         String::from_utf8_lossy(&output.stderr)
     );
     output
+}
+
+/// Runs `cmd` to its end, killing it if it takes longer than `limit`.
+fn output_within(mut cmd: Command, limit: Duration) -> Output {
+    use std::io::Read;
+    use std::process::Stdio;
+    let mut child = cmd
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("running the test binary");
+    fn read_all(mut pipe: impl Read + Send + 'static) -> std::thread::JoinHandle<Vec<u8>> {
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            let _ = pipe.read_to_end(&mut bytes);
+            bytes
+        })
+    }
+    let stdout = read_all(child.stdout.take().unwrap());
+    let stderr = read_all(child.stderr.take().unwrap());
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("waiting for the child") {
+            break status;
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            break child.wait().expect("waiting for the child");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    Output {
+        status,
+        stdout: stdout.join().unwrap(),
+        stderr: stderr.join().unwrap(),
+    }
 }
 
 #[test]
@@ -449,6 +485,40 @@ fn x11_checks() {
         backend,
         "Page_Up",
         &press_release(Key::Special(special::PAGE_UP), 0),
+    );
+
+    // A key held: X's auto-repeat (after 660 ms, then every 40 ms, Xvfb's defaults) gives
+    // presses flagged as repeats, and one release.
+    xdo(&["keydown", "x"]);
+    let start = Instant::now();
+    let mut events = Vec::new();
+    // Kept down a second and a half, so that repeats come even on a slow machine.
+    while start.elapsed() < Duration::from_millis(1500) {
+        backend.poll(Some(Duration::from_millis(50)), &mut events);
+    }
+    xdo(&["keyup", "x"]);
+    let released = |e: &Event| matches!(e.input, Input::Key { down: false, .. });
+    let more = poll_until(backend, |e| e.iter().any(released));
+    let events = inputs(&[events, more].concat());
+    let held = |down, repeat| Input::Key {
+        key: Key::Char(b'x'),
+        down,
+        repeat,
+        x: 50,
+        y: 60,
+    };
+    assert!(events.len() >= 3, "{events:?}");
+    assert_eq!(events[0].input, held(true, false), "{events:?}");
+    assert!(
+        events[1..events.len() - 1]
+            .iter()
+            .all(|e| e.input == held(true, true)),
+        "{events:?}"
+    );
+    assert_eq!(
+        events[events.len() - 1].input,
+        held(false, false),
+        "{events:?}"
     );
 
     // A smaller frame: at the top left, black around.
