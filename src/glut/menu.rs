@@ -97,24 +97,35 @@ pub enum MenuOutcome {
     },
 }
 
-fn level_for(menus: &impl Fn(i32) -> Option<Menu>, id: i32, x: i32, y: i32) -> Option<Level> {
-    let m = menus(id)?;
-    let chars = m
+/// The width in pixels of `menu` drawn open: its longest label in 8-pixel glyphs, padding,
+/// and room for an arrow if it has submenus. (Items are [`ITEM_HEIGHT`] high; a submenu
+/// opens at the right edge, level with its item.)
+pub fn width(menu: &Menu) -> i32 {
+    let chars = menu
         .items
         .iter()
         .map(|i| i.label.chars().count())
         .max()
         .unwrap_or(0) as i32;
-    let arrow = if m.items.iter().any(|i| matches!(i.kind, ItemKind::Sub(_))) {
+    let arrow = if menu
+        .items
+        .iter()
+        .any(|i| matches!(i.kind, ItemKind::Sub(_)))
+    {
         ARROW
     } else {
         0
     };
+    (2 * PAD + 8 * chars + arrow).max(40)
+}
+
+fn level_for(menus: &impl Fn(i32) -> Option<Menu>, id: i32, x: i32, y: i32) -> Option<Level> {
+    let m = menus(id)?;
     Some(Level {
         menu: id,
         x,
         y,
-        width: (2 * PAD + 8 * chars + arrow).max(40),
+        width: width(&m),
         items: m.items.len(),
         highlight: None,
     })

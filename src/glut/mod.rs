@@ -1794,8 +1794,10 @@ mod tests {
 
     #[test]
     fn main_loop_reshapes_then_displays_then_stalls() {
-        let mut g: Glut<Cb> = Glut::default();
-        g.init_size = (200, 100);
+        let mut g: Glut<Cb> = Glut {
+            init_size: (200, 100),
+            ..Glut::default()
+        };
         let (id, _ctx) = g.create_window("t").unwrap();
         g.current = id;
         g.window_mut(id).unwrap().callbacks.0 = true;
@@ -1846,14 +1848,16 @@ mod tests {
 
     #[test]
     fn frames_count_swaps_when_double_and_flushes_when_single() {
-        let mut g: Glut<Cb> = Glut::default();
-        g.capture = Some(Capture {
-            path: "x.png".into(),
-            frame: 2,
-            explicit: true,
-            frame_explicit: true,
-        });
-        g.init_mode = GLUT_DOUBLE;
+        let mut g: Glut<Cb> = Glut {
+            capture: Some(Capture {
+                path: "x.png".into(),
+                frame: 2,
+                explicit: true,
+                frame_explicit: true,
+            }),
+            init_mode: GLUT_DOUBLE,
+            ..Glut::default()
+        };
         let (id, _) = g.create_window("d").unwrap();
         g.current = id;
         assert_eq!(g.frame_end(FrameEnd::Flush), None);
