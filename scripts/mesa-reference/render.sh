@@ -72,7 +72,12 @@ shim_so="$build/capture_shim.so"
 cc -shared -fPIC -O2 -Wall "$here/capture_shim.c" -o "$shim_so" -ldl -lz -lGL -lglut
 
 if [ ${#names[@]} -eq 0 ]; then
-    for f in "$repo"/c_examples/*.c; do names+=("$f"); done
+    # Still pictures only: interactive.c's references come from interact.sh, and
+    # animated.c is checked against itself (tests/interactive.rs).
+    for f in "$repo"/c_examples/*.c; do
+        case "$(basename "$f" .c)" in animated|interactive) continue ;; esac
+        names+=("$f")
+    done
 fi
 
 export LIBGL_ALWAYS_SOFTWARE=1
