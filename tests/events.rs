@@ -544,3 +544,57 @@ mod image {
         }
     }
 }
+
+#[test]
+fn window_management_headless() {
+    let r = run(
+        "manage",
+        "manage",
+        "key h; key u; key f; key g; key p; key w; key k",
+        &[],
+    );
+    r.ok();
+    // glutGetModifiers outside an input callback: freeglut's warning and -1.
+    assert!(r.lines.contains(&"outside -1".to_string()));
+    assert!(
+        r.stderr
+            .contains("glutGetModifiers() called outside an input callback")
+    );
+    let log: Vec<&str> = r
+        .lines
+        .iter()
+        .map(String::as_str)
+        .filter(|l| !l.starts_with("key") && !l.starts_with("fullscreen"))
+        .collect();
+    let k = log.iter().position(|l| l.starts_with("display")).unwrap();
+    assert_eq!(
+        log[k..],
+        [
+            "display w1 0",
+            // h: hidden (the visibility callback), u: shown again, and redrawn.
+            "geometry 0 0 64 48",
+            "visibility w1 0",
+            "geometry 0 0 64 48",
+            "visibility w1 1",
+            "display w1 16",
+            // f: full screen is the (headless) screen, 1920x1080; g: back.
+            "geometry 0 0 1920 1080",
+            "reshape w1 1920 1080",
+            "display w1 32",
+            "geometry 0 0 64 48",
+            "reshape w1 64 48",
+            "display w1 48",
+            // p: glutPositionWindow + glutReshapeWindow.
+            "geometry 30 40 100 50",
+            "reshape w1 100 50",
+            "display w1 64",
+            // w: glutWarpPointer moves the pointer (passive motion, as X reports it).
+            "geometry 30 40 100 50",
+            "passive 11 13",
+            "geometry 30 40 100 50",
+        ]
+    );
+    assert!(r.lines.iter().any(|l| l == "fullscreen 1 cursor 100"));
+    // k: glutSetCursor(GLUT_CURSOR_CROSSHAIR) is what GLUT_WINDOW_CURSOR reports.
+    assert!(r.lines.iter().any(|l| l == "fullscreen 0 cursor 9"));
+}

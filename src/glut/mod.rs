@@ -1871,4 +1871,54 @@ mod tests {
         g.frame_end(FrameEnd::Flush);
         assert_eq!(g.frames, 3);
     }
+
+    fn key_event(window: i32, repeat: bool) -> Event {
+        Event {
+            window,
+            input: Input::Key {
+                key: Key::Char(b'a'),
+                down: true,
+                repeat,
+                x: 1,
+                y: 2,
+            },
+            modifiers: 0,
+        }
+    }
+
+    #[test]
+    fn key_repeat_is_dropped_when_ignored_and_entry_is_reported() {
+        let mut g: Glut<Cb> = Glut::default();
+        let (id, _) = g.create_window("t").unwrap();
+        g.current = id;
+        g.translate(key_event(id, true));
+        assert!(matches!(
+            g.queue.pop_front(),
+            Some(Action::Keyboard { key: b'a', .. })
+        ));
+        g.window_mut(id).unwrap().ignore_key_repeat = true;
+        g.translate(key_event(id, true));
+        assert_eq!(g.queue.pop_front(), None);
+        g.translate(key_event(id, false)); // a first press always comes through
+        assert!(g.queue.pop_front().is_some());
+        g.window_mut(id).unwrap().ignore_key_repeat = false;
+        g.key_repeat = KEY_REPEAT_OFF; // glutSetKeyRepeat(GLUT_KEY_REPEAT_OFF)
+        g.translate(key_event(id, true));
+        assert_eq!(g.queue.pop_front(), None);
+        g.translate(Event {
+            window: id,
+            input: Input::Entry(true),
+            modifiers: 0,
+        });
+        assert_eq!(
+            g.queue.pop_front(),
+            Some(Action::Entry {
+                window: id,
+                state: 1
+            })
+        );
+        // Events for a window that does not exist are dropped.
+        g.translate(key_event(99, false));
+        assert_eq!(g.queue.pop_front(), None);
+    }
 }

@@ -7,6 +7,9 @@
  *   leave      'q' calls glutLeaveMainLoop (with GLUT_ACTION_GLUTMAINLOOP_RETURNS)
  *   loopevent  a program-owned loop of glutMainLoopEvent
  *   animate    a 20 ms timer animation; prints GLUT_ELAPSED_TIME at each display
+ *   manage     window management from keys: h/u hide/show (visibility callback), f/g full
+ *              screen on/off, p position + reshape, w warp the pointer, t title, k cursor,
+ *              o glutGetModifiers outside an input callback (from the idle-less display)
  */
 #include <GL/freeglut.h>
 #include <stdio.h>
@@ -50,6 +53,24 @@ static void keyboard(unsigned char k, int x, int y)
     }
     if (k == 'q')
         glutLeaveMainLoop();
+    if (strcmp(variant, "manage") == 0) {
+        switch (k) {
+        case 'h': glutHideWindow(); break;
+        case 'u': glutShowWindow(); break;
+        case 'f': glutFullScreen(); break;
+        case 'g': glutLeaveFullScreen(); break;
+        case 'p':
+            glutPositionWindow(30, 40);
+            glutReshapeWindow(100, 50);
+            break;
+        case 'w': glutWarpPointer(11, 13); break;
+        case 't': glutSetWindowTitle("renamed"); break;
+        case 'k': glutSetCursor(GLUT_CURSOR_CROSSHAIR); break;
+        }
+        out("geometry %d %d %d %d", glutGet(GLUT_WINDOW_X), glutGet(GLUT_WINDOW_Y),
+            glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT));
+        out("fullscreen %d cursor %d", glutGet(GLUT_FULL_SCREEN), glutGet(GLUT_WINDOW_CURSOR), 0, 0);
+    }
     if (k == 'd' && win2) {
         glutDestroyWindow(win2);
         win2 = 0;
@@ -105,6 +126,8 @@ static void timer(int v)
         glutTimerFunc(20, timer, v + 1);
     }
 }
+
+static void visibility(int v) { out("visibility w%d %d", glutGetWindow(), v, 0, 0); }
 
 static void idle(void) { out("idle %d", glutGet(GLUT_ELAPSED_TIME), 0, 0, 0); }
 
@@ -163,6 +186,11 @@ int main(int argc, char **argv)
     }
     if (strcmp(variant, "animate") == 0)
         glutTimerFunc(20, timer, 1);
+    if (strcmp(variant, "manage") == 0) {
+        glutVisibilityFunc(visibility);
+        glutWindowStatusFunc(NULL);
+        out("outside %d", glutGetModifiers(), 0, 0, 0);
+    }
     if (strcmp(variant, "loopevent") == 0) {
         int i;
         for (i = 0; i < 3; i++) {
