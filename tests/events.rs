@@ -381,7 +381,7 @@ fn two_windows_each_with_their_own_callbacks_and_context() {
     let r = run("two-windows", "continue", "key a", &[]);
     r.ok();
     assert_eq!(
-        r.lines[..7],
+        r.lines[..9],
         [
             "menus 1 2 items=3",
             "reshape w1 64 48",
@@ -389,7 +389,9 @@ fn two_windows_each_with_their_own_callbacks_and_context() {
             "status w1 1",
             "status w2 1",
             "display w1 0",
+            "state w1 line width 1",
             "display w2 16",
+            "state w2 line width 3",
         ]
     );
     // `window N` sends later steps to window N; each window keeps its own size.

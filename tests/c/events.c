@@ -30,7 +30,16 @@ static void out(const char *fmt, int a, int b, int c, int d)
 
 static void display(void)
 {
-    out("display w%d %d", glutGetWindow(), glutGet(GLUT_ELAPSED_TIME), 0, 0);
+    static int shown[8];
+    int w = glutGetWindow();
+    out("display w%d %d", w, glutGet(GLUT_ELAPSED_TIME), 0, 0);
+    if (strcmp(variant, "continue") == 0 && w < 8 && !shown[w]) {
+        /* Each window has its own GL state: window 2 set a line width of 3 at creation. */
+        GLfloat width;
+        glGetFloatv(GL_LINE_WIDTH, &width);
+        out("state w%d line width %d", w, (int)width, 0, 0);
+        shown[w] = 1;
+    }
     glClearColor(shade, 0.5f, 1.0f - shade, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glutSwapBuffers();
@@ -182,6 +191,7 @@ int main(int argc, char **argv)
         glutInitWindowSize(32, 16);
         win2 = glutCreateWindow("second");
         callbacks();
+        glLineWidth(3.0f);
         glutSetWindow(win1);
     }
     if (strcmp(variant, "animate") == 0)
