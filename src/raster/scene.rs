@@ -8,7 +8,7 @@
 //! whatever the number of threads, and identical to drawing everything at once.
 
 use std::sync::mpsc::{Receiver, Sender, channel};
-use std::sync::{Mutex, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 use std::thread::JoinHandle;
 
 use super::{RasterOps, RasterVertex, line, point, triangle};
@@ -131,11 +131,11 @@ impl Scene {
 
     /// Draws everything recorded into `fb` and empties the scene.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
-        self.flush_with(fb, self.threads);
+        self.flush_with(fb, self.threads, Spread::Pool);
     }
 
-    /// [`Scene::flush`] on at most `threads` threads.
-    pub fn flush_with(&mut self, fb: &mut Framebuffer, threads: usize) {
+    /// [`Scene::flush`] on at most `threads` threads, spread as `spread` says.
+    pub fn flush_with(&mut self, fb: &mut Framebuffer, threads: usize, spread: Spread) {
         if self.entries.is_empty() {
             return;
         }
@@ -145,11 +145,28 @@ impl Scene {
         let (entries, ops) = (&self.entries, &self.ops);
         let busy = self.bins.iter().filter(|b| !b.is_empty()).count();
         let threads = threads.min(busy);
-        if threads <= 1 {
-            for (mut t, bin) in targets.into_iter().zip(&self.bins) {
-                run_band(&mut t, bin, entries, ops);
-            }
-        } else {
+        let pool = match spread {
+            Spread::Pool if threads > 1 => pool(threads),
+            _ => None,
+        };
+        if let Some(pool) = pool {
+            // Bands as tasks on a pool of parked threads: waking them costs microseconds,
+            // where spawning threads at every flush cost a good part of a small frame.
+            // Heaviest bands (most commands) first: the pool thread that starts runs its
+            // newest task first (the lightest) while the others steal the oldest (the
+            // heaviest), which balances the few busy bands of a small scene.
+            let mut work: Vec<_> = targets
+                .into_iter()
+                .zip(&self.bins)
+                .filter(|(_, bin)| !bin.is_empty())
+                .collect();
+            work.sort_by_key(|(_, bin)| std::cmp::Reverse(bin.len()));
+            pool.scope(|s| {
+                for (mut t, bin) in work {
+                    s.spawn(move |_| run_band(&mut t, bin, entries, ops));
+                }
+            });
+        } else if threads > 1 {
             let work = Mutex::new(targets.into_iter().zip(&self.bins));
             let worker = || {
                 loop {
@@ -166,6 +183,10 @@ impl Scene {
                 }
                 worker();
             });
+        } else {
+            for (mut t, bin) in targets.into_iter().zip(&self.bins) {
+                run_band(&mut t, bin, entries, ops);
+            }
         }
         self.entries.clear();
         self.ops.clear();
@@ -359,7 +380,7 @@ impl Worker {
             .name("softgl-raster".into())
             .spawn(move || {
                 for (mut scene, mut fb) in job_rx {
-                    scene.flush_with(&mut fb, threads);
+                    scene.flush_with(&mut fb, threads, Spread::Spawned);
                     if done_tx.send((scene, fb)).is_err() {
                         break;
                     }
@@ -373,6 +394,36 @@ impl Worker {
             handle,
         }
     }
+}
+
+/// How a flush spreads its bands over threads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Spread {
+    /// On the shared pool of parked threads: for a flush at a sync point (glFinish, a
+    /// swap, a readback), where the caller waits and every microsecond of start-up shows.
+    Pool,
+    /// On threads started for this flush, the caller one of them: for the pipelined worker's
+    /// full scenes, drawn while the caller records the next one (parked pool threads that
+    /// spin before sleeping would take the recording thread's core).
+    Spawned,
+}
+
+/// The rasterizer threads for a thread count, started once and shared by every context
+/// (they sleep between flushes). None if no thread can be started (then the caller draws).
+fn pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
+    static POOLS: Mutex<Vec<(usize, Arc<rayon::ThreadPool>)>> = Mutex::new(Vec::new());
+    let mut pools = POOLS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, p)) = pools.iter().find(|(n, _)| *n == threads) {
+        return Some(p.clone());
+    }
+    let p = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .thread_name(|i| format!("softgl-band-{i}"))
+        .build()
+        .ok()
+        .map(Arc::new)?;
+    pools.push((threads, p.clone()));
+    Some(p)
 }
 
 fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
