@@ -407,6 +407,42 @@ fn glut_main_loop_without_display_callback() {
 }
 
 #[test]
+fn glut_window_menu_timer_calls_with_bad_arguments() {
+    let r = run(
+        "glut_events_misuse",
+        &[],
+        &[(
+            "SOFTGL_EVENTS",
+            "wait 18446744073709551615; reshape 99999999 1; move 2147483647 -2147483648; \
+             click left -5 -5; wheel up 2147483647 0; idle 0; key z",
+        )],
+    );
+    r.assert_checks_pass();
+    for warning in [
+        "glutSetWindow(): window ID 99 not found",
+        "glutDestroyWindow(): window ID 77 not found",
+        "glutReshapeWindow(-5, 0): sizes must be positive",
+        "glutSetKeyRepeat(): invalid mode 9",
+        "glutGet(): missing enum handle 57005",
+        "glutDeviceGet(): missing enum handle 57005",
+        "glutSetOption(): missing enum handle 57005",
+        "glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, 7): invalid action",
+        "glutSetMenu(): menu ID 42 not found",
+        "glutAddSubMenu(): submenu ID 99 not found",
+        "glutChangeToMenuEntry(): no item 99",
+        "glutRemoveMenuItem(): no item 4",
+        "glutAttachMenu(): invalid button 7",
+        "glutTimerFunc(): NULL callback",
+    ] {
+        assert!(
+            r.stderr.contains(warning),
+            "no {warning:?}: {}",
+            r.describe()
+        );
+    }
+}
+
+#[test]
 fn glut_main_loop_without_window() {
     fatal("mainloop-no-window", "glutMainLoop called with no windows");
     // freeglut's words for a call before glutInit.

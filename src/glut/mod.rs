@@ -751,7 +751,8 @@ impl<W: WindowCallbacks> Glut<W> {
     /// The window's size changed to (width, height).
     fn resized(&mut self, id: i32, width: i32, height: i32) {
         if let Some(w) = self.window_mut(id) {
-            let size = (width.max(1), height.max(1));
+            let max = crate::state::transform::MAX_VIEWPORT_DIM;
+            let size = (width.clamp(1, max), height.clamp(1, max));
             if w.size != size {
                 w.size = size;
                 w.needs_reshape = true;
