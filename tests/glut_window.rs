@@ -119,6 +119,34 @@ impl Running {
         }
     }
 
+    /// Waits (up to 30 s: a loaded machine may take a while to deliver input and draw)
+    /// until the window shows exactly `expected`; the error says how the last picture
+    /// differed.
+    fn shows(&self, expected: &Path) -> Result<xwd::Image, String> {
+        let deadline = Instant::now() + Duration::from_secs(30);
+        loop {
+            let shot = self.shot();
+            match same_pixels(&shot, expected) {
+                Ok(()) => return Ok(shot),
+                Err(e) if Instant::now() >= deadline => return Err(e),
+                Err(_) => std::thread::sleep(Duration::from_millis(100)),
+            }
+        }
+    }
+
+    /// Waits (up to 30 s) until the window shows something other than `before`.
+    fn changes_from(&self, before: &xwd::Image) -> xwd::Image {
+        let deadline = Instant::now() + Duration::from_secs(30);
+        loop {
+            let shot = self.shot();
+            if shot.pixels != before.pixels {
+                return shot;
+            }
+            assert!(Instant::now() < deadline, "the window did not change");
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+
     fn shot(&self) -> xwd::Image {
         let out = Command::new("xwd")
             .args(["-silent", "-id", &self.window])
@@ -192,8 +220,7 @@ fn lecture_program_window_shows_its_capture() {
     let geometry = xdotool(x.display(), &["getwindowgeometry", &running.window]);
     assert!(geometry.contains("Position: 100,100"), "{geometry}");
     assert!(geometry.contains("Geometry: 500x500"), "{geometry}");
-    let shot = running.settled();
-    same_pixels(&shot, &dir.join("capture.png")).unwrap();
+    running.shows(&dir.join("capture.png")).unwrap();
 }
 
 /// xdotool's name for a `key` step's key (with `shift+` etc. kept).
@@ -385,9 +412,10 @@ fn interactive_session_replays_headless() {
             }
             ["capture", name] => {
                 captures += 1;
-                let shot = win.settled();
-                assert_eq!((shot.width as i32, shot.height as i32), size, "{name}");
-                if let Err(e) = same_pixels(&shot, &headless.join(name)) {
+                let want = compare::Image::read_png(&headless.join(name)).unwrap();
+                assert_eq!((want.width as i32, want.height as i32), size, "{name}");
+                if let Err(e) = win.shows(&headless.join(name)) {
+                    let shot = win.shot();
                     let mut img = compare::Image::new(shot.width, shot.height);
                     for (i, p) in shot.pixels.iter().enumerate() {
                         img.set_pixel(
@@ -443,8 +471,8 @@ fn menu_in_a_real_window() {
     // The window is 64x48: the menu (3 items of 18 px) opens at the top left, moved in.
     win.xdo(&["mousemove", "--window", &w, "2", "2"]);
     win.xdo(&["mousedown", "3"]);
-    let open = win.settled();
-    assert_ne!(open.pixels, before.pixels, "the menu did not show");
+    // The menu shows over the frame.
+    win.changes_from(&before);
     // Third item: "Blue", value 13 (the menu is moved up to fit: items from y = 0).
     let y = (2 * menu::ITEM_HEIGHT + menu::ITEM_HEIGHT / 2).to_string();
     win.xdo(&["mousemove", "--window", &w, "10", &y]);
@@ -462,6 +490,9 @@ fn menu_in_a_real_window() {
         std::thread::sleep(Duration::from_millis(100));
     }
     // Closed: the window shows the frame again.
-    let after = win.settled();
-    assert_eq!(after.pixels, before.pixels);
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while win.shot().pixels != before.pixels {
+        assert!(Instant::now() < deadline, "the menu's picture stayed");
+        std::thread::sleep(Duration::from_millis(100));
+    }
 }
