@@ -98,6 +98,7 @@ impl<W: WindowCallbacks> Glut<W> {
         }
         for w in self.windows.iter_mut().flatten() {
             if let Some(status) = w.status_pending.take() {
+                w.status_reported = Some(status);
                 return Some(Action::WindowStatus {
                     window: w.id,
                     status,
@@ -587,14 +588,17 @@ impl<W: WindowCallbacks> Glut<W> {
                     w.needs_display = true;
                 }
             }
-            Input::Visible(v) => self.queue.push_back(Action::WindowStatus {
-                window: id,
-                status: if v {
+            Input::Visible(v) => {
+                let st = if v {
                     status::FULLY_RETAINED
                 } else {
                     status::FULLY_COVERED
-                },
-            }),
+                };
+                if let Some(w) = self.window_mut(id) {
+                    // Reported before the next display, once per change.
+                    w.status_pending = (w.status_reported != Some(st)).then_some(st);
+                }
+            }
             Input::CloseRequested => self.queue.push_back(Action::Close { window: id }),
         }
     }

@@ -219,6 +219,8 @@ pub struct Window<W> {
     pub needs_reshape: bool,
     /// A window status to report (`status::*`), before the next display.
     pub status_pending: Option<i32>,
+    /// The window status last reported (a window system's repeat of it is not reported).
+    pub status_reported: Option<i32>,
     /// Shown (not hidden by `glutHideWindow`).
     pub visible: bool,
     /// Mouse buttons held (bit per GLUT button).
@@ -657,6 +659,7 @@ impl<W: WindowCallbacks> Glut<W> {
             needs_display: true,
             needs_reshape: true,
             status_pending: Some(status::FULLY_RETAINED),
+            status_reported: None,
             visible: true,
             buttons: 0,
             pointer: (0, 0),
@@ -842,8 +845,10 @@ impl<W: WindowCallbacks> Glut<W> {
             }
         }
         if self.backend.is_none()
-            && let Some(s) = self.window_mut(id).and_then(|w| w.status_pending.take())
+            && let Some(w) = self.window_mut(id)
+            && let Some(s) = w.status_pending.take()
         {
+            w.status_reported = Some(s);
             // Headless, the window system answers at once.
             self.queue.push_back(Action::WindowStatus {
                 window: id,
