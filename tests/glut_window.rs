@@ -327,10 +327,8 @@ fn interactive_session_replays_headless() {
 
     let win = Running::start(&exe, &dir, x.display(), "interactive");
     let w = win.window.clone();
-    // With no window manager nobody gives the window the keyboard focus, and winit
-    // delivers keys only to a focused window (freeglut takes them with X's PointerRoot
-    // focus): a documented limitation (README).
-    win.xdo(&["windowfocus", "--sync", &w]);
+    // No `xdotool windowfocus`: with no window manager softgl gives its window the
+    // keyboard itself (freeglut gets keys through X's pointer-root focus).
     win.settled();
     let (colours, shapes) = interactive_menus();
     let mut pointer = (-1, -1);

@@ -97,6 +97,7 @@ pub fn open() -> Option<Box<dyn Backend>> {
             pressed: HashMap::new(),
             screen: None,
             context,
+            focus: FocusHelper::Unknown,
             warned: HashSet::new(),
         },
         event_loop,
@@ -149,6 +150,53 @@ struct Win {
     wheel: [f64; 2],
 }
 
+/// Whether softgl gives its X11 windows the keyboard focus itself.
+enum FocusHelper {
+    /// Not looked at yet (at the first window).
+    Unknown,
+    /// Wayland, a window manager, or no connection: not our business.
+    NotNeeded,
+    /// X11 and no window manager (no `_NET_SUPPORTING_WM_CHECK` on the root window).
+    NoWindowManager(x11rb::rust_connection::RustConnection),
+}
+
+impl FocusHelper {
+    fn connect() -> FocusHelper {
+        use x11rb::protocol::xproto::{AtomEnum, ConnectionExt};
+        if wayland_available() || !env_set("DISPLAY") {
+            return FocusHelper::NotNeeded;
+        }
+        let Ok((conn, screen)) = x11rb::connect(None) else {
+            return FocusHelper::NotNeeded;
+        };
+        let root = {
+            use x11rb::connection::Connection;
+            match conn.setup().roots.get(screen) {
+                Some(s) => s.root,
+                None => return FocusHelper::NotNeeded,
+            }
+        };
+        let wm = conn
+            .intern_atom(true, b"_NET_SUPPORTING_WM_CHECK")
+            .ok()
+            .and_then(|c| c.reply().ok())
+            .map(|r| r.atom)
+            .filter(|&a| a != 0)
+            .and_then(|atom| {
+                conn.get_property(false, root, atom, AtomEnum::WINDOW, 0, 1)
+                    .ok()?
+                    .reply()
+                    .ok()
+            })
+            .is_some_and(|r| r.value_len > 0);
+        if wm {
+            FocusHelper::NotNeeded
+        } else {
+            FocusHelper::NoWindowManager(conn)
+        }
+    }
+}
+
 /// A request that needs winit's `ActiveEventLoop`, carried out in the next callback.
 enum Request {
     Create(i32, WindowSpec),
@@ -178,6 +226,9 @@ struct App {
     /// Size in pixels and millimetres, measured at start-up.
     screen: Option<((i32, i32), (i32, i32))>,
     context: SoftContext<OwnedDisplayHandle>,
+    /// X11 with no window manager: a connection of our own, to give windows the keyboard
+    /// focus (None: Wayland, a window manager, or not looked at yet).
+    focus: FocusHelper,
     /// Kinds of failures already reported on stderr.
     warned: HashSet<&'static str>,
 }
@@ -239,7 +290,40 @@ impl App {
                 wheel: [0.0; 2],
             },
         );
+        // A new window takes the keyboard, as window managers give it.
+        self.focus_without_wm(id);
         Ok(())
+    }
+
+    /// With no window manager on X11 nobody gives a window the keyboard focus, and winit
+    /// delivers keys only to the window it knows is focused (freeglut gets them anyway,
+    /// through X's pointer-root focus). There, a new window and the window the pointer
+    /// enters take the focus, which is what pointer-root focus amounts to. With a window
+    /// manager (or on Wayland) this does nothing: focus is the window manager's business.
+    fn focus_without_wm(&mut self, id: i32) {
+        let Some(window) = self.windows.get(&id).map(|w| w.window.clone()) else {
+            return;
+        };
+        if matches!(self.focus, FocusHelper::Unknown) {
+            self.focus = FocusHelper::connect();
+        }
+        if let FocusHelper::NoWindowManager(conn) = &self.focus {
+            use winit::raw_window_handle::{HasWindowHandle, RawWindowHandle};
+            let xid = match window.window_handle().map(|h| h.as_raw()) {
+                Ok(RawWindowHandle::Xlib(h)) => h.window as u32,
+                Ok(RawWindowHandle::Xcb(h)) => h.window.get(),
+                _ => return,
+            };
+            use x11rb::connection::Connection;
+            use x11rb::protocol::xproto::{ConnectionExt, InputFocus};
+            let done = conn
+                .set_input_focus(InputFocus::PARENT, xid, x11rb::CURRENT_TIME)
+                .map(|_| ())
+                .and_then(|()| conn.flush());
+            if let Err(e) = done {
+                self.warn("cannot give the window the keyboard focus", e);
+            }
+        }
     }
 
     fn push(&mut self, window: i32, input: Input) {
@@ -409,7 +493,10 @@ impl ApplicationHandler for App {
                 }
                 self.push(id, Input::Move { x, y });
             }
-            WindowEvent::CursorEntered { .. } => self.push(id, Input::Entry(true)),
+            WindowEvent::CursorEntered { .. } => {
+                self.focus_without_wm(id);
+                self.push(id, Input::Entry(true));
+            }
             WindowEvent::CursorLeft { .. } => self.push(id, Input::Entry(false)),
             WindowEvent::Resized(size) => {
                 let input = Input::Resized {
