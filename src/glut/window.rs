@@ -157,7 +157,7 @@ enum FocusHelper {
     /// Wayland, a window manager, or no connection: not our business.
     NotNeeded,
     /// X11 and no window manager (no `_NET_SUPPORTING_WM_CHECK` on the root window).
-    NoWindowManager(x11rb::rust_connection::RustConnection),
+    NoWindowManager(Box<x11rb::rust_connection::RustConnection>),
 }
 
 impl FocusHelper {
@@ -192,7 +192,7 @@ impl FocusHelper {
         if wm {
             FocusHelper::NotNeeded
         } else {
-            FocusHelper::NoWindowManager(conn)
+            FocusHelper::NoWindowManager(Box::new(conn))
         }
     }
 }
