@@ -12,6 +12,8 @@
 //!   captures themselves are compared with Mesa + freeglut in `tests/interactive.rs`.)
 //! * `menu_in_a_real_window`: the right button opens the menu over the frame; the release
 //!   over an entry calls the menu callback and no mouse callback.
+//! * `focus_is_left_to_a_window_manager`: with no window manager softgl focuses its windows
+//!   itself (the session above needs no `xdotool windowfocus`); with one, it does not.
 mod common;
 #[path = "common/compare.rs"]
 mod compare;
@@ -491,6 +493,82 @@ fn menu_in_a_real_window() {
     let deadline = Instant::now() + Duration::from_secs(30);
     while win.shot().pixels != before.pixels {
         assert!(Instant::now() < deadline, "the menu's picture stayed");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
+/// With a window manager (here: the `_NET_SUPPORTING_WM_CHECK` property a window manager
+/// puts on the root window), softgl leaves the keyboard focus to it: keys sent to a
+/// window nobody focused do not arrive; once focused (as a window manager would), they do.
+#[test]
+fn focus_is_left_to_a_window_manager() {
+    use x11rb::connection::Connection;
+    use x11rb::protocol::xproto::{AtomEnum, ConnectionExt, PropMode};
+    use x11rb::wrapper::ConnectionExt as _;
+    let x = common::Xvfb::start();
+    let (conn, screen) = x11rb::connect(Some(x.display())).expect("connecting to Xvfb");
+    let root = conn.setup().roots[screen].root;
+    let atom = conn
+        .intern_atom(false, b"_NET_SUPPORTING_WM_CHECK")
+        .unwrap()
+        .reply()
+        .unwrap()
+        .atom;
+    conn.change_property32(PropMode::REPLACE, root, atom, AtomEnum::WINDOW, &[root])
+        .unwrap();
+    conn.flush().unwrap();
+
+    let (dir, exe) = build("events-wm", &common::repo().join("tests/c/events.c"));
+    let log = dir.join("log.txt");
+    let child = Command::new(&exe)
+        .arg("returns")
+        .current_dir(&dir)
+        .env("DISPLAY", x.display())
+        .env_remove("SOFTGL_HEADLESS")
+        .env_remove("SOFTGL_EVENTS")
+        .stdout(std::fs::File::create(&log).unwrap())
+        .spawn()
+        .unwrap();
+    let mut win = Running {
+        child,
+        window: String::new(),
+        display: x.display().to_string(),
+    };
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while win.window.is_empty() {
+        let out = Command::new("xdotool")
+            .args(["search", "--onlyvisible", "--name", "^events$"])
+            .env("DISPLAY", x.display())
+            .output()
+            .unwrap();
+        win.window = String::from_utf8_lossy(&out.stdout).trim().to_string();
+        assert!(Instant::now() < deadline, "no window");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let w = win.window.clone();
+    win.settled();
+    win.xdo(&["mousemove", "--window", &w, "10", "10"]);
+    win.xdo(&["key", "a"]);
+    // The pointer's motion arrives (so the key would have too, had the window the focus).
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while !std::fs::read_to_string(&log)
+        .unwrap()
+        .contains("passive 10 10")
+    {
+        assert!(Instant::now() < deadline, "no motion");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    std::thread::sleep(Duration::from_millis(500));
+    let text = std::fs::read_to_string(&log).unwrap();
+    assert!(
+        !text.contains("key 97"),
+        "softgl took the focus from the window manager:\n{text}"
+    );
+    win.xdo(&["windowfocus", "--sync", &w]);
+    win.xdo(&["key", "b"]);
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while !std::fs::read_to_string(&log).unwrap().contains("key 98") {
+        assert!(Instant::now() < deadline, "the focused window got no key");
         std::thread::sleep(Duration::from_millis(100));
     }
 }

@@ -183,7 +183,7 @@ impl FocusHelper {
             .map(|r| r.atom)
             .filter(|&a| a != 0)
             .and_then(|atom| {
-                conn.get_property(false, root, atom, AtomEnum::WINDOW, 0, 1)
+                conn.get_property(false, root, atom, AtomEnum::ANY, 0, 1)
                     .ok()?
                     .reply()
                     .ok()
