@@ -14,6 +14,8 @@
 //!   over an entry calls the menu callback and no mouse callback.
 //! * `focus_is_left_to_a_window_manager`: with no window manager softgl focuses its windows
 //!   itself (the session above needs no `xdotool windowfocus`); with one, it does not.
+//! * `timers_animate_a_real_window_on_the_wall_clock`: a timer animation keeps drawing in a
+//!   real window.
 mod common;
 #[path = "common/compare.rs"]
 mod compare;
@@ -571,4 +573,27 @@ fn focus_is_left_to_a_window_manager() {
         assert!(Instant::now() < deadline, "the focused window got no key");
         std::thread::sleep(Duration::from_millis(100));
     }
+}
+
+/// In a real window without a script the clock is the wall clock: `animated.c`'s 20 ms
+/// timer keeps turning its cube while nothing else happens (the loop sleeps until the next
+/// timer is due, rather than stopping as a headless run with nothing to do would).
+#[test]
+fn timers_animate_a_real_window_on_the_wall_clock() {
+    let x = common::Xvfb::start();
+    let (dir, exe) = build("animated", &common::repo().join("c_examples/animated.c"));
+    let mut win = Running::start(&exe, &dir, x.display(), "animated");
+    let first = win.changes_from(&xwd::Image {
+        width: 0,
+        height: 0,
+        pixels: Vec::new(),
+    });
+    // Frames keep coming: three different pictures in a row.
+    let second = win.changes_from(&first);
+    let third = win.changes_from(&second);
+    assert_ne!(first.pixels, third.pixels);
+    assert!(
+        win.child.try_wait().unwrap().is_none(),
+        "the program stopped"
+    );
 }
