@@ -484,6 +484,8 @@ fn menu_in_a_real_window() {
         let text = std::fs::read_to_string(&log).unwrap();
         if text.contains("menustatus 0") {
             assert!(text.contains("menustatus 1 2 2"), "{text}");
+            // The pointer came in: the entry callback (GLUT_ENTERED), in the window.
+            assert!(text.contains("entry w1 1"), "{text}");
             assert!(text.contains("menu 2 13 w1"), "{text}");
             assert!(!text.contains("mouse 2"), "{text}");
             break;

@@ -118,6 +118,7 @@ static void passive(int x, int y) { out("passive %d %d", x, y, 0, 0); }
 static void status(int s) { out("status w%d %d", glutGetWindow(), s, 0, 0); }
 static void menu_status(int s, int x, int y) { out("menustatus %d %d %d", s, x, y, 0); }
 static void close_cb(void) { out("close w%d", glutGetWindow(), 0, 0, 0); }
+static void entry(int state) { out("entry w%d %d", glutGetWindow(), state, 0, 0); }
 
 static void menu_cb(int v)
 {
@@ -153,6 +154,7 @@ static void callbacks(void)
     glutPassiveMotionFunc(passive);
     glutWindowStatusFunc(status);
     glutCloseFunc(close_cb);
+    glutEntryFunc(entry); /* only real windows report the pointer entering */
 }
 
 int main(int argc, char **argv)
