@@ -394,7 +394,8 @@ entry! {
             return;
         }
         let argv0 = parse_args(argcp, argv);
-        let backend = open_backend();
+        // After glutExit the window system stays open (winit opens it once per process).
+        let backend = with_state(|s| s.glut.backend.take()).or_else(open_backend);
         if let Err(e) = with_state(|s| s.glut.init(argv0.as_deref(), backend)) {
             let program = with_state(|s| s.glut.program.clone());
             eprintln!("softgl ({program}): ERROR: {}", e.message);
