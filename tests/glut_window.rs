@@ -16,6 +16,7 @@
 //!   itself (the session above needs no `xdotool windowfocus`); with one, it does not.
 //! * `timers_animate_a_real_window_on_the_wall_clock`: a timer animation keeps drawing in a
 //!   real window.
+//! * `a_window_after_glut_exit_and_glut_init_is_real`: the window system survives glutExit.
 mod common;
 #[path = "common/compare.rs"]
 mod compare;
@@ -598,4 +599,43 @@ fn timers_animate_a_real_window_on_the_wall_clock() {
         win.child.try_wait().unwrap().is_none(),
         "the program stopped"
     );
+}
+
+/// glutExit then glutInit again: the new window is a real window too (the window system
+/// stays open; winit can be opened once per process).
+#[test]
+fn a_window_after_glut_exit_and_glut_init_is_real() {
+    let x = common::Xvfb::start();
+    let (dir, exe) = build("events-reinit", &common::repo().join("tests/c/events.c"));
+    let child = Command::new(&exe)
+        .arg("reinit")
+        .current_dir(&dir)
+        .env("DISPLAY", x.display())
+        .env_remove("SOFTGL_HEADLESS")
+        .env_remove("SOFTGL_EVENTS")
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut win = Running {
+        child,
+        window: String::new(),
+        display: x.display().to_string(),
+    };
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while win.window.is_empty() {
+        let out = Command::new("xdotool")
+            .args(["search", "--onlyvisible", "--name", "^again$"])
+            .env("DISPLAY", x.display())
+            .output()
+            .unwrap();
+        win.window = String::from_utf8_lossy(&out.stdout).trim().to_string();
+        assert!(
+            win.child.try_wait().unwrap().is_none(),
+            "the program ended (headless?) instead of showing its window"
+        );
+        assert!(Instant::now() < deadline, "no window named again");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let shot = win.settled();
+    assert_eq!((shot.width, shot.height), (50, 40));
 }

@@ -7,6 +7,7 @@
  *   leave      'q' calls glutLeaveMainLoop (with GLUT_ACTION_GLUTMAINLOOP_RETURNS)
  *   loopevent  a program-owned loop of glutMainLoopEvent
  *   animate    a 20 ms timer animation; prints GLUT_ELAPSED_TIME at each display
+ *   reinit     glutExit, then glutInit and a window named "again" (the window system stays)
  *   manage     window management from keys: h/u hide/show (visibility callback), f/g full
  *              screen on/off, p position + reshape, w warp the pointer, t title, k cursor,
  *              o glutGetModifiers outside an input callback (from the idle-less display)
@@ -202,6 +203,15 @@ int main(int argc, char **argv)
         glutVisibilityFunc(visibility);
         glutWindowStatusFunc(NULL);
         out("outside %d", glutGetModifiers(), 0, 0, 0);
+    }
+    if (strcmp(variant, "reinit") == 0) {
+        glutExit();
+        glutInit(&argc, argv);
+        glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB);
+        glutInitWindowSize(50, 40);
+        win1 = glutCreateWindow("again");
+        glutDisplayFunc(display);
+        out("reinit w%d", win1, 0, 0, 0);
     }
     if (strcmp(variant, "loopevent") == 0) {
         int i;
