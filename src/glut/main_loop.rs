@@ -558,7 +558,13 @@ impl<W: WindowCallbacks> Glut<W> {
                     return;
                 }
                 let held = w.buttons != 0;
+                let inside = (0..w.size.0).contains(&x) && (0..w.size.1).contains(&y);
                 self.set_pointer(id, x, y);
+                if !held && !inside && self.open_menu.is_none() {
+                    // X reports the pointer outside a window only while a button is held
+                    // (the drag's implicit grab): no passive motion out there.
+                    return;
+                }
                 if let Some(mut m) = self.open_menu.take() {
                     let menus = |i| self.menu(i).cloned();
                     m.hover(&menus, x, y);

@@ -1226,4 +1226,38 @@ mod tests {
         g.translate(key_event(99, false));
         assert_eq!(g.queue.pop_front(), None);
     }
+
+    #[test]
+    fn the_pointer_outside_the_window_moves_only_in_a_drag() {
+        let mut g: Glut<Cb> = Glut::default();
+        let (id, _) = g.create_window("t").unwrap(); // 300 x 300
+        let ev = |input| Event {
+            window: id,
+            input,
+            modifiers: 0,
+        };
+        g.translate(ev(Input::Move { x: 400, y: 10 }));
+        assert_eq!(g.queue.pop_front(), None);
+        g.translate(ev(Input::Move { x: 10, y: 10 }));
+        assert!(matches!(
+            g.queue.pop_front(),
+            Some(Action::PassiveMotion { .. })
+        ));
+        g.translate(ev(Input::Button {
+            button: 0,
+            down: true,
+            x: 10,
+            y: 10,
+        }));
+        assert!(matches!(g.queue.pop_front(), Some(Action::Mouse { .. })));
+        g.translate(ev(Input::Move { x: -20, y: 500 }));
+        assert_eq!(
+            g.queue.pop_front(),
+            Some(Action::Motion {
+                window: id,
+                x: -20,
+                y: 500
+            })
+        );
+    }
 }

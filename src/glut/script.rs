@@ -6,7 +6,7 @@
 //! | `key C` | keyboard then keyboard-up with character C (`space`, `esc`, `enter`, `tab`, `backspace`, `delete` name those) |
 //! | `special NAME` | special then special-up: `F1`..`F12`, `LEFT`, `UP`, `RIGHT`, `DOWN`, `PAGE_UP`, `PAGE_DOWN`, `HOME`, `END`, `INSERT` |
 //! | `press B X Y`, `release B X Y`, `click B X Y` | mouse button B (`left`, `middle`, `right`) at (X, Y); the pointer moves there first if it is elsewhere (motion / passive motion) |
-//! | `move X Y` | pointer to (X, Y): motion while a button is held, passive motion otherwise |
+//! | `move X Y` | pointer to (X, Y): motion while a button is held, passive motion otherwise (outside the window: only in a drag) |
 //! | `wheel up\|down X Y` | one wheel click at (X, Y) (the wheel callback, or buttons 3/4 as freeglut) |
 //! | `menu B ENTRY` | chooses item ENTRY (from 1; `2.1` for item 1 of the submenu at item 2) of the menu attached to button B |
 //! | `reshape W H` | the window is resized to W x H |
