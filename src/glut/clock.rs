@@ -108,11 +108,6 @@ impl Timers {
     pub fn is_empty(&self) -> bool {
         self.pending.is_empty()
     }
-
-    /// Drops them all (`glutExit`).
-    pub fn clear(&mut self) {
-        self.pending.clear();
-    }
 }
 
 #[cfg(test)]

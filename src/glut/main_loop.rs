@@ -114,7 +114,6 @@ impl<W: WindowCallbacks> Glut<W> {
                 }
                 w.needs_display = false;
                 self.displays_without_frame += 1;
-                self.displayed = true;
                 return Some(Action::Display { window: w.id });
             }
         }

@@ -491,7 +491,6 @@ pub struct Glut<W> {
     phase: Phase,
     queue: std::collections::VecDeque<Action>,
     leave: bool,
-    displayed: bool,
     /// glutMainLoopEvent ran its script step this round.
     stepped: bool,
 }
@@ -529,7 +528,6 @@ impl<W: WindowCallbacks> Default for Glut<W> {
             phase: Phase::Events,
             queue: Default::default(),
             leave: false,
-            displayed: false,
             stepped: false,
         }
     }
@@ -590,11 +588,6 @@ impl<W: WindowCallbacks> Glut<W> {
         } else {
             Clock::real()
         };
-    }
-
-    /// Whether a script drives the input.
-    pub fn scripted(&self) -> bool {
-        self.script.is_some()
     }
 
     /// The frame whose end writes the capture and exits, if any: the given capture frame,
@@ -843,17 +836,6 @@ impl<W: WindowCallbacks> Glut<W> {
             } else {
                 b.set_visible(id, visible);
             }
-        }
-        if self.backend.is_none()
-            && let Some(w) = self.window_mut(id)
-            && let Some(s) = w.status_pending.take()
-        {
-            w.status_reported = Some(s);
-            // Headless, the window system answers at once.
-            self.queue.push_back(Action::WindowStatus {
-                window: id,
-                status: s,
-            });
         }
     }
 
