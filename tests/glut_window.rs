@@ -59,7 +59,21 @@ impl Drop for Running {
 
 impl Running {
     fn start(exe: &Path, cwd: &Path, display: &str, title: &str) -> Running {
+        Running::launch(exe, &[], cwd, display, title, Stdio::null())
+    }
+
+    /// Starts `exe args` on `display` (never headless, no script or capture), its output
+    /// to `stdout`, and waits for its window named `title`.
+    fn launch(
+        exe: &Path,
+        args: &[&str],
+        cwd: &Path,
+        display: &str,
+        title: &str,
+        stdout: Stdio,
+    ) -> Running {
         let child = Command::new(exe)
+            .args(args)
             .current_dir(cwd)
             .env("DISPLAY", display)
             .env_remove("WAYLAND_DISPLAY")
@@ -67,7 +81,7 @@ impl Running {
             .env_remove("SOFTGL_CAPTURE")
             .env_remove("SOFTGL_CAPTURE_FRAME")
             .env_remove("SOFTGL_EVENTS")
-            .stdout(Stdio::null())
+            .stdout(stdout)
             .stderr(Stdio::inherit())
             .spawn()
             .expect("starting the program");
@@ -90,7 +104,7 @@ impl Running {
             }
             assert!(
                 r.child.try_wait().unwrap().is_none(),
-                "the program exited before its window showed"
+                "the program exited before its window showed (did it run headless?)"
             );
             assert!(
                 Instant::now() < deadline,
@@ -444,31 +458,8 @@ fn menu_in_a_real_window() {
     let x = common::Xvfb::start();
     let (dir, exe) = build("events", &common::repo().join("tests/c/events.c"));
     let log = dir.join("log.txt");
-    let child = Command::new(&exe)
-        .arg("returns")
-        .current_dir(&dir)
-        .env("DISPLAY", x.display())
-        .env_remove("SOFTGL_HEADLESS")
-        .env_remove("SOFTGL_EVENTS")
-        .stdout(std::fs::File::create(&log).unwrap())
-        .spawn()
-        .unwrap();
-    let mut win = Running {
-        child,
-        window: String::new(),
-        display: x.display().to_string(),
-    };
-    let deadline = Instant::now() + Duration::from_secs(60);
-    while win.window.is_empty() {
-        let out = Command::new("xdotool")
-            .args(["search", "--onlyvisible", "--name", "^events$"])
-            .env("DISPLAY", x.display())
-            .output()
-            .unwrap();
-        win.window = String::from_utf8_lossy(&out.stdout).trim().to_string();
-        assert!(Instant::now() < deadline, "no window");
-        std::thread::sleep(Duration::from_millis(100));
-    }
+    let out = std::fs::File::create(&log).unwrap();
+    let win = Running::launch(&exe, &["returns"], &dir, x.display(), "events", out.into());
     let w = win.window.clone();
     let before = win.settled();
     // The window is 64x48: the menu (3 items of 18 px) opens at the top left, moved in.
@@ -525,31 +516,8 @@ fn focus_is_left_to_a_window_manager() {
 
     let (dir, exe) = build("events-wm", &common::repo().join("tests/c/events.c"));
     let log = dir.join("log.txt");
-    let child = Command::new(&exe)
-        .arg("returns")
-        .current_dir(&dir)
-        .env("DISPLAY", x.display())
-        .env_remove("SOFTGL_HEADLESS")
-        .env_remove("SOFTGL_EVENTS")
-        .stdout(std::fs::File::create(&log).unwrap())
-        .spawn()
-        .unwrap();
-    let mut win = Running {
-        child,
-        window: String::new(),
-        display: x.display().to_string(),
-    };
-    let deadline = Instant::now() + Duration::from_secs(60);
-    while win.window.is_empty() {
-        let out = Command::new("xdotool")
-            .args(["search", "--onlyvisible", "--name", "^events$"])
-            .env("DISPLAY", x.display())
-            .output()
-            .unwrap();
-        win.window = String::from_utf8_lossy(&out.stdout).trim().to_string();
-        assert!(Instant::now() < deadline, "no window");
-        std::thread::sleep(Duration::from_millis(100));
-    }
+    let out = std::fs::File::create(&log).unwrap();
+    let win = Running::launch(&exe, &["returns"], &dir, x.display(), "events", out.into());
     let w = win.window.clone();
     win.settled();
     win.xdo(&["mousemove", "--window", &w, "10", "10"]);
@@ -607,35 +575,9 @@ fn timers_animate_a_real_window_on_the_wall_clock() {
 fn a_window_after_glut_exit_and_glut_init_is_real() {
     let x = common::Xvfb::start();
     let (dir, exe) = build("events-reinit", &common::repo().join("tests/c/events.c"));
-    let child = Command::new(&exe)
-        .arg("reinit")
-        .current_dir(&dir)
-        .env("DISPLAY", x.display())
-        .env_remove("SOFTGL_HEADLESS")
-        .env_remove("SOFTGL_EVENTS")
-        .stdout(Stdio::null())
-        .spawn()
-        .unwrap();
-    let mut win = Running {
-        child,
-        window: String::new(),
-        display: x.display().to_string(),
-    };
-    let deadline = Instant::now() + Duration::from_secs(60);
-    while win.window.is_empty() {
-        let out = Command::new("xdotool")
-            .args(["search", "--onlyvisible", "--name", "^again$"])
-            .env("DISPLAY", x.display())
-            .output()
-            .unwrap();
-        win.window = String::from_utf8_lossy(&out.stdout).trim().to_string();
-        assert!(
-            win.child.try_wait().unwrap().is_none(),
-            "the program ended (headless?) instead of showing its window"
-        );
-        assert!(Instant::now() < deadline, "no window named again");
-        std::thread::sleep(Duration::from_millis(100));
-    }
+    // Running::launch fails the test if the program ends (as a headless run would) before
+    // a window named "again" shows.
+    let win = Running::launch(&exe, &["reinit"], &dir, x.display(), "again", Stdio::null());
     let shot = win.settled();
     assert_eq!((shot.width, shot.height), (50, 40));
 }
