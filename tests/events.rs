@@ -2,6 +2,8 @@
 //! every callback it gets (with `glutGetModifiers` and `GLUT_ELAPSED_TIME`), and these tests
 //! check the log against GLUT 3 / freeglut semantics, step kind by step kind.
 mod common;
+#[path = "common/compare.rs"]
+mod compare;
 
 use std::path::PathBuf;
 use std::sync::OnceLock;
@@ -307,8 +309,8 @@ fn capture_steps_write_the_current_frame() {
         &[],
     );
     r.ok();
-    let before = image::open(r.dir.join("before.png"));
-    let after = image::open(r.dir.join("after.ppm"));
+    let before = compare::Image::read_png(&r.dir.join("before.png")).unwrap();
+    let after = compare::Image::read_ppm(&r.dir.join("after.ppm")).unwrap();
     // The clear colour: (shade, 0.5, 1 - shade) with shade 0, then 1.
     assert_eq!(before.pixel(0, 0), [0, 128, 255]);
     assert_eq!(after.pixel(0, 0), [255, 128, 0]);
@@ -325,7 +327,9 @@ fn softgl_capture_without_a_frame_number_is_written_at_the_end_of_the_script() {
     );
     r.ok();
     assert_eq!(
-        image::open(r.dir.join("end.png")).pixel(5, 5),
+        compare::Image::read_png(&r.dir.join("end.png"))
+            .unwrap()
+            .pixel(5, 5),
         [255, 128, 0]
     );
     // With a frame number, that frame (frame 1 is before the script).
@@ -336,7 +340,12 @@ fn softgl_capture_without_a_frame_number_is_written_at_the_end_of_the_script() {
         &[("SOFTGL_CAPTURE", "f1.png"), ("SOFTGL_CAPTURE_FRAME", "1")],
     );
     r.ok();
-    assert_eq!(image::open(r.dir.join("f1.png")).pixel(5, 5), [0, 128, 255]);
+    assert_eq!(
+        compare::Image::read_png(&r.dir.join("f1.png"))
+            .unwrap()
+            .pixel(5, 5),
+        [0, 128, 255]
+    );
     assert!(
         !r.lines.iter().any(|l| l.starts_with("key")),
         "{:#?}",
@@ -501,49 +510,6 @@ fn malformed_scripts_exit_2_naming_the_step() {
         let r = run("bad", "basic", script, &[]);
         assert_eq!(r.status, Some(2), "{script}: {}", r.stderr);
         assert!(r.stderr.contains(needle), "{script}: {}", r.stderr);
-    }
-}
-
-/// A tiny reader for the PNG / PPM captures (RGB).
-mod image {
-    pub struct Image {
-        pub width: u32,
-        pub height: u32,
-        rgb: Vec<u8>,
-    }
-
-    impl Image {
-        pub fn pixel(&self, x: u32, y: u32) -> [u8; 3] {
-            let k = ((y * self.width + x) * 3) as usize;
-            [self.rgb[k], self.rgb[k + 1], self.rgb[k + 2]]
-        }
-    }
-
-    pub fn open(path: impl AsRef<std::path::Path>) -> Image {
-        let path = path.as_ref();
-        let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        if bytes.starts_with(b"P6") {
-            let text = String::from_utf8_lossy(&bytes[..32.min(bytes.len())]).into_owned();
-            let f: Vec<&str> = text.split_whitespace().take(4).collect();
-            let (w, h): (u32, u32) = (f[1].parse().unwrap(), f[2].parse().unwrap());
-            let rgb = bytes[bytes.len() - (w * h * 3) as usize..].to_vec();
-            return Image {
-                width: w,
-                height: h,
-                rgb,
-            };
-        }
-        let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
-        let mut reader = decoder.read_info().unwrap();
-        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
-        let info = reader.next_frame(&mut buf).unwrap();
-        assert_eq!(info.color_type, png::ColorType::Rgb);
-        buf.truncate(info.buffer_size());
-        Image {
-            width: info.width,
-            height: info.height,
-            rgb: buf,
-        }
     }
 }
 

@@ -7,6 +7,8 @@
 //!   mixes an offscreen context with a GLUT window, single- and double-buffered, and the
 //!   captured frame is the window's.
 mod common;
+#[path = "common/compare.rs"]
+mod compare;
 
 use std::collections::BTreeSet;
 use std::fs;
@@ -342,25 +344,8 @@ fn pixel(rgb: &[u8], w: usize, h: usize, x: usize, y: usize) -> [u8; 3] {
 }
 
 fn read_ppm(path: &Path) -> (usize, usize, Vec<u8>) {
-    let data = fs::read(path).unwrap_or_else(|e| panic!("reading {}: {e}", path.display()));
-    let mut fields = Vec::new();
-    let mut at = 0;
-    while fields.len() < 4 {
-        while data[at].is_ascii_whitespace() {
-            at += 1;
-        }
-        let start = at;
-        while !data[at].is_ascii_whitespace() {
-            at += 1;
-        }
-        fields.push(text(&data[start..at]));
-    }
-    assert_eq!(fields[0], "P6");
-    assert_eq!(fields[3], "255");
-    let (w, h): (usize, usize) = (fields[1].parse().unwrap(), fields[2].parse().unwrap());
-    let px = data[at + 1..].to_vec();
-    assert_eq!(px.len(), w * h * 3, "{}", path.display());
-    (w, h, px)
+    let img = compare::Image::read_ppm(path).unwrap_or_else(|e| panic!("{e}"));
+    (img.width, img.height, img.rgb)
 }
 
 fn read_png(path: &Path) -> (usize, usize, Vec<u8>) {

@@ -111,6 +111,44 @@ impl Image {
         Ok(img)
     }
 
+    /// Reads a binary PPM (`P6`, maxval 255), the other format softgl captures to.
+    pub fn read_ppm(path: &Path) -> Result<Image, String> {
+        let data = std::fs::read(path).map_err(|e| format!("reading {}: {e}", path.display()))?;
+        let bad = || format!("{}: not a binary 8-bit PPM", path.display());
+        let mut fields = Vec::new();
+        let mut at = 0;
+        while fields.len() < 4 {
+            while data.get(at).ok_or_else(bad)?.is_ascii_whitespace() {
+                at += 1;
+            }
+            let start = at;
+            while !data.get(at).ok_or_else(bad)?.is_ascii_whitespace() {
+                at += 1;
+            }
+            fields.push(String::from_utf8_lossy(&data[start..at]).into_owned());
+        }
+        if fields[0] != "P6" || fields[3] != "255" {
+            return Err(bad());
+        }
+        let (w, h): (usize, usize) = match (fields[1].parse(), fields[2].parse()) {
+            (Ok(w), Ok(h)) => (w, h),
+            _ => return Err(bad()),
+        };
+        let rgb = data[at + 1..].to_vec();
+        if rgb.len() != w * h * 3 {
+            return Err(format!(
+                "{}: {} bytes of pixels for {w}x{h}",
+                path.display(),
+                rgb.len()
+            ));
+        }
+        Ok(Image {
+            width: w,
+            height: h,
+            rgb,
+        })
+    }
+
     /// Writes an 8-bit RGB PNG.
     pub fn write_png(&self, path: &Path) -> Result<(), String> {
         if let Some(dir) = path.parent() {
