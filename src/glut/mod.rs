@@ -941,18 +941,34 @@ impl<W: WindowCallbacks> Glut<W> {
 
     /// Shows window `id`'s last frame with the open menu, if any, drawn over it.
     fn show_menu(&mut self, id: i32) {
-        let Some(w) = self.window(id) else { return };
+        // Fields, not methods: the window and menus are read while the backend is used.
+        let Some(w) = self
+            .windows
+            .get((id as usize).wrapping_sub(1))
+            .and_then(Option::as_ref)
+        else {
+            return;
+        };
+        let Some(b) = self.backend.as_mut() else {
+            return;
+        };
         if w.frame.is_empty() {
             return;
         }
         let (width, height) = w.frame_size;
-        let mut pixels = w.frame.clone();
-        if let Some(m) = self.open_menu.as_ref().filter(|m| m.window == id) {
-            let menus = |i| self.menu(i).cloned();
-            m.draw(&menus, &mut pixels, width, height);
-        }
-        if let Some(b) = &mut self.backend {
-            b.present(id, width, height, &pixels);
+        match self.open_menu.as_ref().filter(|m| m.window == id) {
+            // No menu: the frame as it is (no copy at every swap).
+            None => b.present(id, width, height, &w.frame),
+            Some(m) => {
+                let mut pixels = w.frame.clone();
+                let menus = |i: i32| {
+                    self.menus
+                        .get((i as usize).wrapping_sub(1))
+                        .and_then(|m| m.clone())
+                };
+                m.draw(&menus, &mut pixels, width, height);
+                b.present(id, width, height, &pixels);
+            }
         }
     }
 
