@@ -188,6 +188,11 @@ impl Scene {
                 run_band(&mut t, bin, entries, ops);
             }
         }
+        self.discard();
+    }
+
+    /// Empties the scene without drawing it.
+    fn discard(&mut self) {
         self.entries.clear();
         self.ops.clear();
         for bin in &mut self.bins {
@@ -204,10 +209,13 @@ impl Scene {
 }
 
 /// The framebuffer and the scenes recording into it, with a worker thread that rasterizes
-/// a full scene while the caller records the next one (double buffering, as llvmpipe
-/// does). The framebuffer travels with the scene: while the worker has it, the caller
-/// records and must not read pixels; [`Renderer::sync`] waits for the worker and draws
-/// what is left, and is the only way to the pixels.
+/// full scenes while the caller records the next ones (as llvmpipe does). The worker keeps
+/// the framebuffer from the first full scene until a sync point, and up to
+/// [`SCENES_IN_FLIGHT`] scenes queue for it, so that it goes from one scene to the next
+/// without waiting for the caller (a thread woken in a virtual machine can take tens of
+/// microseconds to run). While the worker has the framebuffer the caller records and must
+/// not read pixels; [`Renderer::sync`] takes it back and draws what is left, and is the
+/// only way to the pixels.
 pub struct Renderer {
     width: u32,
     height: u32,
@@ -215,16 +223,32 @@ pub struct Renderer {
     /// None while the worker has it.
     fb: Option<Framebuffer>,
     scene: Scene,
-    /// The scene not recording (None while the worker has it).
-    spare: Option<Scene>,
+    /// Drawn scenes, ready to record into again.
+    spare: Vec<Scene>,
     worker: Option<Worker>,
     threads: usize,
 }
 
+/// Full scenes queued for (or being drawn by) the worker before the caller waits.
+pub const SCENES_IN_FLIGHT: usize = 2;
+
+enum Job {
+    /// Draw a scene (into the framebuffer sent along, the first time after a sync).
+    Draw(Scene, Option<Framebuffer>),
+    /// Send the framebuffer back (after the scenes before).
+    Return,
+}
+
 struct Worker {
-    jobs: Sender<(Scene, Framebuffer)>,
-    done: Receiver<(Scene, Framebuffer)>,
-    in_flight: bool,
+    jobs: Sender<Job>,
+    /// Scenes drawn, coming back.
+    drawn: Receiver<Scene>,
+    /// The framebuffer, coming back after a [`Job::Return`].
+    fb_back: Receiver<Framebuffer>,
+    /// Scenes sent and not yet back.
+    in_flight: usize,
+    /// Whether the worker holds the framebuffer.
+    has_fb: bool,
     handle: Option<JoinHandle<()>>,
 }
 
@@ -238,7 +262,7 @@ impl Renderer {
             has_depth,
             scene: Scene::new(fb.height(), threads),
             fb: Some(fb),
-            spare: None,
+            spare: Vec::new(),
             worker: None,
             threads: threads.max(1),
         }
@@ -271,7 +295,7 @@ impl Renderer {
         self.worker = None;
         self.threads = n.max(1);
         self.scene.set_threads(self.threads);
-        if let Some(s) = &mut self.spare {
+        for s in &mut self.spare {
             s.set_threads(self.threads);
         }
     }
@@ -284,53 +308,96 @@ impl Renderer {
         self.scene.push(command, ops, y_min, y_max);
     }
 
-    /// Hands the recording scene to the worker and starts recording into the other one.
+    /// Hands the recording scene to the worker and starts recording into a drawn one (or,
+    /// with fewer than [`SCENES_IN_FLIGHT`] queued, a new one).
     fn submit(&mut self) {
         if self.threads <= 1 {
             self.sync();
             return;
         }
-        self.wait();
         let threads = self.threads;
         let worker = self.worker.get_or_insert_with(|| Worker::spawn(threads));
-        let Some(fb) = self.fb.take() else { return };
+        while let Ok(scene) = worker.drawn.try_recv() {
+            worker.in_flight -= 1;
+            self.spare.push(scene);
+        }
+        if self.spare.is_empty() && worker.in_flight >= SCENES_IN_FLIGHT {
+            match worker.drawn.recv() {
+                Ok(scene) => {
+                    worker.in_flight -= 1;
+                    self.spare.push(scene);
+                }
+                Err(_) => {
+                    self.worker_lost();
+                    return;
+                }
+            }
+        }
         let next = self
             .spare
-            .take()
+            .pop()
             .unwrap_or_else(|| Scene::new(self.height, threads));
         let full = std::mem::replace(&mut self.scene, next);
-        match worker.jobs.send((full, fb)) {
-            Ok(()) => worker.in_flight = true,
+        let fb = self.fb.take();
+        let sends_fb = fb.is_some();
+        match worker.jobs.send(Job::Draw(full, fb)) {
+            Ok(()) => {
+                worker.in_flight += 1;
+                worker.has_fb |= sends_fb;
+            }
             Err(e) => {
                 // The worker is gone (it panicked): draw here instead.
-                let (mut scene, mut fb) = e.0;
-                scene.flush(&mut fb);
-                self.fb = Some(fb);
-                self.spare = Some(scene);
-                self.worker = None;
+                if let Job::Draw(mut scene, fb) = e.0 {
+                    if let Some(mut fb) = fb {
+                        scene.flush(&mut fb);
+                        self.fb = Some(fb);
+                    }
+                    self.spare.push(scene);
+                }
+                self.worker_lost();
             }
         }
     }
 
-    /// Waits for the worker's scene, if one is in flight, taking the framebuffer back.
+    /// Waits for the worker's scenes and takes the framebuffer back.
     fn wait(&mut self) {
         let Some(w) = &mut self.worker else { return };
-        if !w.in_flight {
-            return;
+        if w.has_fb {
+            w.has_fb = false;
+            // The worker answers in order: every scene queued before is drawn first.
+            let fb = match w.jobs.send(Job::Return) {
+                Ok(()) => w.fb_back.recv().ok(),
+                Err(_) => None,
+            };
+            match fb {
+                Some(fb) => self.fb = Some(fb),
+                None => {
+                    self.worker_lost();
+                    return;
+                }
+            }
         }
-        w.in_flight = false;
-        match w.done.recv() {
-            Ok((scene, fb)) => {
-                self.fb = Some(fb);
-                self.spare = Some(scene);
+        let Some(w) = &mut self.worker else { return };
+        while w.in_flight > 0 {
+            match w.drawn.recv() {
+                Ok(scene) => {
+                    w.in_flight -= 1;
+                    self.spare.push(scene);
+                }
+                Err(_) => {
+                    self.worker_lost();
+                    return;
+                }
             }
-            Err(_) => {
-                eprintln!(
-                    "softgl: internal error: the rasterizer thread stopped; the frame is lost"
-                );
-                self.fb = Some(Framebuffer::new(self.width, self.height, self.has_depth));
-                self.worker = None;
-            }
+        }
+    }
+
+    /// The worker stopped (it panicked): what it had is lost; start over without it.
+    fn worker_lost(&mut self) {
+        self.worker = None;
+        if self.fb.is_none() {
+            eprintln!("softgl: internal error: the rasterizer thread stopped; the frame is lost");
+            self.fb = Some(Framebuffer::new(self.width, self.height, self.has_depth));
         }
     }
 
@@ -352,7 +419,7 @@ impl Renderer {
         self.width = w;
         self.height = h;
         self.scene.resize(h);
-        if let Some(s) = &mut self.spare {
+        for s in &mut self.spare {
             s.resize(h);
         }
     }
@@ -374,23 +441,44 @@ impl Worker {
     /// The worker draws with `threads` threads. (Leaving a core to the caller, N - 1,
     /// measured slower for glbench tiny: 0.49 vs 0.42 of llvmpipe's time, same for lecture.)
     fn spawn(threads: usize) -> Worker {
-        let (jobs, job_rx) = channel::<(Scene, Framebuffer)>();
-        let (done_tx, done) = channel();
+        let (jobs, job_rx) = channel::<Job>();
+        let (drawn_tx, drawn) = channel();
+        let (fb_tx, fb_back) = channel();
         let handle = std::thread::Builder::new()
             .name("softgl-raster".into())
             .spawn(move || {
-                for (mut scene, mut fb) in job_rx {
-                    scene.flush_with(&mut fb, threads, Spread::Spawned);
-                    if done_tx.send((scene, fb)).is_err() {
-                        break;
+                let mut fb: Option<Framebuffer> = None;
+                for job in job_rx {
+                    match job {
+                        Job::Draw(mut scene, sent) => {
+                            if sent.is_some() {
+                                fb = sent;
+                            }
+                            match &mut fb {
+                                Some(fb) => scene.flush_with(fb, threads, Spread::Spawned),
+                                None => scene.discard(),
+                            }
+                            if drawn_tx.send(scene).is_err() {
+                                break;
+                            }
+                        }
+                        Job::Return => {
+                            if let Some(fb) = fb.take()
+                                && fb_tx.send(fb).is_err()
+                            {
+                                break;
+                            }
+                        }
                     }
                 }
             })
             .ok();
         Worker {
             jobs,
-            done,
-            in_flight: false,
+            drawn,
+            fb_back,
+            in_flight: 0,
+            has_fb: false,
             handle,
         }
     }
@@ -516,8 +604,14 @@ mod tests {
                 0.0,
                 150.0,
             );
-            // More than one scene's worth, so scenes go to the worker mid-stream.
-            for i in 0..(MAX_COMMANDS * 2 + 100) {
+            // More scenes than can queue for the worker, with a readback in the middle (the
+            // framebuffer comes back, then goes to the worker again).
+            let mut middle = None;
+            for i in 0..(MAX_COMMANDS * (SCENES_IN_FLIGHT + 3) + 100) {
+                if i == MAX_COMMANDS * 3 + 17 {
+                    let fb = r.sync();
+                    middle = Some((fb.color.clone(), fb.depth.clone()));
+                }
                 let f = i as f32;
                 let x = (f * 7.3) % 190.0;
                 let y = (f * 3.1) % 140.0;
@@ -548,7 +642,7 @@ mod tests {
                 r.record(Command::Triangle(v), &ops, y, y + 9.0);
             }
             let fb = r.sync();
-            (fb.color.clone(), fb.depth.clone())
+            (middle, fb.color.clone(), fb.depth.clone())
         };
         let one = draw(1);
         assert!(draw(2) == one);
