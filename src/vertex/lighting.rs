@@ -1,94 +1,241 @@
-//! The lighting equation of GL 1.5 section 2.14.1, for one vertex and one face.
+//! The lighting equation of GL 1.5 section 2.14.1, for four vertices at once (one per SIMD
+//! lane, structure of arrays) and one face. [`shade`] lights one vertex with the same
+//! lane code, so a vertex gets the same color alone or in a batch.
+//!
+//! Every per-lane operation is a plain IEEE f32 operation in a fixed order (`wide` runs
+//! them as SSE2 on x86-64 and as scalar code elsewhere), and every branch of the equation
+//! is a lane select, so the result does not depend on which lanes share a batch.
 
-use glam::{Vec3, Vec3A, Vec4};
+use glam::{Vec3, Vec4};
+use wide::f32x4;
 
 use crate::state::derived::LightSetup;
-use crate::state::lighting::Material;
+use crate::state::lighting::{ColorMaterialMode, Material};
 
-/// The lit color of a vertex at eye position `eye` with (transformed) normal `n`, using
-/// material `m`. Returns the primary color plus, when the specular color is separate, the
-/// secondary color added (each clamped to [0, 1] first). Alpha is the material's diffuse alpha.
-pub fn shade(setup: &LightSetup, m: &Material, eye: Vec4, n: Vec3) -> Vec4 {
-    // Vec3A: the 16-byte SIMD form, so dot products and normalization vectorize.
-    let n = Vec3A::from(n);
-    let v = if eye.w == 1.0 || eye.w == 0.0 {
-        Vec3A::from_vec4(eye)
-    } else {
-        Vec3A::from_vec4(eye) / eye.w
-    };
+/// Three coordinates of four vectors.
+pub type V3 = [f32x4; 3];
+
+#[inline(always)]
+fn dot(a: V3, b: V3) -> f32x4 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+#[inline(always)]
+fn splat3(v: Vec3) -> V3 {
+    [f32x4::splat(v.x), f32x4::splat(v.y), f32x4::splat(v.z)]
+}
+
+#[inline(always)]
+fn rgb(v: Vec4) -> V3 {
+    [f32x4::splat(v.x), f32x4::splat(v.y), f32x4::splat(v.z)]
+}
+
+#[inline(always)]
+fn mul(a: V3, b: V3) -> V3 {
+    [a[0] * b[0], a[1] * b[1], a[2] * b[2]]
+}
+
+#[inline(always)]
+fn scale(s: f32x4, a: V3) -> V3 {
+    [s * a[0], s * a[1], s * a[2]]
+}
+
+#[inline(always)]
+fn add(a: V3, b: V3) -> V3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+#[inline(always)]
+fn select(mask: f32x4, t: V3, f: V3) -> V3 {
+    [
+        mask.select(t[0], f[0]),
+        mask.select(t[1], f[1]),
+        mask.select(t[2], f[2]),
+    ]
+}
+
+/// `v` scaled to unit length, or zero when its length's reciprocal is not a positive
+/// finite number.
+#[inline(always)]
+fn normalize_or_zero(v: V3) -> V3 {
+    let rcp = f32x4::ONE / dot(v, v).sqrt();
+    let ok = rcp.is_finite() & rcp.simd_gt(f32x4::ZERO);
+    select(ok, scale(rcp, v), [f32x4::ZERO; 3])
+}
+
+/// The materials of four vertices, one per lane (the same in every lane unless
+/// `GL_COLOR_MATERIAL` tracks a per-vertex color), for one face.
+#[derive(Clone, Copy, Debug)]
+pub struct MaterialLanes {
+    emission: V3,
+    ambient: V3,
+    diffuse: V3,
+    specular: V3,
+    shininess: f32,
+}
+
+impl MaterialLanes {
+    /// One material in every lane.
+    pub fn splat(m: &Material) -> MaterialLanes {
+        MaterialLanes {
+            emission: rgb(m.emission),
+            ambient: rgb(m.ambient),
+            diffuse: rgb(m.diffuse),
+            specular: rgb(m.specular),
+            shininess: m.shininess,
+        }
+    }
+
+    /// These materials with the colors `color` (RGB of four vertices, one per lane) in
+    /// place of the properties `GL_COLOR_MATERIAL` tracks with `mode`.
+    pub fn tracking(&self, mode: ColorMaterialMode, color: V3) -> MaterialLanes {
+        let mut m = *self;
+        match mode {
+            ColorMaterialMode::Ambient => m.ambient = color,
+            ColorMaterialMode::Diffuse => m.diffuse = color,
+            ColorMaterialMode::Specular => m.specular = color,
+            ColorMaterialMode::Emission => m.emission = color,
+            ColorMaterialMode::AmbientAndDiffuse => {
+                m.ambient = color;
+                m.diffuse = color;
+            }
+        }
+        m
+    }
+}
+
+/// The RGB of four colors, one per lane.
+pub fn gather_rgb(c: [Vec4; 4]) -> V3 {
+    std::array::from_fn(|i| f32x4::new(c.map(|c| c.to_array()[i])))
+}
+
+/// Eye positions (x, y, z, w) and (transformed) normals of four vertices, one per lane.
+#[derive(Clone, Copy, Debug)]
+pub struct VertexLanes {
+    eye: [f32x4; 4],
+    normal: V3,
+}
+
+impl VertexLanes {
+    /// Lane i from `eye[i]` and `normal[i]`.
+    pub fn gather(eye: [Vec4; 4], normal: [Vec3; 4]) -> VertexLanes {
+        VertexLanes {
+            eye: std::array::from_fn(|c| f32x4::new(eye.map(|e| e.to_array()[c]))),
+            normal: std::array::from_fn(|c| f32x4::new(normal.map(|n| n.to_array()[c]))),
+        }
+    }
+
+    /// The same vertices with normals reversed (the back face).
+    pub fn flipped(&self) -> VertexLanes {
+        VertexLanes {
+            eye: self.eye,
+            normal: self.normal.map(|c| -c),
+        }
+    }
+}
+
+/// The lit RGB of four vertices, using materials `m`, clamped to [0, 1]: the primary
+/// color plus, when the specular color is separate, the secondary color (each clamped
+/// first). Alpha, the material's diffuse alpha, is the caller's.
+pub fn shade4(setup: &LightSetup, m: &MaterialLanes, vx: &VertexLanes) -> V3 {
+    let n = vx.normal;
+    let [ex, ey, ez, ew] = vx.eye;
+    let keep = ew.simd_eq(f32x4::ONE) | ew.simd_eq(f32x4::ZERO);
+    let v = select(keep, [ex, ey, ez], [ex / ew, ey / ew, ez / ew]);
     let view_dir = if setup.local_viewer {
-        (-v).normalize_or_zero()
+        normalize_or_zero(v.map(|c| -c))
     } else {
-        Vec3A::Z
+        [f32x4::ZERO, f32x4::ZERO, f32x4::ONE]
     };
-    let (m_amb, m_dif, m_spe) = (
-        Vec3A::from_vec4(m.ambient),
-        Vec3A::from_vec4(m.diffuse),
-        Vec3A::from_vec4(m.specular),
-    );
-    let mut color = Vec3A::from_vec4(m.emission) + m_amb * Vec3A::from_vec4(setup.model_ambient);
-    let mut spec_sum = Vec3A::ZERO;
+    let mut color = add(m.emission, mul(m.ambient, rgb(setup.model_ambient)));
+    let mut spec_sum = [f32x4::ZERO; 3];
     for l in &setup.lights {
         let (to_light, factor) = if l.positional {
-            let d = Vec3A::from(l.point) - v;
-            let dist = d.length();
-            let unit = if dist > 0.0 { d / dist } else { Vec3A::ZERO };
+            let p = splat3(l.point);
+            let d = [p[0] - v[0], p[1] - v[1], p[2] - v[2]];
+            let dist = dot(d, d).sqrt();
+            let unit = select(
+                dist.simd_gt(f32x4::ZERO),
+                [d[0] / dist, d[1] / dist, d[2] / dist],
+                [f32x4::ZERO; 3],
+            );
             let k = l.attenuation;
-            let denom = k.x + k.y * dist + k.z * dist * dist;
-            let mut factor = if denom != 0.0 { 1.0 / denom } else { 0.0 };
+            let denom =
+                f32x4::splat(k.x) + f32x4::splat(k.y) * dist + f32x4::splat(k.z) * dist * dist;
+            let mut factor = denom
+                .simd_ne(f32x4::ZERO)
+                .select(f32x4::ONE / denom, f32x4::ZERO);
             if let Some((dir, cos_cutoff, exponent)) = l.spot {
-                let cos_angle = (-unit).dot(Vec3A::from(dir));
-                factor *= if cos_angle >= cos_cutoff {
-                    spot_power(cos_angle.max(0.0), exponent)
-                } else {
-                    0.0
-                };
+                let cos_angle = dot(unit.map(|c| -c), splat3(dir));
+                let inside = cos_angle.simd_ge(f32x4::splat(cos_cutoff));
+                let spot = power(cos_angle.fast_max(f32x4::ZERO), exponent);
+                factor *= inside.select(spot, f32x4::ZERO);
             }
             (unit, factor)
         } else {
-            (Vec3A::from(l.direction), 1.0)
+            (splat3(l.direction), f32x4::ONE)
         };
-        if factor == 0.0 {
+        let active = factor.simd_ne(f32x4::ZERO);
+        if !active.any() {
             continue;
         }
-        let mut term = m_amb * Vec3A::from_vec4(l.ambient);
-        let n_dot_l = n.dot(to_light);
-        if n_dot_l > 0.0 {
-            term += n_dot_l * m_dif * Vec3A::from_vec4(l.diffuse);
+        let mut term = mul(m.ambient, rgb(l.ambient));
+        let n_dot_l = dot(n, to_light);
+        let lit = n_dot_l.simd_gt(f32x4::ZERO);
+        if lit.any() {
+            let diffuse = add(term, mul(scale(n_dot_l, m.diffuse), rgb(l.diffuse)));
             // A directional light seen by an infinite viewer has one half vector.
             let h = match l.half {
-                Some(h) if !setup.local_viewer => Vec3A::from(h),
-                _ => (to_light + view_dir).normalize_or_zero(),
+                Some(h) if !setup.local_viewer => splat3(h),
+                _ => normalize_or_zero(add(to_light, view_dir)),
             };
-            let n_dot_h = n.dot(h);
-            if n_dot_h > 0.0 {
-                let s = spot_power(n_dot_h, m.shininess);
-                let spec = s * m_spe * Vec3A::from_vec4(l.specular);
-                if setup.separate_specular {
-                    spec_sum += factor * spec;
-                } else {
-                    term += spec;
-                }
+            let n_dot_h = dot(n, h);
+            let shiny = lit & n_dot_h.simd_gt(f32x4::ZERO);
+            let spec = if shiny.any() {
+                let s = power(n_dot_h, m.shininess);
+                mul(scale(s, m.specular), rgb(l.specular))
+            } else {
+                [f32x4::ZERO; 3]
+            };
+            if setup.separate_specular {
+                spec_sum = select(shiny & active, add(spec_sum, scale(factor, spec)), spec_sum);
+                term = select(lit, diffuse, term);
+            } else {
+                term = select(lit, select(shiny, add(diffuse, spec), diffuse), term);
             }
         }
-        color += factor * term;
+        color = select(active, add(color, scale(factor, term)), color);
     }
-    let mut rgb = color.clamp(Vec3A::ZERO, Vec3A::ONE);
+    let clamp = |c: f32x4| c.fast_max(f32x4::ZERO).fast_min(f32x4::ONE);
+    let mut out = color.map(clamp);
     if setup.separate_specular {
-        rgb += spec_sum.clamp(Vec3A::ZERO, Vec3A::ONE);
+        out = add(out, spec_sum.map(clamp));
     }
-    rgb.extend(m.diffuse.w.clamp(0.0, 1.0))
+    out
 }
 
-/// `base^exponent` for base in [0, 1], with 0^0 = 1 as C's `pow`. Whole exponents (the
-/// usual shininess and spot exponents) are computed by repeated squaring, several times
-/// faster than `powf` and as accurate for these ranges.
-fn spot_power(base: f32, exponent: f32) -> f32 {
+/// [`shade4`] for one vertex at eye position `eye` with (transformed) normal `n`; alpha
+/// is the material's diffuse alpha, clamped.
+pub fn shade(setup: &LightSetup, m: &Material, eye: Vec4, n: Vec3) -> Vec4 {
+    let lanes = VertexLanes::gather([eye; 4], [n; 4]);
+    let c = shade4(setup, &MaterialLanes::splat(m), &lanes);
+    Vec4::new(
+        c[0].to_array()[0],
+        c[1].to_array()[0],
+        c[2].to_array()[0],
+        m.diffuse.w.clamp(0.0, 1.0),
+    )
+}
+
+/// `base^exponent` in every lane (the exponent shared), for bases in [0, 1], with 0^0 = 1
+/// as C's `pow`. Whole exponents (the usual shininess and spot exponents) are computed by
+/// repeated squaring, several times faster than `powf` and as accurate for these ranges.
+#[inline(always)]
+fn power(base: f32x4, exponent: f32) -> f32x4 {
     if exponent == 0.0 {
-        1.0
+        f32x4::ONE
     } else if exponent.fract() == 0.0 && exponent <= 128.0 {
-        // Exponentiation by squaring, inline (powi is a call into compiler-builtins).
-        let (mut result, mut square, mut e) = (1.0f32, base, exponent as u32);
+        let (mut result, mut square, mut e) = (f32x4::ONE, base, exponent as u32);
         while e != 0 {
             if e & 1 != 0 {
                 result *= square;
@@ -98,7 +245,7 @@ fn spot_power(base: f32, exponent: f32) -> f32 {
         }
         result
     } else {
-        base.powf(exponent)
+        f32x4::new(base.to_array().map(|b| b.powf(exponent)))
     }
 }
 
@@ -251,6 +398,110 @@ mod tests {
     }
     fn v3(a: V3) -> Vec3 {
         Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32)
+    }
+
+    #[test]
+    fn every_lane_equals_the_vertex_lit_alone() {
+        // Four different vertices (eye w of 1, 0 and others, zero normals) with per-lane
+        // tracked colors: each lane of shade4 must be exactly shade() of its vertex.
+        let mut r = Rng(0x2545F4914F6CDD1D);
+        for case in 0..500 {
+            let mut state = crate::state::LightingState {
+                enabled: true,
+                local_viewer: r.f() < 0.5,
+                separate_specular: r.f() < 0.5,
+                ..Default::default()
+            };
+            for i in 0..1 + case % 3 {
+                let l = &mut state.lights[i];
+                l.enabled = true;
+                l.ambient = v4(r.color());
+                l.diffuse = v4(r.color());
+                l.specular = v4(r.color());
+                let p = r.v3(5.0);
+                let w = if r.f() < 0.6 { 0.5 + r.f() } else { 0.0 };
+                l.position = v4([p[0], p[1], p[2], w]);
+                if w != 0.0 && r.f() < 0.5 {
+                    l.spot_direction = v3(r.v3(1.0));
+                    l.spot_exponent = if r.f() < 0.5 {
+                        (r.f() * 40.0).floor()
+                    } else {
+                        r.f() * 7.0
+                    } as f32;
+                    l.spot_cutoff = (10.0 + r.f() * 80.0) as f32;
+                }
+                l.linear_attenuation = (r.f() * 0.3) as f32;
+            }
+            let mut derived = crate::state::derived::Derived::default();
+            derived.validate(
+                &crate::state::TransformState::new(1, 1),
+                &state,
+                &crate::state::RasterState::default(),
+                &crate::state::FragmentState::new(1, 1),
+                (1, 1),
+                true,
+            );
+            let setup = derived.lighting.expect("lighting on");
+            let base = Material {
+                ambient: v4(r.color()),
+                diffuse: v4(r.color()),
+                specular: v4(r.color()),
+                emission: v4(r.color()),
+                shininess: if r.f() < 0.7 {
+                    (r.f() * 128.0).floor()
+                } else {
+                    r.f() * 50.0
+                } as f32,
+            };
+            let modes = [
+                ColorMaterialMode::Ambient,
+                ColorMaterialMode::Diffuse,
+                ColorMaterialMode::Specular,
+                ColorMaterialMode::Emission,
+                ColorMaterialMode::AmbientAndDiffuse,
+            ];
+            let mode = modes[case % modes.len()];
+            let eye: [Vec4; 4] = std::array::from_fn(|i| {
+                let p = r.v3(3.0);
+                let w = [1.0, 0.0, 2.5, 0.75][i];
+                v4([p[0], p[1], p[2], w])
+            });
+            let normal: [Vec3; 4] = std::array::from_fn(|i| {
+                if i == 2 {
+                    Vec3::ZERO
+                } else {
+                    v3(unit(r.v3(1.0)))
+                }
+            });
+            let colors: [Vec4; 4] = std::array::from_fn(|_| v4(r.color()));
+            let lanes = VertexLanes::gather(eye, normal);
+            let got = shade4(
+                &setup,
+                &MaterialLanes::splat(&base).tracking(mode, gather_rgb(colors)),
+                &lanes,
+            );
+            for i in 0..4 {
+                let mut m = base;
+                match mode {
+                    ColorMaterialMode::Ambient => m.ambient = colors[i],
+                    ColorMaterialMode::Diffuse => m.diffuse = colors[i],
+                    ColorMaterialMode::Specular => m.specular = colors[i],
+                    ColorMaterialMode::Emission => m.emission = colors[i],
+                    ColorMaterialMode::AmbientAndDiffuse => {
+                        m.ambient = colors[i];
+                        m.diffuse = colors[i];
+                    }
+                }
+                let alone = shade(&setup, &m, eye[i], normal[i]);
+                for c in 0..3 {
+                    assert_eq!(
+                        got[c].to_array()[i].to_bits(),
+                        alone[c].to_bits(),
+                        "case {case} lane {i} channel {c}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

@@ -11,7 +11,7 @@ pub mod lighting;
 use glam::{Vec3, Vec4};
 
 use crate::state::derived::Derived;
-use crate::state::lighting::LightingState;
+use crate::state::lighting::{ColorMaterialMode, LightingState};
 
 /// A vertex as specified: object coordinates and the current attributes at `glVertex`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -92,35 +92,70 @@ pub fn process(
         Some(setup) => {
             let mv = derived.modelview;
             let nm = derived.normal_matrix;
-            for v in input {
-                let clip = mvp * v.obj;
-                let eye = mv * v.obj;
-                let mut n = nm * v.normal;
-                if derived.normalize {
-                    n = n.normalize_or_zero();
-                } else {
-                    n *= derived.normal_scale;
-                }
-                let tracked;
-                let mats = if lighting.color_material {
-                    tracked = lighting.tracked_materials(v.color);
-                    &tracked
-                } else {
-                    &lighting.materials
-                };
-                let front = lighting::shade(setup, &mats[0], eye, n);
-                let back = if setup.two_side {
-                    lighting::shade(setup, &mats[1], eye, -n)
-                } else {
-                    front
-                };
-                out.push(VertexOut {
-                    clip,
-                    win: window(derived, clip),
-                    colors: [front, back],
-                    tex: v.tex,
-                    edge: v.edge,
+            // Four vertices at a time, one per SIMD lane; a short last group repeats its
+            // last vertex in the spare lanes (lanes never affect each other).
+            let base = [
+                lighting::MaterialLanes::splat(&lighting.materials[0]),
+                lighting::MaterialLanes::splat(&lighting.materials[1]),
+            ];
+            let faces = lighting.color_material_faces;
+            let tracks = [
+                lighting.color_material && faces.front,
+                lighting.color_material && faces.back,
+            ];
+            let tracks_alpha = matches!(
+                lighting.color_material_mode,
+                ColorMaterialMode::Diffuse | ColorMaterialMode::AmbientAndDiffuse
+            );
+            for group in input.chunks(4) {
+                let at = |i: usize| &group[i.min(group.len() - 1)];
+                let eye: [Vec4; 4] = std::array::from_fn(|i| mv * at(i).obj);
+                let normal: [Vec3; 4] = std::array::from_fn(|i| {
+                    let n = nm * at(i).normal;
+                    if derived.normalize {
+                        n.normalize_or_zero()
+                    } else {
+                        n * derived.normal_scale
+                    }
                 });
+                let mut mats = base;
+                if lighting.color_material {
+                    let color = lighting::gather_rgb(std::array::from_fn(|i| at(i).color));
+                    for face in 0..2 {
+                        if tracks[face] {
+                            mats[face] = base[face].tracking(lighting.color_material_mode, color);
+                        }
+                    }
+                }
+                let alpha = |i: usize, face: usize| {
+                    if tracks[face] && tracks_alpha {
+                        group[i].color.w
+                    } else {
+                        lighting.materials[face].diffuse.w
+                    }
+                };
+                let lanes = lighting::VertexLanes::gather(eye, normal);
+                let front = lighting::shade4(setup, &mats[0], &lanes);
+                let back = setup
+                    .two_side
+                    .then(|| lighting::shade4(setup, &mats[1], &lanes.flipped()));
+                let unpack = |c: &[wide::f32x4; 3]| c.map(|c| c.to_array());
+                let (front, back) = (unpack(&front), back.as_ref().map(unpack));
+                for (i, v) in group.iter().enumerate() {
+                    let color = |c: &[[f32; 4]; 3], face: usize| {
+                        Vec4::new(c[0][i], c[1][i], c[2][i], alpha(i, face).clamp(0.0, 1.0))
+                    };
+                    let f = color(&front, 0);
+                    let b = back.as_ref().map_or(f, |b| color(b, 1));
+                    let clip = mvp * v.obj;
+                    out.push(VertexOut {
+                        clip,
+                        win: window(derived, clip),
+                        colors: [f, b],
+                        tex: v.tex,
+                        edge: v.edge,
+                    });
+                }
             }
         }
     }
