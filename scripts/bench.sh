@@ -38,8 +38,23 @@ trap 'kill $xvfb 2>/dev/null || true' EXIT
 sleep 1
 
 ms() { sed -n 's/.*ms_per_frame=\([0-9.]*\).*/\1/p'; }
-run_softgl() { SOFTGL_HEADLESS=1 SOFTGL_CAPTURE="$out/last.ppm" "$out/glbench-softgl" "$1" "$2" 2>/dev/null | ms; }
-run_mesa() { DISPLAY=$display LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=$1 "$out/glbench-mesa" "$2" "$3" 2>/dev/null | ms; }
+# A Mesa run ends with a swap that Xvfb goes on processing after the program exits; on a
+# 2-core machine that takes a core from the next run (softgl's 20-frame lecture measured
+# up to 60% slower right after a Mesa run). So every run starts once Xvfb's CPU time has
+# stopped growing (checked every 50 ms, for at most 2 s).
+xvfb_cpu() { awk '{print $14 + $15}' "/proc/$xvfb/stat" 2>/dev/null || echo 0; }
+settle() {
+  local prev now i
+  prev=$(xvfb_cpu)
+  for ((i = 0; i < 40; i++)); do
+    sleep 0.05
+    now=$(xvfb_cpu)
+    [[ $now == "$prev" ]] && return
+    prev=$now
+  done
+}
+run_softgl() { settle; SOFTGL_HEADLESS=1 SOFTGL_CAPTURE="$out/last.ppm" "$out/glbench-softgl" "$1" "$2" 2>/dev/null | ms; }
+run_mesa() { settle; DISPLAY=$display LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=$1 "$out/glbench-mesa" "$2" "$3" 2>/dev/null | ms; }
 median() { sort -g | awk '{a[NR]=$1} END {if (NR == 0) print ""; else if (NR % 2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
 
 table="$out/table.md"
