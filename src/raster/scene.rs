@@ -75,7 +75,9 @@ impl Scene {
     pub fn new(height: u32, threads: usize) -> Scene {
         let bands = (height as usize).div_ceil(BAND_ROWS).max(1);
         Scene {
-            entries: Vec::new(),
+            // Room for a full scene from the start: growing by doubling would copy the
+            // commands and touch twice the memory (every page touched first costs a fault).
+            entries: Vec::with_capacity(MAX_COMMANDS),
             ops: Vec::new(),
             bins: vec![Vec::new(); bands],
             threads: threads.max(1),
@@ -256,6 +258,7 @@ impl Renderer {
     /// A framebuffer of the given size, drawn by `threads` threads (1: all on the caller's).
     pub fn new(width: u32, height: u32, has_depth: bool, threads: usize) -> Renderer {
         let fb = Framebuffer::new(width, height, has_depth);
+        let threads = threads.max(1);
         Renderer {
             width: fb.width(),
             height: fb.height(),
@@ -263,8 +266,10 @@ impl Renderer {
             scene: Scene::new(fb.height(), threads),
             fb: Some(fb),
             spare: Vec::new(),
-            worker: None,
-            threads: threads.max(1),
+            // Started with the context (as llvmpipe starts its threads), so that the first
+            // full scene does not wait for a thread to start; it sleeps until then.
+            worker: (threads > 1).then(|| Worker::spawn(threads)),
+            threads,
         }
     }
 
