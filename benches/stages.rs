@@ -94,21 +94,13 @@ fn bench_raster(c: &mut Criterion) {
     ];
     c.bench_function("triangle: setup of a 1-pixel triangle", |b| {
         b.iter(|| {
-            triangle::draw(
-                &mut fb.target(),
-                &ops,
-                black_box([&tiny[0], &tiny[1], &tiny[2]]),
-            )
+            fb.draw_each(|tg| triangle::draw(tg, &ops, black_box([&tiny[0], &tiny[1], &tiny[2]])))
         })
     });
     let big = [rv(0.0, 0.0, 0.0), rv(1024.0, 0.0, 0.5), rv(0.0, 768.0, 1.0)];
     c.bench_function("triangle: span fill of 393k pixels, depth test", |b| {
         b.iter(|| {
-            triangle::draw(
-                &mut fb.target(),
-                &ops,
-                black_box([&big[0], &big[1], &big[2]]),
-            )
+            fb.draw_each(|tg| triangle::draw(tg, &ops, black_box([&big[0], &big[1], &big[2]])))
         })
     });
     let ops_nodepth = RasterOps {
@@ -118,11 +110,9 @@ fn bench_raster(c: &mut Criterion) {
     };
     c.bench_function("triangle: span fill of 393k pixels, no depth", |b| {
         b.iter(|| {
-            triangle::draw(
-                &mut fb.target(),
-                &ops_nodepth,
-                black_box([&big[0], &big[1], &big[2]]),
-            )
+            fb.draw_each(|tg| {
+                triangle::draw(tg, &ops_nodepth, black_box([&big[0], &big[1], &big[2]]))
+            })
         })
     });
 }

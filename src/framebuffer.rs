@@ -8,30 +8,49 @@ use std::path::Path;
 /// The largest depth value (24 bits).
 pub const DEPTH_MAX: u32 = 0x00FF_FFFF;
 
-/// Color and depth storage for one window or offscreen surface.
+/// Rows per band: the framebuffer is stored, and rasterized, in bands of this many rows.
+pub const BAND_ROWS: usize = 64;
+
+/// The color and depth of one band of rows, owned on its own so that a band can be moved
+/// to whichever thread draws it.
+#[derive(Clone, Debug, Default)]
+pub struct Band {
+    pub(crate) color: Vec<[u8; 4]>,
+    pub(crate) depth: Vec<u32>,
+}
+
+/// Color and depth storage for one window or offscreen surface, in bands of
+/// [`BAND_ROWS`] rows (the last band may be shorter).
 #[derive(Clone, Debug)]
 pub struct Framebuffer {
     width: usize,
     height: usize,
-    /// RGBA8, one `[r, g, b, a]` per pixel, bottom row first.
-    pub(crate) color: Vec<[u8; 4]>,
-    /// 24-bit depth in the low bits of a `u32`; empty when there is no depth buffer.
-    pub(crate) depth: Vec<u32>,
+    has_depth: bool,
+    bands: Vec<Band>,
 }
 
 impl Framebuffer {
-    /// A framebuffer of `width` x `height` pixels, black, depth cleared to 1.0 when `has_depth`.
+    /// A framebuffer cleared to black (alpha 0) and, with depth, depth 1.0.
     pub fn new(width: u32, height: u32, has_depth: bool) -> Framebuffer {
         let (w, h) = (width.max(1) as usize, height.max(1) as usize);
+        let bands = (0..h.div_ceil(BAND_ROWS))
+            .map(|b| {
+                let rows = BAND_ROWS.min(h - b * BAND_ROWS);
+                Band {
+                    color: vec![[0, 0, 0, 0]; w * rows],
+                    depth: if has_depth {
+                        vec![DEPTH_MAX; w * rows]
+                    } else {
+                        Vec::new()
+                    },
+                }
+            })
+            .collect();
         Framebuffer {
             width: w,
             height: h,
-            color: vec![[0, 0, 0, 0]; w * h],
-            depth: if has_depth {
-                vec![DEPTH_MAX; w * h]
-            } else {
-                Vec::new()
-            },
+            has_depth,
+            bands,
         }
     }
 
@@ -47,91 +66,132 @@ impl Framebuffer {
 
     /// Whether there is a depth buffer.
     pub fn has_depth(&self) -> bool {
-        !self.depth.is_empty()
+        self.has_depth
     }
 
-    /// Resizes, keeping nothing (the contents become black, depth 1.0). No-op if unchanged.
+    /// Resizes (contents become undefined: here black, depth 1).
     pub fn resize(&mut self, width: u32, height: u32) {
         let (w, h) = (width.max(1) as usize, height.max(1) as usize);
         if (w, h) == (self.width, self.height) {
             return;
         }
-        let has_depth = self.has_depth();
-        *self = Framebuffer::new(w as u32, h as u32, has_depth);
+        *self = Framebuffer::new(w as u32, h as u32, self.has_depth);
     }
 
-    /// The whole buffer as one drawing target.
-    pub fn target(&mut self) -> Target<'_> {
-        let height = self.height as i32;
-        Target {
-            width: self.width,
-            y0: 0,
-            y1: height,
-            color: &mut self.color,
-            depth: &mut self.depth,
-        }
+    /// The number of bands.
+    pub fn band_count(&self) -> usize {
+        self.bands.len()
     }
 
-    /// The buffer as disjoint bands of `rows` rows each (the last may be shorter), bottom
-    /// band first: each can be drawn by a different thread.
-    pub fn bands(&mut self, rows: usize) -> Vec<Target<'_>> {
-        let rows = rows.max(1);
-        let w = self.width;
-        let has_depth = self.has_depth();
-        let mut depth_chunks = self.depth.chunks_mut(w * rows);
-        self.color
-            .chunks_mut(w * rows)
+    /// Band `i` for drawing.
+    pub fn target(&mut self, i: usize) -> Target<'_> {
+        let (width, height) = (self.width, self.height);
+        band_target(width, height, i, &mut self.bands[i])
+    }
+
+    /// Every band for drawing, bottom first.
+    pub fn targets(&mut self) -> Vec<Target<'_>> {
+        let (width, height) = (self.width, self.height);
+        self.bands
+            .iter_mut()
             .enumerate()
-            .map(|(i, color)| {
-                let y0 = (i * rows) as i32;
-                let y1 = y0 + (color.len() / w) as i32;
-                let depth = if has_depth {
-                    depth_chunks.next().unwrap_or_default()
-                } else {
-                    &mut []
-                };
-                Target {
-                    width: w,
-                    y0,
-                    y1,
-                    color,
-                    depth,
-                }
-            })
+            .map(|(i, b)| band_target(width, height, i, b))
             .collect()
     }
 
-    /// The pixel at window coordinates (x, y), y up. Panics if outside.
-    pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
-        self.color[y as usize * self.width + x as usize]
+    /// Calls `f` with every band for drawing, bottom first (drawing a primitive into each
+    /// band is drawing it into the whole framebuffer).
+    pub fn draw_each(&mut self, mut f: impl FnMut(&mut Target)) {
+        for mut t in self.targets() {
+            f(&mut t);
+        }
     }
 
-    /// The depth value at (x, y) in [0, 1], or None without a depth buffer.
+    /// Sets the depth buffer from `depth(i)` for every pixel index i (bottom row first).
+    pub fn fill_depth(&mut self, mut depth: impl FnMut(usize) -> u32) {
+        self.draw_each(|t| {
+            let base = t.y0 as usize * t.width;
+            for (i, d) in t.depth.iter_mut().enumerate() {
+                *d = depth(base + i);
+            }
+        });
+    }
+
+    /// Takes band `i` out (to draw it on another thread), leaving it empty until
+    /// [`Framebuffer::put_band`] returns it.
+    pub(crate) fn take_band(&mut self, i: usize) -> Band {
+        std::mem::take(&mut self.bands[i])
+    }
+
+    /// Returns band `i` taken with [`Framebuffer::take_band`].
+    pub(crate) fn put_band(&mut self, i: usize, band: Band) {
+        self.bands[i] = band;
+    }
+
+    /// Row `y` of the color buffer (bottom row 0).
+    pub fn color_row(&self, y: usize) -> &[[u8; 4]] {
+        let b = &self.bands[y / BAND_ROWS];
+        let start = (y % BAND_ROWS) * self.width;
+        &b.color[start..start + self.width]
+    }
+
+    /// Row `y` of the depth buffer (empty without one).
+    pub fn depth_row(&self, y: usize) -> &[u32] {
+        if !self.has_depth {
+            return &[];
+        }
+        let b = &self.bands[y / BAND_ROWS];
+        let start = (y % BAND_ROWS) * self.width;
+        &b.depth[start..start + self.width]
+    }
+
+    /// The whole color buffer, bottom row first (a copy).
+    pub fn color_pixels(&self) -> Vec<[u8; 4]> {
+        self.bands
+            .iter()
+            .flat_map(|b| b.color.iter().copied())
+            .collect()
+    }
+
+    /// The whole depth buffer, bottom row first (a copy; empty without one).
+    pub fn depth_values(&self) -> Vec<u32> {
+        self.bands
+            .iter()
+            .flat_map(|b| b.depth.iter().copied())
+            .collect()
+    }
+
+    /// The RGBA of pixel (x, y), y up.
+    pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
+        self.color_row(y as usize)[x as usize]
+    }
+
+    /// The depth of pixel (x, y) in [0, 1], if there is a depth buffer.
     pub fn depth_at(&self, x: u32, y: u32) -> Option<f32> {
-        self.depth
-            .get(y as usize * self.width + x as usize)
+        self.depth_row(y as usize)
+            .get(x as usize)
             .map(|&d| d as f32 / DEPTH_MAX as f32)
     }
 
-    /// The whole color buffer as RGB8 rows, top row first (image-file order).
+    /// RGB rows, top row first (image order).
     pub fn to_rgb_top_down(&self) -> Vec<u8> {
         let mut out = Vec::with_capacity(self.width * self.height * 3);
-        for row in self.color.chunks_exact(self.width).rev() {
-            for p in row {
+        for y in (0..self.height).rev() {
+            for p in self.color_row(y) {
                 out.extend_from_slice(&p[..3]);
             }
         }
         out
     }
 
-    /// The whole color buffer as `0x00RRGGBB` values, top row first (what a window shows),
-    /// into `out` (resized to fit).
+    /// 0RGB pixels (as window systems take them), top row first, into `out`.
     pub fn to_xrgb_top_down(&self, out: &mut Vec<u32>) {
         out.clear();
         out.reserve(self.width * self.height);
-        for row in self.color.chunks_exact(self.width.max(1)).rev() {
+        for y in (0..self.height).rev() {
             out.extend(
-                row.iter()
+                self.color_row(y)
+                    .iter()
                     .map(|p| (u32::from(p[0]) << 16) | (u32::from(p[1]) << 8) | u32::from(p[2])),
             );
         }
@@ -162,7 +222,19 @@ impl Framebuffer {
     }
 }
 
-/// Rows `y0..y1` of a framebuffer, borrowed for drawing. Fragment operations index it with
+/// The drawing view of band `i` of a framebuffer `width` x `height`.
+pub(crate) fn band_target(width: usize, height: usize, i: usize, b: &mut Band) -> Target<'_> {
+    let y0 = i * BAND_ROWS;
+    Target {
+        width,
+        y0: y0 as i32,
+        y1: (y0 + BAND_ROWS).min(height) as i32,
+        color: &mut b.color,
+        depth: &mut b.depth,
+    }
+}
+
+/// Rows `y0..y1` of a framebuffer (one band), borrowed for drawing. Fragment operations index it with
 /// `(y - y0) * width + x`. The depth slice is empty when there is no depth buffer.
 pub struct Target<'a> {
     /// Row width in pixels.

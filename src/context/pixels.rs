@@ -158,11 +158,10 @@ impl Context {
                 }
                 let base =
                     l.offset + row as usize * l.stride + col as usize * l.components * l.size;
-                let fidx = (sy * fw + sx) as usize;
                 let mut values = [0f64; 4];
                 match src {
                     Source::Color(comps) => {
-                        let p = fb.color[fidx];
+                        let p = fb.pixel(sx as u32, sy as u32);
                         for (i, &c) in comps.iter().enumerate() {
                             values[i] = if c == 4 {
                                 ((p[0] as f64 + p[1] as f64 + p[2] as f64) / 255.0).min(1.0)
@@ -171,7 +170,9 @@ impl Context {
                             };
                         }
                     }
-                    Source::Depth => values[0] = fb.depth[fidx] as f64 / DEPTH_MAX as f64,
+                    Source::Depth => {
+                        values[0] = fb.depth_row(sy as usize)[sx as usize] as f64 / DEPTH_MAX as f64
+                    }
                 }
                 for (i, &v) in values[..l.components].iter().enumerate() {
                     let dst = &mut out[base + i * l.size..base + (i + 1) * l.size];

@@ -96,7 +96,7 @@ mod tests {
             bounds: [0, 0, 10, 3],
             ..RasterOps::default()
         };
-        draw(&mut fb.target(), &ops, &rv(1.0, 1.5), &rv(6.0, 1.5));
+        fb.draw_each(|tg| draw(tg, &ops, &rv(1.0, 1.5), &rv(6.0, 1.5)));
         let lit: Vec<u32> = (0..10).filter(|&x| fb.pixel(x, 1)[0] != 0).collect();
         assert_eq!(lit, vec![1, 2, 3, 4, 5]);
     }
@@ -108,7 +108,7 @@ mod tests {
             bounds: [0, 0, 10, 10],
             ..RasterOps::default()
         };
-        draw(&mut fb.target(), &ops, &rv(0.5, 0.5), &rv(8.5, 8.5));
+        fb.draw_each(|tg| draw(tg, &ops, &rv(0.5, 0.5), &rv(8.5, 8.5)));
         for i in 0..8 {
             assert_ne!(fb.pixel(i, i)[0], 0, "diagonal pixel {i}");
         }

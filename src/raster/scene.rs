@@ -7,16 +7,18 @@
 //! setup depends only on the primitive (not on the band), so the result is bit-identical
 //! whatever the number of threads, and identical to drawing everything at once.
 
-use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::Condvar;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, RecvError, RecvTimeoutError, Sender, channel};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::thread::JoinHandle;
+use std::time::Duration;
 
 use super::{RasterOps, RasterVertex, line, point, triangle};
 use crate::fragment;
-use crate::framebuffer::{Framebuffer, Target};
+use crate::framebuffer::{Band, Framebuffer, Target, band_target};
 
-/// Rows per band.
-pub const BAND_ROWS: usize = 64;
+pub use crate::framebuffer::BAND_ROWS;
 
 /// Commands recorded before the scene is flushed anyway (bounds memory: about 120 bytes
 /// per command).
@@ -143,7 +145,7 @@ impl Scene {
         }
         let bands = (fb.height() as usize).div_ceil(BAND_ROWS);
         debug_assert_eq!(bands, self.bins.len(), "scene and framebuffer sizes agree");
-        let targets = fb.bands(BAND_ROWS);
+        let targets = fb.targets();
         let (entries, ops) = (&self.entries, &self.ops);
         let busy = self.bins.iter().filter(|b| !b.is_empty()).count();
         let threads = threads.min(busy);
@@ -234,15 +236,132 @@ pub struct Renderer {
 /// Full scenes queued for (or being drawn by) the worker before the caller waits.
 pub const SCENES_IN_FLIGHT: usize = 2;
 
-enum Job {
+enum Message {
     /// Draw a scene (into the framebuffer sent along, the first time after a sync).
     Draw(Scene, Option<Framebuffer>),
     /// Send the framebuffer back (after the scenes before).
     Return,
 }
 
+/// A full scene being drawn: its bands (moved out of the framebuffer) go to whichever
+/// thread takes them first, the worker, the helpers, or the caller while it waits for the
+/// worker. Each band is drawn whole by one thread, its commands in order, and a scene is
+/// finished before the next one starts, so the output does not depend on who drew what.
+struct BandJob {
+    scene: Scene,
+    width: usize,
+    height: usize,
+    /// Bands left to draw, lightest first (taken from the end: heaviest first, so the
+    /// last ones to finish are short).
+    todo: Mutex<Vec<(usize, Band)>>,
+    /// Bands drawn.
+    done: Mutex<Vec<(usize, Band)>>,
+    finished: Condvar,
+    total: usize,
+}
+
+impl BandJob {
+    /// Draws bands until none is left to take.
+    fn help(&self) {
+        loop {
+            let next = lock(&self.todo).pop();
+            let Some((i, mut band)) = next else { return };
+            let drawn = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                let mut t = band_target(self.width, self.height, i, &mut band);
+                let s = &self.scene;
+                run_band(&mut t, &s.bins[i], &s.entries, &s.ops);
+            }));
+            if drawn.is_err() {
+                // The band goes back as it is, so the scene still finishes.
+                eprintln!("softgl: internal error while drawing rows; some pixels may be wrong");
+            }
+            let mut done = lock(&self.done);
+            done.push((i, band));
+            if done.len() == self.total {
+                self.finished.notify_all();
+            }
+        }
+    }
+
+    fn has_work(&self) -> bool {
+        !lock(&self.todo).is_empty()
+    }
+}
+
+/// What the caller, the worker and its helpers share: the scene being drawn, if any.
+#[derive(Default)]
+struct Crew {
+    current: Mutex<Option<Arc<BandJob>>>,
+    posted: Condvar,
+    stop: AtomicBool,
+}
+
+impl Crew {
+    /// Helps draw the scene being drawn, if there is one.
+    fn help(&self) {
+        let job = lock(&self.current).clone();
+        if let Some(job) = job {
+            job.help();
+        }
+    }
+}
+
+/// Locks, ignoring poisoning (a panic while holding one of these locks leaves nothing
+/// half-updated that matters: at worst a band is missing, reported by the caller).
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Draws a full scene into `fb` with the crew (the worker's part).
+fn draw_with_crew(crew: &Crew, scene: Scene, fb: &mut Framebuffer) -> Scene {
+    if scene.entries.is_empty() {
+        return scene;
+    }
+    let mut todo: Vec<(usize, Band)> = (0..scene.bins.len())
+        .filter(|&i| !scene.bins[i].is_empty())
+        .map(|i| (i, fb.take_band(i)))
+        .collect();
+    todo.sort_by_key(|(i, _)| scene.bins[*i].len());
+    let total = todo.len();
+    let job = Arc::new(BandJob {
+        width: fb.width() as usize,
+        height: fb.height() as usize,
+        todo: Mutex::new(todo),
+        done: Mutex::new(Vec::with_capacity(total)),
+        finished: Condvar::new(),
+        total,
+        scene,
+    });
+    *lock(&crew.current) = Some(job.clone());
+    crew.posted.notify_all();
+    job.help();
+    {
+        let mut done = lock(&job.done);
+        while done.len() < job.total {
+            done = job.finished.wait(done).unwrap_or_else(|e| e.into_inner());
+        }
+        for (i, band) in done.drain(..) {
+            fb.put_band(i, band);
+        }
+    }
+    *lock(&crew.current) = None;
+    // A thread that drew the last band may still hold the job for a moment.
+    let mut job = job;
+    let mut scene = loop {
+        match Arc::try_unwrap(job) {
+            Ok(j) => break j.scene,
+            Err(j) => {
+                job = j;
+                std::thread::yield_now();
+            }
+        }
+    };
+    scene.discard();
+    scene
+}
+
 struct Worker {
-    jobs: Sender<Job>,
+    jobs: Sender<Message>,
     /// Scenes drawn, coming back.
     drawn: Receiver<Scene>,
     /// The framebuffer, coming back after a [`Job::Return`].
@@ -251,7 +370,9 @@ struct Worker {
     in_flight: usize,
     /// Whether the worker holds the framebuffer.
     has_fb: bool,
+    crew: Arc<Crew>,
     handle: Option<JoinHandle<()>>,
+    helpers: Vec<JoinHandle<()>>,
 }
 
 impl Renderer {
@@ -296,7 +417,7 @@ impl Renderer {
     /// Sets the number of rasterizing threads; the output does not depend on it.
     pub fn set_threads(&mut self, n: usize) {
         self.sync();
-        // The worker was started for the old count: let it end (closing its channel).
+        // The worker was started for the old count: let it end.
         self.worker = None;
         self.threads = n.max(1);
         self.scene.set_threads(self.threads);
@@ -327,7 +448,7 @@ impl Renderer {
             self.spare.push(scene);
         }
         if self.spare.is_empty() && worker.in_flight >= SCENES_IN_FLIGHT {
-            match worker.drawn.recv() {
+            match worker.wait_drawn() {
                 Ok(scene) => {
                     worker.in_flight -= 1;
                     self.spare.push(scene);
@@ -345,14 +466,14 @@ impl Renderer {
         let full = std::mem::replace(&mut self.scene, next);
         let fb = self.fb.take();
         let sends_fb = fb.is_some();
-        match worker.jobs.send(Job::Draw(full, fb)) {
+        match worker.jobs.send(Message::Draw(full, fb)) {
             Ok(()) => {
                 worker.in_flight += 1;
                 worker.has_fb |= sends_fb;
             }
             Err(e) => {
                 // The worker is gone (it panicked): draw here instead.
-                if let Job::Draw(mut scene, fb) = e.0 {
+                if let Message::Draw(mut scene, fb) = e.0 {
                     if let Some(mut fb) = fb {
                         scene.flush(&mut fb);
                         self.fb = Some(fb);
@@ -370,8 +491,8 @@ impl Renderer {
         if w.has_fb {
             w.has_fb = false;
             // The worker answers in order: every scene queued before is drawn first.
-            let fb = match w.jobs.send(Job::Return) {
-                Ok(()) => w.fb_back.recv().ok(),
+            let fb = match w.jobs.send(Message::Return) {
+                Ok(()) => w.wait_fb(),
                 Err(_) => None,
             };
             match fb {
@@ -384,7 +505,7 @@ impl Renderer {
         }
         let Some(w) = &mut self.worker else { return };
         while w.in_flight > 0 {
-            match w.drawn.recv() {
+            match w.wait_drawn() {
                 Ok(scene) => {
                     w.in_flight -= 1;
                     self.spare.push(scene);
@@ -430,44 +551,35 @@ impl Renderer {
     }
 }
 
-impl Drop for Renderer {
-    fn drop(&mut self) {
-        if let Some(Worker { jobs, handle, .. }) = self.worker.take() {
-            // Closing the job channel ends the worker's loop.
-            drop(jobs);
-            if let Some(h) = handle {
-                let _ = h.join();
-            }
-        }
-    }
-}
-
 impl Worker {
-    /// The worker draws with `threads` threads. (Leaving a core to the caller, N - 1,
-    /// measured slower for glbench tiny: 0.49 vs 0.42 of llvmpipe's time, same for lecture.)
+    /// The worker thread, and `threads` - 2 helpers: with the caller, which draws bands
+    /// while it waits for the worker, `threads` threads draw a full scene, and no more
+    /// threads than that are ever busy.
     fn spawn(threads: usize) -> Worker {
-        let (jobs, job_rx) = channel::<Job>();
+        let (jobs, job_rx) = channel::<Message>();
         let (drawn_tx, drawn) = channel();
         let (fb_tx, fb_back) = channel();
+        let crew = Arc::new(Crew::default());
+        let c = crew.clone();
         let handle = std::thread::Builder::new()
             .name("softgl-raster".into())
             .spawn(move || {
                 let mut fb: Option<Framebuffer> = None;
                 for job in job_rx {
                     match job {
-                        Job::Draw(mut scene, sent) => {
+                        Message::Draw(mut scene, sent) => {
                             if sent.is_some() {
                                 fb = sent;
                             }
                             match &mut fb {
-                                Some(fb) => scene.flush_with(fb, threads, Spread::Spawned),
+                                Some(fb) => scene = draw_with_crew(&c, scene, fb),
                                 None => scene.discard(),
                             }
                             if drawn_tx.send(scene).is_err() {
                                 break;
                             }
                         }
-                        Job::Return => {
+                        Message::Return => {
                             if let Some(fb) = fb.take()
                                 && fb_tx.send(fb).is_err()
                             {
@@ -478,14 +590,84 @@ impl Worker {
                 }
             })
             .ok();
+        let helpers = (2..threads)
+            .filter_map(|i| {
+                let c = crew.clone();
+                std::thread::Builder::new()
+                    .name(format!("softgl-raster-{i}"))
+                    .spawn(move || helper(&c))
+                    .ok()
+            })
+            .collect();
         Worker {
             jobs,
             drawn,
             fb_back,
             in_flight: 0,
             has_fb: false,
+            crew,
             handle,
+            helpers,
         }
+    }
+
+    /// Waits for a drawn scene, drawing bands of the scene being drawn meanwhile.
+    fn wait_drawn(&self) -> Result<Scene, RecvError> {
+        self.wait_helping(&self.drawn)
+    }
+
+    /// Waits for the framebuffer, drawing bands of the scene being drawn meanwhile.
+    fn wait_fb(&self) -> Option<Framebuffer> {
+        self.wait_helping(&self.fb_back).ok()
+    }
+
+    fn wait_helping<T>(&self, rx: &Receiver<T>) -> Result<T, RecvError> {
+        loop {
+            self.crew.help();
+            match rx.recv_timeout(Duration::from_micros(200)) {
+                Ok(v) => return Ok(v),
+                Err(RecvTimeoutError::Timeout) => continue,
+                Err(RecvTimeoutError::Disconnected) => return Err(RecvError),
+            }
+        }
+    }
+}
+
+impl Drop for Worker {
+    /// Ends the worker and its helpers.
+    fn drop(&mut self) {
+        // Closing the job channel ends the worker's loop.
+        drop(std::mem::replace(&mut self.jobs, channel().0));
+        if let Some(h) = self.handle.take() {
+            let _ = h.join();
+        }
+        self.crew.stop.store(true, Ordering::SeqCst);
+        {
+            let _guard = lock(&self.crew.current);
+            self.crew.posted.notify_all();
+        }
+        for h in self.helpers.drain(..) {
+            let _ = h.join();
+        }
+    }
+}
+
+/// A helper thread: draws bands of every scene posted, until told to stop.
+fn helper(crew: &Crew) {
+    loop {
+        let job = {
+            let mut current = lock(&crew.current);
+            loop {
+                if crew.stop.load(Ordering::SeqCst) {
+                    return;
+                }
+                match &*current {
+                    Some(job) if job.has_work() => break job.clone(),
+                    _ => current = crew.posted.wait(current).unwrap_or_else(|e| e.into_inner()),
+                }
+            }
+        };
+        job.help();
     }
 }
 
@@ -577,7 +759,7 @@ mod tests {
             scene.push(Command::Triangle(v), &ops, y0, y1);
         }
         scene.flush(&mut fb);
-        fb.color.clone()
+        fb.color_pixels()
     }
 
     #[test]
@@ -615,7 +797,7 @@ mod tests {
             for i in 0..(MAX_COMMANDS * (SCENES_IN_FLIGHT + 3) + 100) {
                 if i == MAX_COMMANDS * 3 + 17 {
                     let fb = r.sync();
-                    middle = Some((fb.color.clone(), fb.depth.clone()));
+                    middle = Some((fb.color_pixels(), fb.depth_values()));
                 }
                 let f = i as f32;
                 let x = (f * 7.3) % 190.0;
@@ -647,7 +829,7 @@ mod tests {
                 r.record(Command::Triangle(v), &ops, y, y + 9.0);
             }
             let fb = r.sync();
-            (middle, fb.color.clone(), fb.depth.clone())
+            (middle, fb.color_pixels(), fb.depth_values())
         };
         let one = draw(1);
         assert!(draw(2) == one);
@@ -685,11 +867,11 @@ mod tests {
             },
         ];
         let mut direct = Framebuffer::new(w, h, false);
-        triangle::draw(&mut direct.target(), &ops, [&v[0], &v[1], &v[2]]);
+        direct.draw_each(|tg| triangle::draw(tg, &ops, [&v[0], &v[1], &v[2]]));
         let mut binned = Framebuffer::new(w, h, false);
         let mut scene = Scene::new(h, 2);
         scene.push(Command::Triangle(v), &ops, 2.0, 69.0);
         scene.flush(&mut binned);
-        assert!(direct.color == binned.color);
+        assert!(direct.color_pixels() == binned.color_pixels());
     }
 }

@@ -492,12 +492,8 @@ mod tests {
         let mut count = vec![0u32; (w * h) as usize];
         for t in tris {
             let mut fb = Framebuffer::new(w, h, false);
-            draw(
-                &mut fb.target(),
-                &ops(w as i32, h as i32),
-                [&t[0], &t[1], &t[2]],
-            );
-            for (i, p) in fb.color.iter().enumerate() {
+            fb.draw_each(|tg| draw(tg, &ops(w as i32, h as i32), [&t[0], &t[1], &t[2]]));
+            for (i, p) in fb.color_pixels().iter().enumerate() {
                 if p[0] != 0 {
                     count[i] += 1;
                 }
@@ -592,14 +588,14 @@ mod tests {
         // edges through centers: left and top ones are in, right and bottom ones out.
         let mut fb = Framebuffer::new(10, 10, false);
         let (a, b, c, d) = (rv(2.5, 2.5), rv(6.5, 2.5), rv(6.5, 6.5), rv(2.5, 6.5));
-        draw(&mut fb.target(), &ops(10, 10), [&a, &b, &c]);
-        draw(&mut fb.target(), &ops(10, 10), [&a, &c, &d]);
+        fb.draw_each(|tg| draw(tg, &ops(10, 10), [&a, &b, &c]));
+        fb.draw_each(|tg| draw(tg, &ops(10, 10), [&a, &c, &d]));
         let covered = |x, y| fb.pixel(x, y)[0] != 0;
         assert!(covered(2, 3)); // left edge x = 2.5: in
         assert!(!covered(6, 3)); // right edge x = 6.5: out
         assert!(covered(3, 6)); // top edge y = 6.5: in
         assert!(!covered(3, 2)); // bottom edge y = 2.5: out
-        let total = fb.color.iter().filter(|p| p[0] != 0).count();
+        let total = fb.color_pixels().iter().filter(|p| p[0] != 0).count();
         assert_eq!(total, 16);
     }
 
@@ -620,7 +616,7 @@ mod tests {
             mk(64.0, 0.5, 0.25, 1.0),
             mk(0.0, 10.0, 1.0, 0.0),
         );
-        draw(&mut fb.target(), &ops(64, 1), [&a, &b, &c]);
+        fb.draw_each(|tg| draw(tg, &ops(64, 1), [&a, &b, &c]));
         // At x = 32.5 on the row y = 0.5, the window-space weight of b is about 32.5/64.
         let t = 32.5f32 / 64.0;
         let expected = (t * 0.25) / ((1.0 - t) * 1.0 + t * 0.25);
@@ -676,9 +672,7 @@ mod tests {
                     let run = |general: bool| {
                         let mut fb = Framebuffer::new(64, 48, true);
                         // A depth pattern so every comparison has both outcomes.
-                        for (i, d) in fb.depth.iter_mut().enumerate() {
-                            *d = (i as u32).wrapping_mul(2654435761) >> 8;
-                        }
+                        fb.fill_depth(|i| (i as u32).wrapping_mul(2654435761) >> 8);
                         // First pass: the same triangles with LESS and depth writes, so the
                         // second pass meets equal depths (EQUAL, LEQUAL, ... both ways).
                         let prime = RasterOps {
@@ -688,12 +682,14 @@ mod tests {
                             ..ops
                         };
                         for t in &tris {
-                            draw_with(
-                                &mut fb.target(),
-                                &prime,
-                                [&t[0], &t[1], &t[2]],
-                                Some(span_general::<false>),
-                            );
+                            fb.draw_each(|tg| {
+                                draw_with(
+                                    tg,
+                                    &prime,
+                                    [&t[0], &t[1], &t[2]],
+                                    Some(span_general::<false>),
+                                )
+                            });
                         }
                         for t in &tris {
                             if general {
@@ -703,12 +699,14 @@ mod tests {
                                 } else {
                                     span_general::<false>
                                 };
-                                draw_with(&mut fb.target(), &ops, [&t[0], &t[1], &t[2]], Some(g));
+                                fb.draw_each(|tg| {
+                                    draw_with(tg, &ops, [&t[0], &t[1], &t[2]], Some(g))
+                                });
                             } else {
-                                draw(&mut fb.target(), &ops, [&t[0], &t[1], &t[2]]);
+                                fb.draw_each(|tg| draw(tg, &ops, [&t[0], &t[1], &t[2]]));
                             }
                         }
-                        (fb.color.clone(), fb.depth.clone())
+                        (fb.color_pixels(), fb.depth_values())
                     };
                     assert!(
                         run(false) == run(true),
@@ -723,9 +721,9 @@ mod tests {
     fn degenerate_and_non_finite_triangles_draw_nothing() {
         let mut fb = Framebuffer::new(8, 8, false);
         let (a, b, c) = (rv(1.0, 1.0), rv(5.0, 5.0), rv(3.0, 3.0));
-        draw(&mut fb.target(), &ops(8, 8), [&a, &b, &c]);
+        fb.draw_each(|tg| draw(tg, &ops(8, 8), [&a, &b, &c]));
         let n = rv(f32::NAN, 1.0);
-        draw(&mut fb.target(), &ops(8, 8), [&a, &b, &n]);
-        assert!(fb.color.iter().all(|p| p[0] == 0));
+        fb.draw_each(|tg| draw(tg, &ops(8, 8), [&a, &b, &n]));
+        assert!(fb.color_pixels().iter().all(|p| p[0] == 0));
     }
 }
