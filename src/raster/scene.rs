@@ -9,7 +9,7 @@
 
 use std::sync::Condvar;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::{Receiver, RecvError, RecvTimeoutError, Sender, channel};
+use std::sync::mpsc::{Receiver, RecvError, Sender, TryRecvError, channel};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::thread::JoinHandle;
 use std::time::Duration;
@@ -297,6 +297,12 @@ struct Crew {
 }
 
 impl Crew {
+    /// Wakes everyone waiting on the crew (a scene posted, or an answer sent).
+    fn announce(&self) {
+        let _guard = lock(&self.current);
+        self.posted.notify_all();
+    }
+
     /// Helps draw the scene being drawn, if there is one.
     fn help(&self) {
         let job = lock(&self.current).clone();
@@ -333,7 +339,7 @@ fn draw_with_crew(crew: &Crew, scene: Scene, fb: &mut Framebuffer) -> Scene {
         scene,
     });
     *lock(&crew.current) = Some(job.clone());
-    crew.posted.notify_all();
+    crew.announce();
     job.help();
     {
         let mut done = lock(&job.done);
@@ -578,6 +584,7 @@ impl Worker {
                             if drawn_tx.send(scene).is_err() {
                                 break;
                             }
+                            c.announce();
                         }
                         Message::Return => {
                             if let Some(fb) = fb.take()
@@ -585,6 +592,7 @@ impl Worker {
                             {
                                 break;
                             }
+                            c.announce();
                         }
                     }
                 }
@@ -621,14 +629,27 @@ impl Worker {
         self.wait_helping(&self.fb_back).ok()
     }
 
+    /// The worker posts every scene it starts and every answer it sends on the crew's
+    /// condition variable; the channel is checked under the crew's lock before waiting,
+    /// so no answer is missed.
     fn wait_helping<T>(&self, rx: &Receiver<T>) -> Result<T, RecvError> {
         loop {
             self.crew.help();
-            match rx.recv_timeout(Duration::from_micros(200)) {
+            let current = lock(&self.crew.current);
+            match rx.try_recv() {
                 Ok(v) => return Ok(v),
-                Err(RecvTimeoutError::Timeout) => continue,
-                Err(RecvTimeoutError::Disconnected) => return Err(RecvError),
+                Err(TryRecvError::Disconnected) => return Err(RecvError),
+                Err(TryRecvError::Empty) => {}
             }
+            if current.as_ref().is_some_and(|j| j.has_work()) {
+                continue;
+            }
+            // (The timeout only guards against a worker gone without a word.)
+            let _ = self
+                .crew
+                .posted
+                .wait_timeout(current, Duration::from_millis(50))
+                .unwrap_or_else(|e| e.into_inner());
         }
     }
 }
