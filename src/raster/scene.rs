@@ -133,27 +133,22 @@ impl Scene {
         }
     }
 
-    /// Draws everything recorded into `fb` and empties the scene.
+    /// Draws everything recorded into `fb` and empties the scene: on the shared pool of
+    /// parked threads (heaviest bands first), or on the calling thread with one thread.
     pub fn flush(&mut self, fb: &mut Framebuffer) {
-        self.flush_with(fb, self.threads, Spread::Pool);
-    }
-
-    /// [`Scene::flush`] on at most `threads` threads, spread as `spread` says.
-    pub fn flush_with(&mut self, fb: &mut Framebuffer, threads: usize, spread: Spread) {
         if self.entries.is_empty() {
             return;
         }
-        let bands = (fb.height() as usize).div_ceil(BAND_ROWS);
-        debug_assert_eq!(bands, self.bins.len(), "scene and framebuffer sizes agree");
+        debug_assert_eq!(
+            fb.band_count(),
+            self.bins.len(),
+            "scene and framebuffer sizes agree"
+        );
         let targets = fb.targets();
         let (entries, ops) = (&self.entries, &self.ops);
         let busy = self.bins.iter().filter(|b| !b.is_empty()).count();
-        let threads = threads.min(busy);
-        let pool = match spread {
-            Spread::Pool if threads > 1 => pool(threads),
-            _ => None,
-        };
-        if let Some(pool) = pool {
+        let threads = self.threads.min(busy);
+        if let Some(pool) = (threads > 1).then(|| pool(threads)).flatten() {
             // Bands as tasks on a pool of parked threads: waking them costs microseconds,
             // where spawning threads at every flush cost a good part of a small frame.
             // Heaviest bands (most commands) first: the pool thread that starts runs its
@@ -169,23 +164,6 @@ impl Scene {
                 for (mut t, bin) in work {
                     s.spawn(move |_| run_band(&mut t, bin, entries, ops));
                 }
-            });
-        } else if threads > 1 {
-            let work = Mutex::new(targets.into_iter().zip(&self.bins));
-            let worker = || {
-                loop {
-                    let next = work.lock().unwrap_or_else(|e| e.into_inner()).next();
-                    match next {
-                        Some((mut t, bin)) => run_band(&mut t, bin, entries, ops),
-                        None => break,
-                    }
-                }
-            };
-            std::thread::scope(|s| {
-                for _ in 1..threads {
-                    s.spawn(worker);
-                }
-                worker();
             });
         } else {
             for (mut t, bin) in targets.into_iter().zip(&self.bins) {
@@ -690,18 +668,6 @@ fn helper(crew: &Crew) {
         };
         job.help();
     }
-}
-
-/// How a flush spreads its bands over threads.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Spread {
-    /// On the shared pool of parked threads: for a flush at a sync point (glFinish, a
-    /// swap, a readback), where the caller waits and every microsecond of start-up shows.
-    Pool,
-    /// On threads started for this flush, the caller one of them: for the pipelined worker's
-    /// full scenes, drawn while the caller records the next one (parked pool threads that
-    /// spin before sleeping would take the recording thread's core).
-    Spawned,
 }
 
 /// The rasterizer threads for a thread count, started once and shared by every context
