@@ -1,11 +1,14 @@
 //! Deferred, parallel rasterization. Primitives in window coordinates are recorded as
-//! [`Command`]s and binned by the horizontal bands of rows they may touch; at a sync point
-//! ([`Scene::flush`]: a swap, glFlush/glFinish, readback, a full scene) every band runs its
-//! commands in submission order, bands in parallel on worker threads.
+//! [`Command`]s and binned by the horizontal bands of rows they may touch (the bands the
+//! framebuffer is stored in). A full scene goes to the [`Renderer`]'s worker thread, whose
+//! crew (the worker, helpers, and the recording thread while it waits) draws its bands
+//! while the next scene is recorded; at a sync point (a swap, glFlush/glFinish, readback)
+//! the rest is drawn with [`Scene::flush`], bands in parallel on a pool of parked threads.
 //!
-//! Each band is owned by one thread at a time and sees its commands in order, and triangle
-//! setup depends only on the primitive (not on the band), so the result is bit-identical
-//! whatever the number of threads, and identical to drawing everything at once.
+//! Each band is owned by one thread at a time and sees its commands in order, scenes in
+//! order, and triangle setup depends only on the primitive (not on the band), so the
+//! result is bit-identical whatever the number of threads, and identical to drawing
+//! everything at once.
 
 use std::sync::Condvar;
 use std::sync::atomic::{AtomicBool, Ordering};
