@@ -1,5 +1,7 @@
 //! The framebuffer: an RGBA8 color buffer and an optional 24-bit depth buffer, stored
-//! bottom row first (GL's window coordinates: row 0 is the bottom of the window).
+//! bottom row first (GL's window coordinates: row 0 is the bottom of the window) in bands
+//! of [`BAND_ROWS`] rows, each band owning its rows, so that bands can be drawn on
+//! different threads.
 //! Readback into GL pixel layouts and image files (PNG, PPM) live here too.
 
 use std::io::Write;
