@@ -94,6 +94,45 @@ pub enum ColorMaterialMode {
     AmbientAndDiffuse,
 }
 
+/// The material properties a [`ColorMaterialMode`] replaces with the current color.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tracked {
+    /// Ambient reflectance.
+    pub ambient: bool,
+    /// Diffuse reflectance (and so the lit alpha).
+    pub diffuse: bool,
+    /// Specular reflectance.
+    pub specular: bool,
+    /// Emission.
+    pub emission: bool,
+}
+
+impl ColorMaterialMode {
+    /// The properties this mode tracks.
+    pub fn tracked(self) -> Tracked {
+        use ColorMaterialMode as M;
+        Tracked {
+            ambient: matches!(self, M::Ambient | M::AmbientAndDiffuse),
+            diffuse: matches!(self, M::Diffuse | M::AmbientAndDiffuse),
+            specular: self == M::Specular,
+            emission: self == M::Emission,
+        }
+    }
+}
+
+impl Tracked {
+    /// Sets the tracked ones of four properties (ambient, diffuse, specular, emission)
+    /// to `color`.
+    pub fn apply<T: Copy>(self, props: [&mut T; 4], color: T) {
+        let on = [self.ambient, self.diffuse, self.specular, self.emission];
+        for (p, on) in props.into_iter().zip(on) {
+            if on {
+                *p = color;
+            }
+        }
+    }
+}
+
 /// Front, back, or both (as a pair of flags).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Faces {
@@ -161,21 +200,20 @@ impl LightingState {
     pub fn tracked_materials(&self, color: Vec4) -> [Material; 2] {
         let mut mats = self.materials;
         let faces = self.color_material_faces;
-        let mode = self.color_material_mode;
+        let tracked = self.color_material_mode.tracked();
         for (i, m) in mats.iter_mut().enumerate() {
             if (i == 0 && !faces.front) || (i == 1 && !faces.back) {
                 continue;
             }
-            match mode {
-                ColorMaterialMode::Ambient => m.ambient = color,
-                ColorMaterialMode::Diffuse => m.diffuse = color,
-                ColorMaterialMode::Specular => m.specular = color,
-                ColorMaterialMode::Emission => m.emission = color,
-                ColorMaterialMode::AmbientAndDiffuse => {
-                    m.ambient = color;
-                    m.diffuse = color;
-                }
-            }
+            tracked.apply(
+                [
+                    &mut m.ambient,
+                    &mut m.diffuse,
+                    &mut m.specular,
+                    &mut m.emission,
+                ],
+                color,
+            );
         }
         mats
     }

@@ -90,16 +90,15 @@ impl MaterialLanes {
     /// place of the properties `GL_COLOR_MATERIAL` tracks with `mode`.
     pub fn tracking(&self, mode: ColorMaterialMode, color: V3) -> MaterialLanes {
         let mut m = *self;
-        match mode {
-            ColorMaterialMode::Ambient => m.ambient = color,
-            ColorMaterialMode::Diffuse => m.diffuse = color,
-            ColorMaterialMode::Specular => m.specular = color,
-            ColorMaterialMode::Emission => m.emission = color,
-            ColorMaterialMode::AmbientAndDiffuse => {
-                m.ambient = color;
-                m.diffuse = color;
-            }
-        }
+        mode.tracked().apply(
+            [
+                &mut m.ambient,
+                &mut m.diffuse,
+                &mut m.specular,
+                &mut m.emission,
+            ],
+            color,
+        );
         m
     }
 }
@@ -400,6 +399,20 @@ mod tests {
         Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32)
     }
 
+    /// The lighting stage's setup for `state`.
+    fn prepared(state: &crate::state::LightingState) -> LightSetup {
+        let mut derived = crate::state::derived::Derived::default();
+        derived.validate(
+            &crate::state::TransformState::new(1, 1),
+            state,
+            &crate::state::RasterState::default(),
+            &crate::state::FragmentState::new(1, 1),
+            (1, 1),
+            true,
+        );
+        derived.lighting.expect("lighting on")
+    }
+
     #[test]
     fn every_lane_equals_the_vertex_lit_alone() {
         // Four different vertices (eye w of 1, 0 and others, zero normals) with per-lane
@@ -432,16 +445,7 @@ mod tests {
                 }
                 l.linear_attenuation = (r.f() * 0.3) as f32;
             }
-            let mut derived = crate::state::derived::Derived::default();
-            derived.validate(
-                &crate::state::TransformState::new(1, 1),
-                &state,
-                &crate::state::RasterState::default(),
-                &crate::state::FragmentState::new(1, 1),
-                (1, 1),
-                true,
-            );
-            let setup = derived.lighting.expect("lighting on");
+            let setup = prepared(&state);
             let base = Material {
                 ambient: v4(r.color()),
                 diffuse: v4(r.color()),
@@ -482,16 +486,15 @@ mod tests {
             );
             for i in 0..4 {
                 let mut m = base;
-                match mode {
-                    ColorMaterialMode::Ambient => m.ambient = colors[i],
-                    ColorMaterialMode::Diffuse => m.diffuse = colors[i],
-                    ColorMaterialMode::Specular => m.specular = colors[i],
-                    ColorMaterialMode::Emission => m.emission = colors[i],
-                    ColorMaterialMode::AmbientAndDiffuse => {
-                        m.ambient = colors[i];
-                        m.diffuse = colors[i];
-                    }
-                }
+                mode.tracked().apply(
+                    [
+                        &mut m.ambient,
+                        &mut m.diffuse,
+                        &mut m.specular,
+                        &mut m.emission,
+                    ],
+                    colors[i],
+                );
                 let alone = shade(&setup, &m, eye[i], normal[i]);
                 for c in 0..3 {
                     assert_eq!(
@@ -549,16 +552,7 @@ mod tests {
             state.separate_specular = r.f() < 0.5;
             let scene = r4(r.color());
             state.model_ambient = v4(scene);
-            let mut derived = crate::state::derived::Derived::default();
-            derived.validate(
-                &crate::state::TransformState::new(1, 1),
-                &state,
-                &crate::state::RasterState::default(),
-                &crate::state::FragmentState::new(1, 1),
-                (1, 1),
-                true,
-            );
-            let setup = derived.lighting.expect("lighting on");
+            let setup = prepared(&state);
             let m = RefMaterial {
                 e: r4(r.color()),
                 a: r4(r.color()),

@@ -11,7 +11,7 @@ pub mod lighting;
 use glam::{Vec3, Vec4};
 
 use crate::state::derived::Derived;
-use crate::state::lighting::{ColorMaterialMode, LightingState};
+use crate::state::lighting::LightingState;
 
 /// A vertex as specified: object coordinates and the current attributes at `glVertex`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -103,10 +103,7 @@ pub fn process(
                 lighting.color_material && faces.front,
                 lighting.color_material && faces.back,
             ];
-            let tracks_alpha = matches!(
-                lighting.color_material_mode,
-                ColorMaterialMode::Diffuse | ColorMaterialMode::AmbientAndDiffuse
-            );
+            let tracks_alpha = lighting.color_material_mode.tracked().diffuse;
             for group in input.chunks(4) {
                 let at = |i: usize| &group[i.min(group.len() - 1)];
                 let eye: [Vec4; 4] = std::array::from_fn(|i| mv * at(i).obj);
