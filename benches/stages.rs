@@ -94,7 +94,12 @@ fn bench_raster(c: &mut Criterion) {
     ];
     c.bench_function("triangle: setup of a 1-pixel triangle", |b| {
         b.iter(|| {
-            fb.draw_each(|tg| triangle::draw(tg, &ops, black_box([&tiny[0], &tiny[1], &tiny[2]])))
+            // The band that holds it (row 10), as a scene draws it.
+            triangle::draw(
+                &mut fb.target(0),
+                &ops,
+                black_box([&tiny[0], &tiny[1], &tiny[2]]),
+            )
         })
     });
     let big = [rv(0.0, 0.0, 0.0), rv(1024.0, 0.0, 0.5), rv(0.0, 768.0, 1.0)];

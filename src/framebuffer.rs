@@ -17,7 +17,9 @@ pub const BAND_ROWS: usize = 64;
 /// to whichever thread draws it.
 #[derive(Clone, Debug, Default)]
 pub struct Band {
+    /// RGBA8, one `[r, g, b, a]` per pixel, the band's bottom row first.
     pub(crate) color: Vec<[u8; 4]>,
+    /// 24-bit depth in the low bits of a `u32`; empty when there is no depth buffer.
     pub(crate) depth: Vec<u32>,
 }
 
@@ -32,7 +34,7 @@ pub struct Framebuffer {
 }
 
 impl Framebuffer {
-    /// A framebuffer cleared to black (alpha 0) and, with depth, depth 1.0.
+    /// A framebuffer of `width` x `height` pixels, black, depth cleared to 1.0 when `has_depth`.
     pub fn new(width: u32, height: u32, has_depth: bool) -> Framebuffer {
         let (w, h) = (width.max(1) as usize, height.max(1) as usize);
         let bands = (0..h.div_ceil(BAND_ROWS))
@@ -71,7 +73,7 @@ impl Framebuffer {
         self.has_depth
     }
 
-    /// Resizes (contents become undefined: here black, depth 1).
+    /// Resizes, keeping nothing (the contents become black, depth 1.0). No-op if unchanged.
     pub fn resize(&mut self, width: u32, height: u32) {
         let (w, h) = (width.max(1) as usize, height.max(1) as usize);
         if (w, h) == (self.width, self.height) {
@@ -110,7 +112,8 @@ impl Framebuffer {
     }
 
     /// Sets the depth buffer from `depth(i)` for every pixel index i (bottom row first).
-    pub fn fill_depth(&mut self, mut depth: impl FnMut(usize) -> u32) {
+    #[cfg(test)]
+    pub(crate) fn fill_depth(&mut self, mut depth: impl FnMut(usize) -> u32) {
         self.draw_each(|t| {
             let base = t.y0 as usize * t.width;
             for (i, d) in t.depth.iter_mut().enumerate() {
@@ -130,21 +133,25 @@ impl Framebuffer {
         self.bands[i] = band;
     }
 
-    /// Row `y` of the color buffer (bottom row 0).
-    pub fn color_row(&self, y: usize) -> &[[u8; 4]] {
-        let b = &self.bands[y / BAND_ROWS];
+    /// The band holding row `y` and the row's pixel range in it.
+    fn row(&self, y: usize) -> (&Band, std::ops::Range<usize>) {
         let start = (y % BAND_ROWS) * self.width;
-        &b.color[start..start + self.width]
+        (&self.bands[y / BAND_ROWS], start..start + self.width)
     }
 
-    /// Row `y` of the depth buffer (empty without one).
+    /// Row `y` of the color buffer (bottom row 0). Panics if outside.
+    pub fn color_row(&self, y: usize) -> &[[u8; 4]] {
+        let (band, range) = self.row(y);
+        &band.color[range]
+    }
+
+    /// Row `y` of the depth buffer (empty without one). Panics if outside.
     pub fn depth_row(&self, y: usize) -> &[u32] {
         if !self.has_depth {
             return &[];
         }
-        let b = &self.bands[y / BAND_ROWS];
-        let start = (y % BAND_ROWS) * self.width;
-        &b.depth[start..start + self.width]
+        let (band, range) = self.row(y);
+        &band.depth[range]
     }
 
     /// The whole color buffer, bottom row first (a copy).
@@ -163,19 +170,19 @@ impl Framebuffer {
             .collect()
     }
 
-    /// The RGBA of pixel (x, y), y up.
+    /// The pixel at window coordinates (x, y), y up. Panics if outside.
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
         self.color_row(y as usize)[x as usize]
     }
 
-    /// The depth of pixel (x, y) in [0, 1], if there is a depth buffer.
+    /// The depth value at (x, y) in [0, 1], or None without a depth buffer.
     pub fn depth_at(&self, x: u32, y: u32) -> Option<f32> {
         self.depth_row(y as usize)
             .get(x as usize)
             .map(|&d| d as f32 / DEPTH_MAX as f32)
     }
 
-    /// RGB rows, top row first (image order).
+    /// The whole color buffer as RGB8 rows, top row first (image-file order).
     pub fn to_rgb_top_down(&self) -> Vec<u8> {
         let mut out = Vec::with_capacity(self.width * self.height * 3);
         for y in (0..self.height).rev() {
@@ -186,7 +193,8 @@ impl Framebuffer {
         out
     }
 
-    /// 0RGB pixels (as window systems take them), top row first, into `out`.
+    /// The whole color buffer as `0x00RRGGBB` values, top row first (what a window shows),
+    /// into `out` (resized to fit).
     pub fn to_xrgb_top_down(&self, out: &mut Vec<u32>) {
         out.clear();
         out.reserve(self.width * self.height);
@@ -236,8 +244,8 @@ pub(crate) fn band_target(width: usize, height: usize, i: usize, b: &mut Band) -
     }
 }
 
-/// Rows `y0..y1` of a framebuffer (one band), borrowed for drawing. Fragment operations index it with
-/// `(y - y0) * width + x`. The depth slice is empty when there is no depth buffer.
+/// Rows `y0..y1` of a framebuffer (one band), borrowed for drawing. Fragment operations
+/// index it with `(y - y0) * width + x`. The depth slice is empty when there is no depth buffer.
 pub struct Target<'a> {
     /// Row width in pixels.
     pub width: usize,

@@ -351,7 +351,7 @@ struct Worker {
     jobs: Sender<Message>,
     /// Scenes drawn, coming back.
     drawn: Receiver<Scene>,
-    /// The framebuffer, coming back after a [`Job::Return`].
+    /// The framebuffer, coming back after a [`Message::Return`].
     fb_back: Receiver<Framebuffer>,
     /// Scenes sent and not yet back.
     in_flight: usize,
@@ -430,16 +430,12 @@ impl Renderer {
         }
         let threads = self.threads;
         let worker = self.worker.get_or_insert_with(|| Worker::spawn(threads));
-        while let Ok(scene) = worker.drawn.try_recv() {
-            worker.in_flight -= 1;
+        while let Some(scene) = worker.try_drawn() {
             self.spare.push(scene);
         }
         if self.spare.is_empty() && worker.in_flight >= SCENES_IN_FLIGHT {
             match worker.wait_drawn() {
-                Ok(scene) => {
-                    worker.in_flight -= 1;
-                    self.spare.push(scene);
-                }
+                Ok(scene) => self.spare.push(scene),
                 Err(_) => {
                     self.worker_lost();
                     return;
@@ -493,10 +489,7 @@ impl Renderer {
         let Some(w) = &mut self.worker else { return };
         while w.in_flight > 0 {
             match w.wait_drawn() {
-                Ok(scene) => {
-                    w.in_flight -= 1;
-                    self.spare.push(scene);
-                }
+                Ok(scene) => self.spare.push(scene),
                 Err(_) => {
                     self.worker_lost();
                     return;
@@ -600,9 +593,18 @@ impl Worker {
         }
     }
 
+    /// A drawn scene back, if one is there.
+    fn try_drawn(&mut self) -> Option<Scene> {
+        let scene = self.drawn.try_recv().ok()?;
+        self.in_flight -= 1;
+        Some(scene)
+    }
+
     /// Waits for a drawn scene, drawing bands of the scene being drawn meanwhile.
-    fn wait_drawn(&self) -> Result<Scene, RecvError> {
-        self.wait_helping(&self.drawn)
+    fn wait_drawn(&mut self) -> Result<Scene, RecvError> {
+        let scene = self.wait_helping(&self.drawn)?;
+        self.in_flight -= 1;
+        Ok(scene)
     }
 
     /// Waits for the framebuffer, drawing bands of the scene being drawn meanwhile.
@@ -644,10 +646,7 @@ impl Drop for Worker {
             let _ = h.join();
         }
         self.crew.stop.store(true, Ordering::SeqCst);
-        {
-            let _guard = lock(&self.crew.current);
-            self.crew.posted.notify_all();
-        }
+        self.crew.announce();
         for h in self.helpers.drain(..) {
             let _ = h.join();
         }

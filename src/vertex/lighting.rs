@@ -27,7 +27,13 @@ fn splat3(v: Vec3) -> V3 {
 
 #[inline(always)]
 fn rgb(v: Vec4) -> V3 {
-    [f32x4::splat(v.x), f32x4::splat(v.y), f32x4::splat(v.z)]
+    splat3(v.truncate())
+}
+
+/// Component c of four items, lane i from item i.
+#[inline(always)]
+fn lanes<const N: usize>(items: [[f32; N]; 4]) -> [f32x4; N] {
+    std::array::from_fn(|c| f32x4::new(items.map(|v| v[c])))
 }
 
 #[inline(always)]
@@ -105,7 +111,7 @@ impl MaterialLanes {
 
 /// The RGB of four colors, one per lane.
 pub fn gather_rgb(c: [Vec4; 4]) -> V3 {
-    std::array::from_fn(|i| f32x4::new(c.map(|c| c.to_array()[i])))
+    lanes(c.map(|c| c.truncate().to_array()))
 }
 
 /// Eye positions (x, y, z, w) and (transformed) normals of four vertices, one per lane.
@@ -119,8 +125,8 @@ impl VertexLanes {
     /// Lane i from `eye[i]` and `normal[i]`.
     pub fn gather(eye: [Vec4; 4], normal: [Vec3; 4]) -> VertexLanes {
         VertexLanes {
-            eye: std::array::from_fn(|c| f32x4::new(eye.map(|e| e.to_array()[c]))),
-            normal: std::array::from_fn(|c| f32x4::new(normal.map(|n| n.to_array()[c]))),
+            eye: lanes(eye.map(|e| e.to_array())),
+            normal: lanes(normal.map(|n| n.to_array())),
         }
     }
 
