@@ -167,17 +167,7 @@ impl Running {
     }
 
     fn shot(&self) -> xwd::Image {
-        let out = Command::new("xwd")
-            .args(["-silent", "-id", &self.window])
-            .env("DISPLAY", &self.display)
-            .output()
-            .expect("running xwd (scripts/deps.sh installs x11-apps)");
-        assert!(
-            out.status.success(),
-            "xwd: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        xwd::parse_xwd(&out.stdout)
+        xwd::screenshot_on(Some(&self.display), &self.window)
     }
 }
 

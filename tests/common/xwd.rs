@@ -65,10 +65,19 @@ pub fn parse_xwd(data: &[u8]) -> Image {
     }
 }
 
-/// The window's contents, by `xwd -id`.
+/// The window's contents, by `xwd -id` (on the inherited `DISPLAY`).
 pub fn screenshot(id: &str) -> Image {
-    let output = Command::new("xwd")
-        .args(["-silent", "-id", id])
+    screenshot_on(None, id)
+}
+
+/// The window's contents, by `xwd -id`, on `display` (or the inherited `DISPLAY`).
+pub fn screenshot_on(display: Option<&str>, id: &str) -> Image {
+    let mut cmd = Command::new("xwd");
+    cmd.args(["-silent", "-id", id]);
+    if let Some(d) = display {
+        cmd.env("DISPLAY", d);
+    }
+    let output = cmd
         .output()
         .expect("running xwd (scripts/deps.sh installs x11-apps)");
     assert!(
