@@ -2,6 +2,13 @@
 //! bottom row first (GL's window coordinates: row 0 is the bottom of the window) in bands
 //! of [`BAND_ROWS`] rows, each band owning its rows, so that bands can be drawn on
 //! different threads.
+//!
+//! Clears of whole bands are deferred (as GPUs' fast clears are): a band remembers the
+//! clear value and which of its columns still hold stale pixels, and a column is written
+//! only when something is drawn in it, or at [`Framebuffer::settle`]. Showing a frame
+//! ([`Frame`]) reads the value where a column was never drawn in, so the parts of a window
+//! that a frame leaves untouched cost no clear and no copy, and their depth no clear at
+//! all.
 //! Readback into GL pixel layouts and image files (PNG, PPM) live here too.
 
 use std::io::Write;
@@ -21,6 +28,47 @@ pub struct Band {
     pub(crate) color: Vec<[u8; 4]>,
     /// 24-bit depth in the low bits of a `u32`; empty when there is no depth buffer.
     pub(crate) depth: Vec<u32>,
+    /// Clears not yet written.
+    deferred: DeferredClears,
+}
+
+/// A band's clears not yet written, per buffer.
+#[derive(Clone, Copy, Debug, Default)]
+struct DeferredClears {
+    color: Deferred<[u8; 4]>,
+    depth: Deferred<u32>,
+}
+
+/// A clear value and the columns of a band (bit c: pixels `c * col_width(width)` up to the
+/// next column, every row of the band) that are to hold it and do not yet.
+#[derive(Clone, Copy, Debug, Default)]
+struct Deferred<T> {
+    value: T,
+    cols: u64,
+}
+
+/// The width of a band's columns for deferred clears: at least 32 pixels, and at most 64
+/// columns.
+fn col_width(width: usize) -> usize {
+    width.div_ceil(64).max(32)
+}
+
+/// The mask of all `n` columns.
+fn all_cols(n: usize) -> u64 {
+    if n >= 64 { u64::MAX } else { (1u64 << n) - 1 }
+}
+
+/// The pixel runs of the columns in `mask`: (first pixel, one past the last).
+fn col_runs(mut mask: u64, cw: usize, width: usize) -> impl Iterator<Item = (usize, usize)> {
+    std::iter::from_fn(move || {
+        if mask == 0 {
+            return None;
+        }
+        let start = mask.trailing_zeros() as usize;
+        let len = (mask >> start).trailing_ones() as usize;
+        mask &= !(all_cols(len) << start);
+        Some((start * cw, ((start + len) * cw).min(width)))
+    })
 }
 
 /// Color and depth storage for one window or offscreen surface, in bands of
@@ -47,6 +95,7 @@ impl Framebuffer {
                     } else {
                         Vec::new()
                     },
+                    deferred: DeferredClears::default(),
                 }
             })
             .collect();
@@ -133,10 +182,48 @@ impl Framebuffer {
         self.bands[i] = band;
     }
 
+    /// Writes every deferred clear: afterwards the buffers hold what was drawn.
+    pub(crate) fn settle(&mut self) {
+        self.draw_each(|t| t.prepare_cols(u64::MAX));
+    }
+
+    /// Whether no clear is deferred (the slices the accessors return are what was drawn).
+    fn settled(&self) -> bool {
+        self.bands
+            .iter()
+            .all(|b| b.deferred.color.cols == 0 && b.deferred.depth.cols == 0)
+    }
+
     /// The band holding row `y` and the row's pixel range in it.
     fn row(&self, y: usize) -> (&Band, std::ops::Range<usize>) {
+        debug_assert!(self.settled(), "pixels read with clears deferred");
         let start = (y % BAND_ROWS) * self.width;
         (&self.bands[y / BAND_ROWS], start..start + self.width)
+    }
+
+    /// Calls `f` with the color of row `y` in pieces, left to right, as it is with the
+    /// deferred clears written: drawn pixels, or a clear value for so many pixels.
+    fn color_row_pieces(&self, y: usize, mut f: impl FnMut(Piece)) {
+        let band = &self.bands[y / BAND_ROWS];
+        let start = (y % BAND_ROWS) * self.width;
+        let row = &band.color[start..start + self.width];
+        let pending = band.deferred.color;
+        if pending.cols == 0 {
+            f(Piece::Pixels(row));
+            return;
+        }
+        let cw = col_width(self.width);
+        let mut x = 0;
+        for (a, b) in col_runs(pending.cols, cw, self.width) {
+            if a > x {
+                f(Piece::Pixels(&row[x..a]));
+            }
+            f(Piece::Fill(pending.value, b - a));
+            x = b;
+        }
+        if x < self.width {
+            f(Piece::Pixels(&row[x..]));
+        }
     }
 
     /// Row `y` of the color buffer (bottom row 0). Panics if outside.
@@ -156,6 +243,7 @@ impl Framebuffer {
 
     /// The whole color buffer, bottom row first (a copy).
     pub fn color_pixels(&self) -> Vec<[u8; 4]> {
+        debug_assert!(self.settled(), "pixels read with clears deferred");
         self.bands
             .iter()
             .flat_map(|b| b.color.iter().copied())
@@ -164,6 +252,7 @@ impl Framebuffer {
 
     /// The whole depth buffer, bottom row first (a copy; empty without one).
     pub fn depth_values(&self) -> Vec<u32> {
+        debug_assert!(self.settled(), "pixels read with clears deferred");
         self.bands
             .iter()
             .flat_map(|b| b.depth.iter().copied())
@@ -186,9 +275,18 @@ impl Framebuffer {
     pub fn to_rgb_top_down(&self) -> Vec<u8> {
         let mut out = Vec::with_capacity(self.width * self.height * 3);
         for y in (0..self.height).rev() {
-            for p in self.color_row(y) {
-                out.extend_from_slice(&p[..3]);
-            }
+            self.color_row_pieces(y, |piece| match piece {
+                Piece::Pixels(px) => {
+                    for p in px {
+                        out.extend_from_slice(&p[..3]);
+                    }
+                }
+                Piece::Fill(p, n) => {
+                    for _ in 0..n {
+                        out.extend_from_slice(&p[..3]);
+                    }
+                }
+            });
         }
         out
     }
@@ -198,12 +296,12 @@ impl Framebuffer {
     pub fn to_xrgb_top_down(&self, out: &mut Vec<u32>) {
         out.clear();
         out.reserve(self.width * self.height);
+        let xrgb = |p: &[u8; 4]| (u32::from(p[0]) << 16) | (u32::from(p[1]) << 8) | u32::from(p[2]);
         for y in (0..self.height).rev() {
-            out.extend(
-                self.color_row(y)
-                    .iter()
-                    .map(|p| (u32::from(p[0]) << 16) | (u32::from(p[1]) << 8) | u32::from(p[2])),
-            );
+            self.color_row_pieces(y, |piece| match piece {
+                Piece::Pixels(px) => out.extend(px.iter().map(xrgb)),
+                Piece::Fill(p, n) => out.extend(std::iter::repeat_n(xrgb(&p), n)),
+            });
         }
     }
 
@@ -232,6 +330,45 @@ impl Framebuffer {
     }
 }
 
+/// A piece of a row (see `Framebuffer::color_row_pieces`).
+enum Piece<'a> {
+    Pixels(&'a [[u8; 4]]),
+    Fill([u8; 4], usize),
+}
+
+/// A finished frame as it is shown or captured: the color buffer, deferred clears read as
+/// their value (nothing is written). Pixels for any other use come from a settled
+/// framebuffer.
+#[derive(Clone, Copy)]
+pub struct Frame<'a>(pub(crate) &'a Framebuffer);
+
+impl Frame<'_> {
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.0.width()
+    }
+
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.0.height()
+    }
+
+    /// See [`Framebuffer::to_rgb_top_down`].
+    pub fn to_rgb_top_down(&self) -> Vec<u8> {
+        self.0.to_rgb_top_down()
+    }
+
+    /// See [`Framebuffer::to_xrgb_top_down`].
+    pub fn to_xrgb_top_down(&self, out: &mut Vec<u32>) {
+        self.0.to_xrgb_top_down(out)
+    }
+
+    /// See [`Framebuffer::write_image`].
+    pub fn write_image(&self, path: &Path) -> std::io::Result<()> {
+        self.0.write_image(path)
+    }
+}
+
 /// The drawing view of band `i` of a framebuffer `width` x `height`.
 pub(crate) fn band_target(width: usize, height: usize, i: usize, b: &mut Band) -> Target<'_> {
     let y0 = i * BAND_ROWS;
@@ -241,6 +378,7 @@ pub(crate) fn band_target(width: usize, height: usize, i: usize, b: &mut Band) -
         y1: (y0 + BAND_ROWS).min(height) as i32,
         color: &mut b.color,
         depth: &mut b.depth,
+        deferred: &mut b.deferred,
     }
 }
 
@@ -257,6 +395,9 @@ pub struct Target<'a> {
     pub color: &'a mut [[u8; 4]],
     /// Depth of the rows (empty without a depth buffer).
     pub depth: &'a mut [u32],
+    /// The band's clears not yet written: whatever draws must call
+    /// [`Target::prepare`] for its pixels first.
+    deferred: &'a mut DeferredClears,
 }
 
 impl Target<'_> {
@@ -264,5 +405,69 @@ impl Target<'_> {
     #[inline(always)]
     pub fn index(&self, x: i32, y: i32) -> usize {
         (y - self.y0) as usize * self.width + x as usize
+    }
+
+    /// Writes the deferred clears of the columns holding pixels `x0..=x1` (clamped to
+    /// the row), so that those pixels can be drawn: the whole band's rows in them.
+    #[inline]
+    pub fn prepare(&mut self, x0: i32, x1: i32) {
+        let pending = self.deferred.color.cols | self.deferred.depth.cols;
+        if pending == 0 {
+            return;
+        }
+        let last = self.width as i32 - 1;
+        let (a, b) = (x0.clamp(0, last), x1.clamp(0, last));
+        if a > b {
+            return;
+        }
+        let cw = col_width(self.width);
+        let (c0, c1) = (a as usize / cw, b as usize / cw);
+        let mask = all_cols(c1 + 1) & !all_cols(c0);
+        if pending & mask != 0 {
+            self.prepare_cols(mask);
+        }
+    }
+
+    /// Writes the deferred clears of the columns in `mask`.
+    fn prepare_cols(&mut self, mask: u64) {
+        let (w, cw) = (self.width, col_width(self.width));
+        let rows = (self.y1 - self.y0) as usize;
+        let color = self.deferred.color;
+        for (a, b) in col_runs(color.cols & mask, cw, w) {
+            for r in 0..rows {
+                self.color[r * w + a..r * w + b].fill(color.value);
+            }
+        }
+        self.deferred.color.cols &= !mask;
+        let depth = self.deferred.depth;
+        if !self.depth.is_empty() {
+            for (a, b) in col_runs(depth.cols & mask, cw, w) {
+                for r in 0..rows {
+                    self.depth[r * w + a..r * w + b].fill(depth.value);
+                }
+            }
+        }
+        self.deferred.depth.cols &= !mask;
+    }
+
+    /// Clears the whole band's color to `rgba`, deferred.
+    pub fn defer_color_clear(&mut self, rgba: [u8; 4]) {
+        let n = self.width.div_ceil(col_width(self.width));
+        self.deferred.color = Deferred {
+            value: rgba,
+            cols: all_cols(n),
+        };
+    }
+
+    /// Clears the whole band's depth to `depth`, deferred (nothing without a depth buffer).
+    pub fn defer_depth_clear(&mut self, depth: u32) {
+        if self.depth.is_empty() {
+            return;
+        }
+        let n = self.width.div_ceil(col_width(self.width));
+        self.deferred.depth = Deferred {
+            value: depth,
+            cols: all_cols(n),
+        };
     }
 }

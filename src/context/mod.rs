@@ -146,6 +146,11 @@ impl Context {
         self.render.sync()
     }
 
+    /// The finished frame, to show or capture (cheaper than [`Context::framebuffer`]).
+    pub fn frame(&mut self) -> crate::framebuffer::Frame<'_> {
+        self.render.frame()
+    }
+
     /// Rasterizes everything recorded so far (a sync point: swaps, glFinish, readback).
     pub fn sync(&mut self) {
         self.render.sync();

@@ -191,7 +191,7 @@ fn set_callback(name: &str, f: impl FnOnce(&mut CCallbacks)) {
 /// Writes window `window`'s current frame to `path`.
 fn write_frame(window: i32, path: &std::path::Path) -> Result<(), String> {
     set_current(window);
-    let result = with_ctx(|ctx| Some(ctx.framebuffer().write_image(path)));
+    let result = with_ctx(|ctx| Some(ctx.frame().write_image(path)));
     match result {
         Some(Ok(())) => Ok(()),
         Some(Err(e)) => Err(format!("cannot write {}: {e}", path.display())),
@@ -233,8 +233,8 @@ pub(crate) fn frame_end(kind: FrameEnd) {
         return;
     }
     with_ctx(|c| {
-        let fb = c.framebuffer();
-        with_state(|s| s.glut.present(fb));
+        let frame = c.frame();
+        with_state(|s| s.glut.present(frame));
     });
     if let Some(c) = with_state(|s| s.glut.frame_end(kind)) {
         write_capture(&c);

@@ -84,7 +84,8 @@ pub fn fragment(fb: &mut Target, ops: &RasterOps, x: i32, y: i32, z: f64, color:
 }
 
 /// Clears color and/or depth inside `ops.bounds` (as far as they lie in the target),
-/// honoring the color mask; depth is cleared only when `ops.depth_write`.
+/// honoring the color mask; depth is cleared only when `ops.depth_write`. A clear of the
+/// whole target (all channels, for color) is deferred (see [`Target::prepare`]).
 pub fn clear(fb: &mut Target, ops: &RasterOps, color: Option<[u8; 4]>, depth: Option<u32>) {
     let [x0, by0, x1, by1] = ops.bounds;
     let (y0, y1) = (by0.max(fb.y0), by1.min(fb.y1));
@@ -92,7 +93,22 @@ pub fn clear(fb: &mut Target, ops: &RasterOps, color: Option<[u8; 4]>, depth: Op
         return;
     }
     let full_rows = x0 == 0 && x1 as usize == fb.width;
-    if let Some(rgba) = color {
+    let whole = full_rows && y0 == fb.y0 && y1 == fb.y1;
+    let color_deferred = whole && ops.color_mask == [true; 4];
+    let depth_deferred = whole;
+    let writes_color = color.is_some() && !color_deferred;
+    let writes_depth = depth.is_some() && ops.depth_write && !depth_deferred;
+    if writes_color || writes_depth {
+        // What is written here over a deferred clear must find that clear written first.
+        fb.prepare(x0, x1 - 1);
+    }
+    if let (Some(rgba), true) = (color, color_deferred) {
+        fb.defer_color_clear(rgba);
+    }
+    if let (Some(d), true, true) = (depth, ops.depth_write, depth_deferred) {
+        fb.defer_depth_clear(d);
+    }
+    if let (Some(rgba), true) = (color, writes_color) {
         if ops.color_mask == [true; 4] && full_rows {
             let (a, b) = (fb.index(0, y0), fb.index(0, y1));
             fb.color[a..b].fill(rgba);
@@ -105,7 +121,7 @@ pub fn clear(fb: &mut Target, ops: &RasterOps, color: Option<[u8; 4]>, depth: Op
             }
         }
     }
-    if let (Some(d), true, false) = (depth, ops.depth_write, fb.depth.is_empty()) {
+    if let (Some(d), true, false) = (depth, writes_depth, fb.depth.is_empty()) {
         for y in y0..y1 {
             let (a, b) = (fb.index(x0, y), fb.index(x1, y));
             fb.depth[a..b].fill(d);

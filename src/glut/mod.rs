@@ -928,7 +928,7 @@ impl<W: WindowCallbacks> Glut<W> {
     }
 
     /// Shows a finished frame of the current window (headless: nothing to show).
-    pub fn present(&mut self, fb: &crate::framebuffer::Framebuffer) {
+    pub fn present(&mut self, fb: crate::framebuffer::Frame) {
         let id = self.current;
         if self.backend.is_none() {
             return;

@@ -19,7 +19,7 @@ use std::time::Duration;
 
 use super::{RasterOps, RasterVertex, line, point, triangle};
 use crate::fragment;
-use crate::framebuffer::{Band, Framebuffer, Target, band_target};
+use crate::framebuffer::{Band, Frame, Framebuffer, Target, band_target};
 
 pub use crate::framebuffer::BAND_ROWS;
 
@@ -138,7 +138,14 @@ impl Scene {
 
     /// Draws everything recorded into `fb` and empties the scene: on the shared pool of
     /// parked threads (heaviest bands first), or on the calling thread with one thread.
+    /// Afterwards `fb` holds every pixel drawn (no clear is left deferred).
     pub fn flush(&mut self, fb: &mut Framebuffer) {
+        self.draw(fb);
+        fb.settle();
+    }
+
+    /// [`Scene::flush`], leaving deferred clears deferred.
+    fn draw(&mut self, fb: &mut Framebuffer) {
         if self.entries.is_empty() {
             return;
         }
@@ -458,7 +465,7 @@ impl Renderer {
                 // The worker is gone (it panicked): draw here instead.
                 if let Message::Draw(mut scene, fb) = e.0 {
                     if let Some(mut fb) = fb {
-                        scene.flush(&mut fb);
+                        scene.draw(&mut fb);
                         self.fb = Some(fb);
                     }
                     self.spare.push(scene);
@@ -509,11 +516,24 @@ impl Renderer {
 
     /// Rasterizes everything recorded and returns the framebuffer.
     pub fn sync(&mut self) -> &mut Framebuffer {
+        let fb = self.drawn();
+        fb.settle();
+        fb
+    }
+
+    /// Rasterizes everything recorded and returns the frame to show (cheaper than
+    /// [`Renderer::sync`]: clears still deferred stay so).
+    pub fn frame(&mut self) -> Frame<'_> {
+        Frame(self.drawn())
+    }
+
+    /// Rasterizes everything recorded (clears may stay deferred).
+    fn drawn(&mut self) -> &mut Framebuffer {
         self.wait();
         let fb = self
             .fb
             .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.has_depth));
-        self.scene.flush(fb);
+        self.scene.draw(fb);
         fb
     }
 
@@ -694,6 +714,9 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
     for &i in bin {
         let e = &entries[i as usize];
         let o = &ops[e.ops as usize];
+        if let Some((x0, x1)) = x_extent(&e.command, o) {
+            t.prepare(x0, x1);
+        }
         match &e.command {
             Command::Triangle(v) => triangle::draw(t, o, [&v[0], &v[1], &v[2]]),
             Command::Line(v) => line::draw(t, o, &v[0], &v[1]),
@@ -701,6 +724,31 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
             Command::Clear { color, depth } => fragment::clear(t, o, *color, *depth),
         }
     }
+}
+
+/// The columns a drawing command may touch, `x0..=x1` (conservative, within the bounds),
+/// for [`Target::prepare`]; None for a clear (which prepares what it needs itself).
+#[inline]
+fn x_extent(command: &Command, o: &RasterOps) -> Option<(i32, i32)> {
+    // Beyond the pixels' extent by a margin: a pixel is drawn when its center is inside.
+    let (lo, hi, margin) = match command {
+        Command::Triangle(v) => (
+            v[0].x.min(v[1].x).min(v[2].x),
+            v[0].x.max(v[1].x).max(v[2].x),
+            1.0,
+        ),
+        Command::Line(v) => (
+            v[0].x.min(v[1].x),
+            v[0].x.max(v[1].x),
+            o.line_width * 0.5 + 1.0,
+        ),
+        Command::Point(v) => (v.x, v.x, o.point_size * 0.5 + 1.0),
+        Command::Clear { .. } => return None,
+    };
+    // `as` saturates (NaN becomes 0: such primitives are not drawn at all).
+    let x0 = ((lo - margin) as i32).max(o.bounds[0]);
+    let x1 = ((hi + margin) as i32).min(o.bounds[2] - 1);
+    Some((x0, x1))
 }
 
 #[cfg(test)]
@@ -823,6 +871,112 @@ mod tests {
         let one = draw(1);
         assert!(draw(2) == one);
         assert!(draw(7) == one);
+    }
+
+    /// Deferred clears against a plain model of the buffers: random whole, scissored and
+    /// color-masked clears of color and depth, and depth-tested points, read back both
+    /// as a shown frame (clears still deferred) and settled.
+    #[test]
+    fn deferred_clears_read_as_written() {
+        // 3001 pixels wide: columns of 47 pixels, the last one partial.
+        for (w, h, threads) in [(3001u32, 70u32, 1usize), (100, 150, 3), (33, 64, 1)] {
+            deferred_clears_against_model(w, h, threads);
+        }
+    }
+
+    fn deferred_clears_against_model(w: u32, h: u32, threads: usize) {
+        let (wi, hi) = (w as i32, h as i32);
+        let mut s = 4321u32 + w;
+        let mut rnd = move |n: u32| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s % n
+        };
+        let mut r = Renderer::new(w, h, true, threads);
+        let mut color = vec![[0u8, 0, 0, 0]; (w * h) as usize];
+        let mut depth = vec![crate::framebuffer::DEPTH_MAX; (w * h) as usize];
+        let base = RasterOps {
+            bounds: [0, 0, wi, hi],
+            depth_test: true,
+            depth_write: true,
+            depth_func: crate::state::fragment::CompareFunc::Less,
+            ..RasterOps::default()
+        };
+        for step in 0..3000 {
+            let k = rnd(100);
+            if k < 6 {
+                // A clear: whole or scissored, color and/or depth, maybe color-masked.
+                let mut ops = base;
+                if rnd(2) == 0 {
+                    let (x0, y0) = (rnd(w) as i32, rnd(h) as i32);
+                    let (x1, y1) = (x0 + 1 + rnd(w) as i32, y0 + 1 + rnd(h) as i32);
+                    ops.bounds = [x0, y0, x1.min(wi), y1.min(hi)];
+                }
+                if rnd(3) == 0 {
+                    ops.color_mask = [rnd(2) == 0, true, rnd(2) == 0, false];
+                }
+                let rgba = [rnd(256) as u8, rnd(256) as u8, rnd(256) as u8, 255];
+                let c = (rnd(4) != 0).then_some(rgba);
+                let d = (rnd(4) != 0).then_some(rnd(0x100_0000));
+                let [x0, y0, x1, y1] = ops.bounds;
+                for y in y0..y1 {
+                    for x in x0..x1 {
+                        let i = (y * wi + x) as usize;
+                        if let Some(c) = c {
+                            for ch in 0..4 {
+                                if ops.color_mask[ch] {
+                                    color[i][ch] = c[ch];
+                                }
+                            }
+                        }
+                        if let Some(d) = d {
+                            depth[i] = d;
+                        }
+                    }
+                }
+                let cmd = Command::Clear { color: c, depth: d };
+                r.record(cmd, &ops, y0 as f32, (y1 - 1) as f32);
+            } else if k < 8 {
+                // Readback, as shown (deferred clears read) and settled.
+                let expect: Vec<u8> = (0..h)
+                    .rev()
+                    .flat_map(|y| (0..w).map(move |x| (y * w + x) as usize))
+                    .flat_map(|i| color[i][..3].to_vec())
+                    .collect();
+                assert!(
+                    r.frame().to_rgb_top_down() == expect,
+                    "frame at step {step}"
+                );
+                if k == 7 {
+                    let fb = r.sync();
+                    assert!(fb.color_pixels() == color, "color at step {step}");
+                    assert!(fb.depth_values() == depth, "depth at step {step}");
+                }
+            } else {
+                // A point on a pixel center, depth-tested.
+                let (x, y) = (rnd(w), rnd(h));
+                let z = rnd(1000) as f32 / 1000.0;
+                let rgba = [rnd(256) as u8, rnd(256) as u8, rnd(256) as u8, 255];
+                let i = (y * w + x) as usize;
+                let zd = fragment::to_depth24(z as f64);
+                if zd < depth[i] {
+                    depth[i] = zd;
+                    color[i] = rgba;
+                }
+                let v = RasterVertex {
+                    x: x as f32 + 0.5,
+                    y: y as f32 + 0.5,
+                    z,
+                    inv_w: 1.0,
+                    color: rgba.map(|c| c as f32 / 255.0),
+                };
+                r.record(Command::Point(v), &base, v.y, v.y);
+            }
+        }
+        let fb = r.sync();
+        assert!(fb.color_pixels() == color);
+        assert!(fb.depth_values() == depth);
     }
 
     #[test]
