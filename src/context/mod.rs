@@ -151,9 +151,9 @@ impl Context {
         self.render.frame()
     }
 
-    /// Rasterizes everything recorded so far (a sync point: swaps, glFinish, readback).
+    /// Rasterizes everything recorded so far (a sync point: glFlush, glFinish).
     pub fn sync(&mut self) {
-        self.render.sync();
+        self.render.finish();
     }
 
     /// The state the vertex stage reads (for benchmarks and tests of that stage alone).

@@ -432,7 +432,7 @@ impl Renderer {
     /// with fewer than [`SCENES_IN_FLIGHT`] queued, a new one).
     fn submit(&mut self) {
         if self.threads <= 1 {
-            self.sync();
+            self.drawn();
             return;
         }
         let threads = self.threads;
@@ -525,6 +525,12 @@ impl Renderer {
     /// [`Renderer::sync`]: clears still deferred stay so).
     pub fn frame(&mut self) -> Frame<'_> {
         Frame(self.drawn())
+    }
+
+    /// Rasterizes everything recorded (glFinish: clears may stay deferred, which no one
+    /// can tell).
+    pub fn finish(&mut self) {
+        self.drawn();
     }
 
     /// Rasterizes everything recorded (clears may stay deferred).
