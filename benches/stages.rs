@@ -78,6 +78,36 @@ fn rv(x: f32, y: f32, c: f32) -> RasterVertex {
     }
 }
 
+/// The triangles of a sphere of `n` slices and stacks in window coordinates, centered on
+/// (cx, cy), radius `r` pixels, as quad strips split in two.
+fn sphere_mesh(cx: f32, cy: f32, r: f32, n: usize) -> Vec<[RasterVertex; 3]> {
+    use std::f32::consts::PI;
+    let point = |i: usize, j: usize| {
+        let (a, b) = (
+            PI * (-0.5 + i as f32 / n as f32),
+            2.0 * PI * j as f32 / n as f32,
+        );
+        let (x, y, z) = (a.cos() * b.cos(), a.sin(), a.cos() * b.sin());
+        RasterVertex {
+            x: cx + r * x,
+            y: cy + r * y,
+            z: 0.5 + 0.01 * z,
+            inv_w: 1.0 / (15.0 + z),
+            color: [0.2 + 0.3 * x.abs(), 0.4 + 0.2 * y, 0.6 + 0.3 * z, 1.0],
+        }
+    };
+    let mut tris = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            let (p, q) = (point(i, j), point(i, j + 1));
+            let (s, t) = (point(i + 1, j), point(i + 1, j + 1));
+            tris.push([p, q, t]);
+            tris.push([p, t, s]);
+        }
+    }
+    tris
+}
+
 fn bench_raster(c: &mut Criterion) {
     let mut fb = Framebuffer::new(1024, 768, true);
     let ops = RasterOps {
@@ -100,6 +130,24 @@ fn bench_raster(c: &mut Criterion) {
                 &ops,
                 black_box([&tiny[0], &tiny[1], &tiny[2]]),
             )
+        })
+    });
+    // The lecture's triangles: a 16x16 sphere (512 triangles, both faces, about 17
+    // pixels each), 38 pixels in radius as at 500x500, clipped to one band, perspective-correct
+    // colors.
+    let mut sphere_fb = Framebuffer::new(500, 64, true);
+    let sphere_ops = RasterOps {
+        bounds: [0, 0, 500, 64],
+        depth_func: CompareFunc::LessEqual,
+        ..ops
+    };
+    let sphere = sphere_mesh(250.0, 32.0, 38.0, 16);
+    c.bench_function("triangle: a 16x16 sphere, 38 px radius (lecture)", |b| {
+        b.iter(|| {
+            let mut t = sphere_fb.target(0);
+            for v in black_box(&sphere) {
+                triangle::draw(&mut t, &sphere_ops, [&v[0], &v[1], &v[2]]);
+            }
         })
     });
     let big = [rv(0.0, 0.0, 0.0), rv(1024.0, 0.0, 0.5), rv(0.0, 768.0, 1.0)];
