@@ -116,10 +116,11 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
         ys.swap(1, 2);
     }
     let [bx0, by0, bx1, by1] = ops.bounds_in(fb);
-    let min_x = floor_sub(xs[0].min(xs[1]).min(xs[2]) - HALF).max(bx0 as i64);
-    let max_x = ceil_sub(xs[0].max(xs[1]).max(xs[2]) - HALF).min(bx1 as i64 - 1);
-    let min_y = floor_sub(ys[0].min(ys[1]).min(ys[2]) - HALF).max(by0 as i64);
-    let max_y = ceil_sub(ys[0].max(ys[1]).max(ys[2]) - HALF).min(by1 as i64 - 1);
+    // The pixels whose centers lie within the vertices' extent (no other can be covered).
+    let min_x = ceil_sub(xs[0].min(xs[1]).min(xs[2]) - HALF).max(bx0 as i64);
+    let max_x = floor_sub(xs[0].max(xs[1]).max(xs[2]) - HALF).min(bx1 as i64 - 1);
+    let min_y = ceil_sub(ys[0].min(ys[1]).min(ys[2]) - HALF).max(by0 as i64);
+    let max_y = floor_sub(ys[0].max(ys[1]).max(ys[2]) - HALF).min(by1 as i64 - 1);
     if min_x > max_x || min_y > max_y {
         return;
     }
