@@ -20,6 +20,7 @@ use super::{RasterOps, RasterVertex};
 use crate::fragment;
 use crate::framebuffer::{DEPTH_MAX, Target};
 use glam::Vec4;
+use wide::i32x4;
 
 /// Depth in fixed point: 24-bit depth units with 16 more fractional bits, stepped exactly
 /// in integers along a span (so the same triangle always gets the same depths, whichever
@@ -91,11 +92,18 @@ struct Plane {
 
 /// Draws one triangle (either winding; culling happened before).
 pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
-    draw_with(fb, ops, v, None);
+    draw_with(fb, ops, v, None, true);
 }
 
-/// [`draw`] with the span routine forced (tests compare the fast ones with the general one).
-fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Option<SpanFn>) {
+/// [`draw`] with the span routine forced, and with or without coverage masks for narrow
+/// triangles (tests compare the fast ways with the general ones).
+fn draw_with(
+    fb: &mut Target,
+    ops: &RasterOps,
+    v: [&RasterVertex; 3],
+    force: Option<SpanFn>,
+    masks: bool,
+) {
     for p in v {
         if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
             return;
@@ -201,6 +209,30 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
 
     let width = fb.width;
     let span_fn = force.unwrap_or_else(|| choose_span(ops, perspective));
+    let cx = min_x * SUB + HALF;
+    let mut e_row: [i64; 3] = std::array::from_fn(|i| edges[i].at(cx, min_y * SUB + HALF));
+    let a_sub: [i64; 3] = std::array::from_fn(|i| edges[i].a * SUB);
+    let b_sub: [i64; 3] = std::array::from_fn(|i| edges[i].b * SUB);
+    // Narrow triangles: every pixel center of the row tested at once (cheaper than
+    // solving for the span ends); wide ones: solve. Both test E >= 0 exactly.
+    let box_width = max_x - min_x + 1;
+    let rows = max_y - min_y + 1;
+    if masks && box_width <= MASKED && CoverageLanes::fit(&e_row, &a_sub, &b_sub, rows) {
+        let mut lanes = CoverageLanes::new(&e_row, &a_sub, &b_sub, box_width);
+        for py in min_y..=max_y {
+            // A row's covered pixels are contiguous (the triangle is convex): the lowest
+            // and highest set bits are the span's ends.
+            let bits = lanes.next_row();
+            if bits == 0 {
+                continue;
+            }
+            let lo = min_x + bits.trailing_zeros() as i64;
+            let hi = min_x + 31 - bits.leading_zeros() as i64;
+            let row = (py - fb.y0 as i64) as usize * width;
+            span_fn(fb, ops, &setup, row, py, lo, hi);
+        }
+        return;
+    }
     // Each edge bounds the span on one side: the first (a > 0) or last (a < 0) pixel
     // step k from min_x with E(min_x + k) = e_row + a * SUB * k >= 0. The step is
     // estimated in floating point and corrected with exact integer evaluation, which
@@ -209,43 +241,9 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
         let step = edges[i].a * SUB;
         (step, if step != 0 { 1.0 / step as f64 } else { 0.0 })
     });
-    let cx = min_x * SUB + HALF;
-    let mut e_row: [i64; 3] = std::array::from_fn(|i| edges[i].at(cx, min_y * SUB + HALF));
-    // Narrow triangles: walk the row's pixels with three integer adds each (cheaper than
-    // solving for the span ends); wide ones: solve. Both test E >= 0 exactly.
-    let narrow = max_x - min_x < NARROW;
-    let narrow_mask = (1u32 << ((max_x - min_x + 1).clamp(0, 31) as u32)) - 1;
-    let a_sub: [i64; 3] = std::array::from_fn(|i| edges[i].a * SUB);
     for py in min_y..=max_y {
         let (mut lo, mut hi) = (min_x, max_x);
-        if narrow {
-            let mut e = e_row;
-            for (i, edge) in edges.iter().enumerate() {
-                e_row[i] += edge.b * SUB;
-            }
-            // One bit per pixel center inside all three edges; a row's covered pixels
-            // are contiguous (the triangle is convex), so the lowest and highest set bits
-            // are the span's ends.
-            // A fixed trip count (unrolled), masked to the box's width.
-            let mut bits = 0u32;
-            for k in 0..NARROW as u32 {
-                bits |= u32::from((e[0] | e[1] | e[2]) >= 0) << k;
-                for i in 0..3 {
-                    e[i] += a_sub[i];
-                }
-            }
-            bits &= narrow_mask;
-            (lo, hi) = if bits == 0 {
-                (1, 0)
-            } else {
-                (
-                    min_x + bits.trailing_zeros() as i64,
-                    min_x + 31 - bits.leading_zeros() as i64,
-                )
-            };
-        } else {
-            solve_span(&edges, &steps, &mut e_row, min_x, &mut lo, &mut hi);
-        }
+        solve_span(&edges, &steps, &mut e_row, min_x, &mut lo, &mut hi);
         if lo > hi {
             continue;
         }
@@ -254,8 +252,67 @@ fn draw_with(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3], force: Opt
     }
 }
 
-/// Triangles narrower than this many pixels find their spans by walking the pixels.
-const NARROW: i64 = 6;
+/// Triangles at most this many pixels wide find their spans from coverage masks.
+const MASKED: i64 = 16;
+
+/// The three edge functions at up to 16 pixel centers of a row, four 32-bit lanes at a
+/// time: a row's coverage is one sign test per four pixels.
+struct CoverageLanes {
+    /// Per edge, per group of four pixels.
+    e: [[i32x4; 4]; 3],
+    /// Per edge, the step to the next row.
+    step: [i32x4; 3],
+    groups: usize,
+    mask: u32,
+}
+
+impl CoverageLanes {
+    /// Whether every value the rows need fits in 32 bits (small triangles: their edge
+    /// functions are small near them; far vertices can make them large).
+    fn fit(e_row: &[i64; 3], a_sub: &[i64; 3], b_sub: &[i64; 3], rows: i64) -> bool {
+        (0..3).all(|i| {
+            e_row[i].abs() + a_sub[i].abs() * (MASKED - 1) + b_sub[i].abs() * rows < i32::MAX as i64
+        })
+    }
+
+    /// The lanes for a box `width` pixels wide (at most [`MASKED`]) from the edge values
+    /// at its first pixel center and the steps along x (`a_sub`) and y (`b_sub`).
+    fn new(e_row: &[i64; 3], a_sub: &[i64; 3], b_sub: &[i64; 3], width: i64) -> CoverageLanes {
+        let groups = (width as usize).div_ceil(4);
+        let mut e = [[i32x4::ZERO; 4]; 3];
+        for i in 0..3 {
+            // (`fit` keeps every sum below in range.)
+            let (e0, a) = (e_row[i] as i32, a_sub[i] as i32);
+            let mut v = i32x4::splat(e0) + i32x4::new([0, a, a + a, a + a + a]);
+            let next = i32x4::splat(4 * a);
+            for lane in e[i].iter_mut().take(groups) {
+                *lane = v;
+                v += next;
+            }
+        }
+        CoverageLanes {
+            e,
+            step: std::array::from_fn(|i| i32x4::splat(b_sub[i] as i32)),
+            groups,
+            mask: (1u32 << width) - 1,
+        }
+    }
+
+    /// The coverage of the current row (bit k: pixel k inside all three edges), then on
+    /// to the next row.
+    #[inline(always)]
+    fn next_row(&mut self) -> u32 {
+        let mut outside = 0;
+        for g in 0..self.groups {
+            let any_negative = self.e[0][g] | self.e[1][g] | self.e[2][g];
+            outside |= any_negative.to_bitmask() << (4 * g);
+            for i in 0..3 {
+                self.e[i][g] += self.step[i];
+            }
+        }
+        !outside & self.mask
+    }
+}
 
 /// The covered span [lo, hi] of a row from the edge values at its first pixel center
 /// (`e_row`, advanced to the next row here): each edge bounds it on one side, at the
@@ -505,7 +562,7 @@ mod tests {
 
     #[test]
     fn mesh_covers_every_pixel_exactly_once() {
-        // Cells of about 9 pixels take the narrow path, of about 80 the wide one.
+        // Cells of about 9 pixels find their spans from coverage masks, of about 80 solve.
         mesh_coverage(64, 48, 7);
         mesh_coverage(240, 200, 3);
     }
@@ -689,6 +746,7 @@ mod tests {
                                     &prime,
                                     [&t[0], &t[1], &t[2]],
                                     Some(span_general::<false>),
+                                    true,
                                 )
                             });
                         }
@@ -701,7 +759,7 @@ mod tests {
                                     span_general::<false>
                                 };
                                 fb.draw_each(|tg| {
-                                    draw_with(tg, &ops, [&t[0], &t[1], &t[2]], Some(g))
+                                    draw_with(tg, &ops, [&t[0], &t[1], &t[2]], Some(g), true)
                                 });
                             } else {
                                 fb.draw_each(|tg| draw(tg, &ops, [&t[0], &t[1], &t[2]]));
@@ -716,6 +774,56 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Spans found from coverage masks equal spans solved edge by edge: small triangles
+    /// (1 to 20 pixels wide, vertices on and off pixel centers and half-pixel lines) and
+    /// narrow ones with far vertices (whose edge values do not fit the lanes).
+    #[test]
+    fn coverage_masks_equal_solved_spans() {
+        let mut s = 777u32;
+        let mut rnd = move |n: u32| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s % n
+        };
+        let ops = RasterOps {
+            bounds: [0, 0, 64, 48],
+            depth_test: true,
+            depth_func: crate::state::fragment::CompareFunc::Less,
+            depth_write: true,
+            ..RasterOps::default()
+        };
+        let mut tris = Vec::new();
+        for i in 0..3000 {
+            let (cx, cy) = (rnd(64 * 16) as f32 / 16.0, rnd(48 * 16) as f32 / 16.0);
+            let size = 1 + rnd(20);
+            let far = if i % 10 == 0 { 1.0e5 } else { 0.0 };
+            let mut p = |k: u32| {
+                let dx = rnd(size * 16) as f32 / 16.0 - size as f32 / 2.0;
+                let dy = rnd(size * 16) as f32 / 16.0 - size as f32 / 2.0;
+                let y = cy + dy + if k == 2 { far } else { 0.0 };
+                RasterVertex {
+                    x: cx + dx,
+                    y,
+                    z: rnd(1000) as f32 / 1000.0,
+                    inv_w: 1.0,
+                    color: [rnd(256) as f32 / 255.0, 0.5, 0.5, 1.0],
+                }
+            };
+            tris.push([p(0), p(1), p(2)]);
+        }
+        let run = |masks: bool| {
+            let mut fb = Framebuffer::new(64, 48, true);
+            for t in &tris {
+                fb.draw_each(|tg| draw_with(tg, &ops, [&t[0], &t[1], &t[2]], None, masks));
+            }
+            (fb.color_pixels(), fb.depth_values())
+        };
+        let (with, without) = (run(true), run(false));
+        assert!(with.0.iter().any(|p| p[0] != 0));
+        assert!(with == without);
     }
 
     #[test]
