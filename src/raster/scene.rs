@@ -219,6 +219,23 @@ pub struct Renderer {
     spare: Vec<Scene>,
     worker: Option<Worker>,
     threads: usize,
+    /// Commands in the scene before it goes to the worker: [`FIRST_SCENE`] after a sync,
+    /// doubling with each scene sent, up to [`MAX_COMMANDS`]. The worker, idle after a
+    /// sync, starts drawing soon, and then has the next scene before it is done.
+    limit: usize,
+}
+
+/// The commands of the first scene sent after a sync (see `Renderer::limit`).
+pub const FIRST_SCENE: usize = 1024;
+
+/// The first scene's limit for a thread count (one thread: every scene is full-size, as no
+/// worker waits for it).
+fn first_scene(threads: usize) -> usize {
+    if threads > 1 {
+        FIRST_SCENE
+    } else {
+        MAX_COMMANDS
+    }
 }
 
 /// Full scenes queued for (or being drawn by) the worker before the caller waits.
@@ -385,6 +402,7 @@ impl Renderer {
             // full scene does not wait for a thread to start; it sleeps until then.
             worker: (threads > 1).then(|| Worker::spawn(threads)),
             threads,
+            limit: first_scene(threads),
         }
     }
 
@@ -414,6 +432,7 @@ impl Renderer {
         // The worker was started for the old count: let it end.
         self.worker = None;
         self.threads = n.max(1);
+        self.limit = first_scene(self.threads);
         self.scene.set_threads(self.threads);
         for s in &mut self.spare {
             s.set_threads(self.threads);
@@ -422,7 +441,7 @@ impl Renderer {
 
     /// Records a command (see [`Scene::push`]); a full scene goes to the worker first.
     pub fn record(&mut self, command: Command, ops: &RasterOps, y_min: f32, y_max: f32) {
-        if self.scene.is_full() {
+        if self.scene.entries.len() >= self.limit {
             self.submit();
         }
         self.scene.push(command, ops, y_min, y_max);
@@ -454,6 +473,7 @@ impl Renderer {
             .pop()
             .unwrap_or_else(|| Scene::new(self.height, threads));
         let full = std::mem::replace(&mut self.scene, next);
+        self.limit = (self.limit * 2).min(MAX_COMMANDS);
         let fb = self.fb.take();
         let sends_fb = fb.is_some();
         match worker.jobs.send(Message::Draw(full, fb)) {
@@ -536,6 +556,7 @@ impl Renderer {
     /// Rasterizes everything recorded (clears may stay deferred).
     fn drawn(&mut self) -> &mut Framebuffer {
         self.wait();
+        self.limit = first_scene(self.threads);
         let fb = self
             .fb
             .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.has_depth));
