@@ -15,7 +15,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, RecvError, Sender, TryRecvError, channel};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::thread::JoinHandle;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use super::{RasterOps, RasterVertex, line, point, triangle};
 use crate::fragment;
@@ -299,6 +299,9 @@ struct Crew {
     current: Mutex<Option<Arc<BandJob>>>,
     posted: Condvar,
     stop: AtomicBool,
+    /// Set by the worker when it has drawn every scene sent (a hint: the caller then sends
+    /// what it has recorded so far).
+    idle: AtomicBool,
 }
 
 impl Crew {
@@ -441,10 +444,19 @@ impl Renderer {
 
     /// Records a command (see [`Scene::push`]); a full scene goes to the worker first.
     pub fn record(&mut self, command: Command, ops: &RasterOps, y_min: f32, y_max: f32) {
-        if self.scene.entries.len() >= self.limit {
+        // Full, or the worker has run out of scenes (checked every 128 commands).
+        let n = self.scene.entries.len();
+        if n >= self.limit || (n >= FIRST_SCENE && n.is_multiple_of(128) && self.worker_idle()) {
             self.submit();
         }
         self.scene.push(command, ops, y_min, y_max);
+    }
+
+    /// Whether the worker has drawn everything sent to it.
+    fn worker_idle(&self) -> bool {
+        self.worker
+            .as_ref()
+            .is_some_and(|w| w.crew.idle.load(Ordering::Relaxed))
     }
 
     /// Hands the recording scene to the worker and starts recording into a drawn one (or,
@@ -476,6 +488,7 @@ impl Renderer {
         self.limit = (self.limit * 2).min(MAX_COMMANDS);
         let fb = self.fb.take();
         let sends_fb = fb.is_some();
+        worker.crew.idle.store(false, Ordering::Relaxed);
         match worker.jobs.send(Message::Draw(full, fb)) {
             Ok(()) => {
                 worker.in_flight += 1;
@@ -592,7 +605,18 @@ impl Worker {
             .name("softgl-raster".into())
             .spawn(move || {
                 let mut fb: Option<Framebuffer> = None;
-                for job in job_rx {
+                loop {
+                    let job = match job_rx.try_recv() {
+                        Ok(job) => job,
+                        Err(TryRecvError::Disconnected) => break,
+                        Err(TryRecvError::Empty) => {
+                            c.idle.store(true, Ordering::Relaxed);
+                            match recv_spinning(&job_rx) {
+                                Ok(job) => job,
+                                Err(RecvError) => break,
+                            }
+                        }
+                    };
                     match job {
                         Message::Draw(mut scene, sent) => {
                             if sent.is_some() {
@@ -663,6 +687,7 @@ impl Worker {
     /// condition variable; the channel is checked under the crew's lock before waiting,
     /// so no answer is missed.
     fn wait_helping<T>(&self, rx: &Receiver<T>) -> Result<T, RecvError> {
+        let mut idle_since = None;
         loop {
             self.crew.help();
             let current = lock(&self.crew.current);
@@ -672,6 +697,12 @@ impl Worker {
                 Err(TryRecvError::Empty) => {}
             }
             if current.as_ref().is_some_and(|j| j.has_work()) {
+                idle_since = None;
+                continue;
+            }
+            if idle_since.get_or_insert_with(Instant::now).elapsed() < SPIN {
+                drop(current);
+                spin();
                 continue;
             }
             // (The timeout only guards against a worker gone without a word.)
@@ -680,6 +711,33 @@ impl Worker {
                 .posted
                 .wait_timeout(current, Duration::from_millis(50))
                 .unwrap_or_else(|e| e.into_inner());
+        }
+    }
+}
+
+/// How long a thread out of work keeps looking for more before it sleeps. Waking a
+/// sleeping thread takes tens of microseconds in a virtual machine, and the woken thread
+/// may be placed on its waker's core and share it for milliseconds while the other core
+/// idles (seen in about a third of short runs); a thread that does not sleep between
+/// scenes keeps its core.
+const SPIN: Duration = Duration::from_micros(50);
+
+/// A short pause while looking for work.
+fn spin() {
+    for _ in 0..64 {
+        std::hint::spin_loop();
+    }
+}
+
+/// `rx.recv()`, after looking for a message for [`SPIN`].
+fn recv_spinning<T>(rx: &Receiver<T>) -> Result<T, RecvError> {
+    let start = Instant::now();
+    loop {
+        match rx.try_recv() {
+            Ok(v) => return Ok(v),
+            Err(TryRecvError::Disconnected) => return Err(RecvError),
+            Err(TryRecvError::Empty) if start.elapsed() < SPIN => spin(),
+            Err(TryRecvError::Empty) => return rx.recv(),
         }
     }
 }
