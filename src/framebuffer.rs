@@ -47,10 +47,20 @@ struct Deferred<T> {
     cols: u64,
 }
 
-/// The width of a band's columns for deferred clears: at least 32 pixels, and at most 64
-/// columns.
+/// The width of a band's columns for deferred clears: a power of two, at least 32 pixels,
+/// and at most 64 columns.
 fn col_width(width: usize) -> usize {
-    width.div_ceil(64).max(32)
+    1 << col_shift(width)
+}
+
+/// log2 of [`col_width`] (pixel x is in column `x >> col_shift`).
+#[inline]
+fn col_shift(width: usize) -> u32 {
+    width
+        .div_ceil(64)
+        .max(32)
+        .next_power_of_two()
+        .trailing_zeros()
 }
 
 /// The mask of all `n` columns.
@@ -420,8 +430,8 @@ impl Target<'_> {
         if a > b {
             return;
         }
-        let cw = col_width(self.width);
-        let (c0, c1) = (a as usize / cw, b as usize / cw);
+        let shift = col_shift(self.width);
+        let (c0, c1) = (a as usize >> shift, b as usize >> shift);
         let mask = all_cols(c1 + 1) & !all_cols(c0);
         if pending & mask != 0 {
             self.prepare_cols(mask);

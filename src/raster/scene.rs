@@ -963,7 +963,7 @@ mod tests {
     /// as a shown frame (clears still deferred) and settled.
     #[test]
     fn deferred_clears_read_as_written() {
-        // 3001 pixels wide: columns of 47 pixels, the last one partial.
+        // 3001 pixels wide: columns of 64 pixels, the last one partial.
         for (w, h, threads) in [(3001u32, 70u32, 1usize), (100, 150, 3), (33, 64, 1)] {
             deferred_clears_against_model(w, h, threads);
         }
