@@ -17,6 +17,23 @@ pub fn to_unorm8(c: f32) -> u8 {
 pub const ROUND_MAGIC: f32 = 12_582_912.0;
 
 /// [`to_unorm8`] on four channels at once.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub fn to_unorm8x4(c: glam::Vec4) -> [u8; 4] {
+    use safe_arch::{
+        convert_to_i32_m128i_from_m128, get_i32_from_m128i_s, m128, m128i, pack_i16_to_u8_m128i,
+        pack_i32_to_i16_m128i,
+    };
+    // The conversion rounds as the current rounding mode says: to nearest, ties to even
+    // (Rust code may assume that mode), as the magic-number addition does.
+    let v = c.clamp(glam::Vec4::ZERO, glam::Vec4::ONE) * 255.0;
+    let i = convert_to_i32_m128i_from_m128(m128(v.into()));
+    let bytes = pack_i16_to_u8_m128i(pack_i32_to_i16_m128i(i, i), m128i::default());
+    (get_i32_from_m128i_s(bytes) as u32).to_le_bytes()
+}
+
+/// [`to_unorm8`] on four channels at once.
+#[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
 pub fn to_unorm8x4(c: glam::Vec4) -> [u8; 4] {
     let v = c.clamp(glam::Vec4::ZERO, glam::Vec4::ONE) * 255.0 + glam::Vec4::splat(ROUND_MAGIC);
