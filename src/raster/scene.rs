@@ -163,16 +163,23 @@ impl Scene {
             // where spawning threads at every flush cost a good part of a small frame.
             // Heaviest bands (most commands) first: the pool thread that starts runs its
             // newest task first (the lightest) while the others steal the oldest (the
-            // heaviest), which balances the few busy bands of a small scene.
+            // heaviest), which balances the few busy bands of a small scene. The caller
+            // draws the heaviest itself meanwhile (it does not take the pool's tasks, so
+            // the pool keeps all its threads).
             let mut work: Vec<_> = targets
                 .into_iter()
                 .zip(&self.bins)
                 .filter(|(_, bin)| !bin.is_empty())
                 .collect();
             work.sort_by_key(|(_, bin)| std::cmp::Reverse(bin.len()));
-            pool.scope(|s| {
+            let mut work = work.into_iter();
+            let first = work.next();
+            pool.in_place_scope(|s| {
                 for (mut t, bin) in work {
                     s.spawn(move |_| run_band(&mut t, bin, entries, ops));
+                }
+                if let Some((mut t, bin)) = first {
+                    run_band(&mut t, bin, entries, ops);
                 }
             });
         } else {
