@@ -722,11 +722,10 @@ impl Worker {
     }
 }
 
-/// How long a thread out of work keeps looking for more before it sleeps. Waking a
-/// sleeping thread takes tens of microseconds in a virtual machine, and the woken thread
-/// may be placed on its waker's core and share it for milliseconds while the other core
-/// idles (seen in about a third of short runs); a thread that does not sleep between
-/// scenes keeps its core.
+/// How long a thread out of work keeps looking for more before it sleeps: waking a
+/// sleeping thread takes tens of microseconds in a virtual machine, and the next scene or
+/// answer is often that close. (Longer spins measured no better: when both threads share
+/// one core, a spinning waiter only delays the other.)
 const SPIN: Duration = Duration::from_micros(50);
 
 /// A short pause while looking for work.
