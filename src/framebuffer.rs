@@ -5,10 +5,10 @@
 //!
 //! Clears of whole bands are deferred (as GPUs' fast clears are): a band remembers the
 //! clear value and which of its columns still hold stale pixels, and a column is written
-//! only when something is drawn in it, or when pixels are read (a settled framebuffer). Showing a frame
-//! ([`Frame`]) reads the value where a column was never drawn in, so the parts of a window
-//! that a frame leaves untouched cost no clear and no copy, and their depth no clear at
-//! all.
+//! only when something is drawn in it, or when pixels are read (which settles the
+//! framebuffer). Showing a frame ([`Frame`]) reads the value where a column was never drawn
+//! in, so the parts of a window that a frame leaves untouched cost no clear and no copy,
+//! and their depth no clear at all.
 //! Readback into GL pixel layouts and image files (PNG, PPM) live here too.
 
 use std::io::Write;
