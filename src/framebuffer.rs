@@ -47,6 +47,27 @@ struct Deferred<T> {
     cols: u64,
 }
 
+impl<T: Copy> Deferred<T> {
+    /// `value` for every column of a band `width` pixels wide.
+    fn whole(value: T, width: usize) -> Deferred<T> {
+        Deferred {
+            value,
+            cols: all_cols(width.div_ceil(col_width(width))),
+        }
+    }
+
+    /// Writes the value into the columns in `mask` still to hold it, every row of `buf`
+    /// (a band's rows, `width` pixels each), and marks them written.
+    fn write(&mut self, buf: &mut [T], mask: u64, width: usize) {
+        for (a, b) in col_runs(self.cols & mask, col_width(width), width) {
+            for row in buf.chunks_exact_mut(width) {
+                row[a..b].fill(self.value);
+            }
+        }
+        self.cols &= !mask;
+    }
+}
+
 /// The width of a band's columns for deferred clears: a power of two, at least 32 pixels,
 /// and at most 64 columns.
 fn col_width(width: usize) -> usize {
@@ -440,33 +461,15 @@ impl Target<'_> {
 
     /// Writes the deferred clears of the columns in `mask`.
     fn prepare_cols(&mut self, mask: u64) {
-        let (w, cw) = (self.width, col_width(self.width));
-        let rows = (self.y1 - self.y0) as usize;
-        let color = self.deferred.color;
-        for (a, b) in col_runs(color.cols & mask, cw, w) {
-            for r in 0..rows {
-                self.color[r * w + a..r * w + b].fill(color.value);
-            }
-        }
-        self.deferred.color.cols &= !mask;
-        let depth = self.deferred.depth;
-        if !self.depth.is_empty() {
-            for (a, b) in col_runs(depth.cols & mask, cw, w) {
-                for r in 0..rows {
-                    self.depth[r * w + a..r * w + b].fill(depth.value);
-                }
-            }
-        }
-        self.deferred.depth.cols &= !mask;
+        let width = self.width;
+        self.deferred.color.write(self.color, mask, width);
+        // (Without a depth buffer there is no depth clear to write.)
+        self.deferred.depth.write(self.depth, mask, width);
     }
 
     /// Clears the whole band's color to `rgba`, deferred.
     pub fn defer_color_clear(&mut self, rgba: [u8; 4]) {
-        let n = self.width.div_ceil(col_width(self.width));
-        self.deferred.color = Deferred {
-            value: rgba,
-            cols: all_cols(n),
-        };
+        self.deferred.color = Deferred::whole(rgba, self.width);
     }
 
     /// Clears the whole band's depth to `depth`, deferred (nothing without a depth buffer).
@@ -474,10 +477,6 @@ impl Target<'_> {
         if self.depth.is_empty() {
             return;
         }
-        let n = self.width.div_ceil(col_width(self.width));
-        self.deferred.depth = Deferred {
-            value: depth,
-            cols: all_cols(n),
-        };
+        self.deferred.depth = Deferred::whole(depth, self.width);
     }
 }
