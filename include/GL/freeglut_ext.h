@@ -130,6 +130,9 @@
 #define GLUT_BORDERLESS                      0x0800
 #define GLUT_SRGB                            0x1000
 
+/* For the va_list of glutInitErrorFunc, as freeglut's header. */
+#include <stdarg.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -137,6 +140,13 @@ extern "C" {
 /*
  * Functions. Only what softgl implements is declared.
  */
+
+/* Initialization: context requests and message handlers */
+FGAPI void FGAPIENTRY glutInitContextVersion (int majorVersion, int minorVersion);
+FGAPI void FGAPIENTRY glutInitContextFlags (int flags);
+FGAPI void FGAPIENTRY glutInitContextProfile (int profile);
+FGAPI void FGAPIENTRY glutInitErrorFunc (void (* callback)( const char *fmt, va_list ap ));
+FGAPI void FGAPIENTRY glutInitWarningFunc (void (* callback)( const char *fmt, va_list ap ));
 
 /* Event loop */
 FGAPI void FGAPIENTRY glutMainLoopEvent (void);
@@ -158,9 +168,6 @@ FGAPI void FGAPIENTRY glutSetOption (GLenum option_flag, int value);
 #ifdef __cplusplus
 }
 #endif
-
-/* As freeglut's header (for the va_list of glutInitErrorFunc). */
-#include <stdarg.h>
 
 /* Callbacks with user data (none implemented yet). */
 #include "freeglut_ucall.h"

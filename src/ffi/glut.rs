@@ -17,6 +17,8 @@ type MouseFn = extern "C" fn(c_int, c_int, c_int, c_int);
 type MotionFn = extern "C" fn(c_int, c_int);
 type IntFn = extern "C" fn(c_int);
 type MenuStatusFn = extern "C" fn(c_int, c_int, c_int);
+/// `glutInitErrorFunc` / `glutInitWarningFunc` handlers: `(const char *fmt, va_list ap)`.
+type MessageFn = extern "C" fn(*const c_char, va_list::VaList);
 
 /// A window's C callbacks.
 #[derive(Default, Clone, Copy)]
@@ -58,6 +60,9 @@ struct State {
     menu_state: Option<IntFn>,
     /// `glutGetModifiers` inside an input callback.
     modifiers: Option<i32>,
+    /// `glutInitErrorFunc`, `glutInitWarningFunc` (kept across glutExit, as freeglut).
+    error_fn: Option<MessageFn>,
+    warning_fn: Option<MessageFn>,
 }
 
 thread_local! {
@@ -71,16 +76,119 @@ fn with_state<R>(f: impl FnOnce(&mut State) -> R) -> R {
 }
 
 /// Prints a GLUT error the way freeglut does and exits, as freeglut does for misuse
-/// that leaves no sensible way on (e.g. glutCreateWindow before glutInit).
+/// that leaves no sensible way on (e.g. glutCreateWindow before glutInit). With a
+/// `glutInitErrorFunc` handler, the handler gets the message instead; if it returns, the
+/// program still ends with status 1 (freeglut would go on without a window or context
+/// there, and crash later).
 fn fatal(msg: &str) -> ! {
-    let program = with_state(|s| s.glut.program.clone());
-    eprintln!("softgl ({program}): ERROR: {msg}");
+    match with_state(|s| s.error_fn) {
+        Some(f) => call_message_fn(f, msg),
+        None => {
+            let program = with_state(|s| s.glut.program.clone());
+            eprintln!("softgl ({program}): ERROR: {msg}");
+        }
+    }
     std::process::exit(1);
 }
 
+/// Prints a GLUT warning the way freeglut does, or gives it to the `glutInitWarningFunc`
+/// handler.
 fn warn(msg: &str) {
-    let program = with_state(|s| s.glut.program.clone());
-    eprintln!("softgl ({program}): WARNING: {msg}");
+    match with_state(|s| s.warning_fn) {
+        Some(f) => call_message_fn(f, msg),
+        None => {
+            let program = with_state(|s| s.glut.program.clone());
+            eprintln!("softgl ({program}): WARNING: {msg}");
+        }
+    }
+}
+
+/// Calls a `glutInitErrorFunc` / `glutInitWarningFunc` handler, `void (*)(const char *fmt,
+/// va_list ap)`, with the message as a format that has no conversions (every `%` doubled)
+/// and an empty `va_list`: Rust cannot build a `va_list` with arguments, and `vfprintf`,
+/// `vsnprintf` and the like then print the message as it is. The `va_list` is still a
+/// valid one (every register slot used up, its stack area zeros, all alive for the call),
+/// so a handler that reads an argument anyway reads zeros, not stray memory.
+fn call_message_fn(f: MessageFn, msg: &str) {
+    let fmt = std::ffi::CString::new(msg.replace('%', "%%").replace('\0', "")).unwrap_or_default();
+    let mut zeros = [0u64; 64];
+    let area = zeros.as_mut_ptr().cast::<std::ffi::c_void>();
+    va_list::with_empty(area, |va| f(fmt.as_ptr(), va));
+}
+
+/// An empty C `va_list`, as the handlers of `glutInitErrorFunc` take it, for the ABIs
+/// softgl is built for: on x86-64 (System V) a pointer to a `__va_list_tag`, on AArch64
+/// (AAPCS64, not Apple's) the structure itself, elsewhere a pointer into the arguments.
+#[allow(dead_code)]
+mod va_list {
+    use std::ffi::c_void;
+
+    /// x86-64 System V `__va_list_tag`.
+    #[cfg(target_arch = "x86_64")]
+    #[repr(C)]
+    pub struct Tag {
+        gp_offset: u32,
+        fp_offset: u32,
+        overflow_arg_area: *mut c_void,
+        reg_save_area: *mut c_void,
+    }
+
+    /// `va_list` (an array of one tag, so a pointer in arguments).
+    #[cfg(target_arch = "x86_64")]
+    pub type VaList = *mut Tag;
+
+    /// Calls `f` with a `va_list` with no argument left in registers and `area` as its
+    /// stack part.
+    #[cfg(target_arch = "x86_64")]
+    pub fn with_empty<R>(area: *mut c_void, f: impl FnOnce(VaList) -> R) -> R {
+        let mut tag = Tag {
+            gp_offset: 48,
+            fp_offset: 304,
+            overflow_arg_area: area,
+            reg_save_area: area,
+        };
+        f(&mut tag)
+    }
+
+    /// AAPCS64 `va_list`.
+    #[cfg(all(target_arch = "aarch64", not(target_vendor = "apple")))]
+    #[repr(C)]
+    pub struct VaList {
+        stack: *mut c_void,
+        gr_top: *mut c_void,
+        vr_top: *mut c_void,
+        gr_offs: i32,
+        vr_offs: i32,
+    }
+
+    /// Calls `f` with a `va_list` whose register parts are used up and whose stack part
+    /// is `area`.
+    #[cfg(all(target_arch = "aarch64", not(target_vendor = "apple")))]
+    pub fn with_empty<R>(area: *mut c_void, f: impl FnOnce(VaList) -> R) -> R {
+        f(VaList {
+            stack: area,
+            gr_top: area,
+            vr_top: area,
+            gr_offs: 0,
+            vr_offs: 0,
+        })
+    }
+
+    /// Elsewhere `va_list` is a pointer into the arguments.
+    #[cfg(not(any(
+        target_arch = "x86_64",
+        all(target_arch = "aarch64", not(target_vendor = "apple"))
+    )))]
+    pub type VaList = *mut c_void;
+
+    /// Calls `f` with a `va_list` pointing at `area`.
+    #[cfg(not(any(
+        target_arch = "x86_64",
+        all(target_arch = "aarch64", not(target_vendor = "apple"))
+    )))]
+    pub fn with_empty<R>(area: *mut c_void, f: impl FnOnce(VaList) -> R) -> R {
+        f(area)
+    }
 }
 
 /// freeglut's rule for most calls: glutInit first.
@@ -199,8 +307,8 @@ fn write_frame(window: i32, path: &std::path::Path) -> Result<(), String> {
     }
 }
 
-/// Writes a captured frame and exits 0 (the capture contract), or exits 1 on failure.
-fn write_capture(c: &Capture) -> ! {
+/// Writes a captured frame; exits 1 when it cannot be written.
+fn write_capture(c: &Capture) {
     resume_current_window(); // the window's frame, not a softgl context's
     let window = with_state(|s| s.glut.current);
     match write_frame(window, &c.path) {
@@ -212,7 +320,6 @@ fn write_capture(c: &Capture) -> ! {
                     c.path.display()
                 );
             }
-            std::process::exit(0);
         }
         Err(e) => {
             eprintln!("softgl: {e}");
@@ -221,8 +328,28 @@ fn write_capture(c: &Capture) -> ! {
     }
 }
 
+thread_local! {
+    /// The frame to capture has been written: the run ends (exit 0) when control comes
+    /// back to GLUT's loop ([`end_run_if_captured`]).
+    static CAPTURED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Control is back in GLUT's loop after a callback. Once the frame to capture has been
+/// written (at its swap or flush), the run ends here, with exit 0: the rest of the
+/// callback that ended the frame has run (code after a swap, such as a test's pixel
+/// checks and its printed result). A program that is leaving the loop itself
+/// (`glutLeaveMainLoop`, or a window closed with `GLUT_ACTION_GLUTMAINLOOP_RETURNS`) is
+/// let go: `glutMainLoop` returns, or exits as `GLUT_ACTION_ON_WINDOW_CLOSE` says, and
+/// the program ends as it says. With `entering` (glutMainLoop or glutMainLoopEvent is
+/// called after a frame captured outside any callback), the run ends whatever else.
+fn end_run_if_captured(entering: bool) {
+    if CAPTURED.get() && (entering || !with_state(|s| s.glut.leaving())) {
+        std::process::exit(0);
+    }
+}
+
 /// Called at every glutSwapBuffers, glFlush and glFinish: shows the frame, counts it,
-/// captures.
+/// captures (the run then ends when control is back in GLUT's loop).
 pub(crate) fn frame_end(kind: FrameEnd) {
     if super::softgl::is_current() {
         return; // a softgl offscreen context's glFlush: no window's frame
@@ -238,6 +365,7 @@ pub(crate) fn frame_end(kind: FrameEnd) {
     });
     if let Some(c) = with_state(|s| s.glut.frame_end(kind)) {
         write_capture(&c);
+        CAPTURED.set(true);
     }
 }
 
@@ -402,6 +530,21 @@ entry! {
             std::process::exit(e.status);
         }
     }
+    fn glutInitContextVersion(major: c_int, minor: c_int) {
+        with_state(|s| s.glut.context_request.version = (major, minor));
+    }
+    fn glutInitContextFlags(flags: c_int) {
+        with_state(|s| s.glut.context_request.flags = flags);
+    }
+    fn glutInitContextProfile(profile: c_int) {
+        with_state(|s| s.glut.context_request.profile = profile);
+    }
+    fn glutInitErrorFunc(f: Option<MessageFn>) {
+        with_state(|s| s.error_fn = f);
+    }
+    fn glutInitWarningFunc(f: Option<MessageFn>) {
+        with_state(|s| s.warning_fn = f);
+    }
     fn glutInitDisplayMode(mode: c_uint) {
         with_state(|s| s.glut.init_mode = mode);
     }
@@ -415,6 +558,11 @@ entry! {
     }
     fn glutCreateWindow(title: *const c_char) -> c_int {
         require_init("glutCreateWindow");
+        // freeglut refuses a context it cannot create here, at the window (fgError).
+        let refusal = with_state(|s| s.glut.context_request.refusal(glut::implemented_gl_version()));
+        if let Some(msg) = refusal {
+            fatal(&msg);
+        }
         let title = text(title);
         let made = with_state(|s| {
             let (id, ctx) = s.glut.create_window(&title)?;
@@ -681,11 +829,11 @@ entry! {
                 | get2::GEOMETRY_VISUALIZE_NORMALS
                 | get2::STROKE_FONT_DRAW_JOIN_DOTS
                 | get2::ALLOW_NEGATIVE_WINDOW_POSITION
-                | get2::AUX
-                | get2::INIT_MAJOR_VERSION
-                | get2::INIT_MINOR_VERSION
-                | get2::INIT_FLAGS
-                | get2::INIT_PROFILE => {}
+                | get2::AUX => {}
+                get2::INIT_MAJOR_VERSION => g.context_request.version.0 = value,
+                get2::INIT_MINOR_VERSION => g.context_request.version.1 = value,
+                get2::INIT_FLAGS => g.context_request.flags = value,
+                get2::INIT_PROFILE => g.context_request.profile = value,
                 _ => return Err(format!("glutSetOption(): missing enum handle {what}")),
             }
             Ok(())
@@ -710,11 +858,16 @@ entry! {
     }
     fn glutMainLoopEvent() {
         require_init("glutMainLoopEvent");
+        end_run_if_captured(true);
         check_windows();
         with_state(|s| s.glut.start_loop());
         loop {
             let action = with_state(|s| s.glut.next_action(true));
-            match dispatch(action) {
+            let flow = dispatch(action);
+            if !matches!(flow, Flow::Leave) {
+                end_run_if_captured(false);
+            }
+            match flow {
                 Flow::Continue => {}
                 Flow::Leave | Flow::RoundDone => break,
             }
@@ -916,11 +1069,16 @@ fn check_windows() {
 /// The main loop: events, timers, reshape, display, idle as GLUT orders them; headless, it
 /// ends when the frame to capture is written, or when nothing more can happen.
 fn main_loop() {
+    end_run_if_captured(true);
     check_windows();
     with_state(|s| s.glut.start_loop());
     loop {
         let action = with_state(|s| s.glut.next_action(false));
-        match dispatch(action) {
+        let flow = dispatch(action);
+        if !matches!(flow, Flow::Leave) {
+            end_run_if_captured(false);
+        }
+        match flow {
             Flow::Continue | Flow::RoundDone => {}
             Flow::Leave => return,
         }
@@ -1114,7 +1272,10 @@ fn dispatch(action: Action) -> Flow {
             }
         }
         Action::ScriptDone => match with_state(|s| s.glut.final_capture()) {
-            Ok(Some(c)) => write_capture(&c),
+            Ok(Some(c)) => {
+                write_capture(&c);
+                std::process::exit(0);
+            }
             Ok(None) => std::process::exit(0),
             Err(e) => {
                 eprintln!("softgl: {e}");
@@ -1142,6 +1303,7 @@ fn stall() -> ! {
     if frames == 0 && !c.explicit && c.frame == 1 {
         // The program drew but never ended a frame (no swap, no flush): show what it drew.
         write_capture(&c);
+        std::process::exit(0);
     }
     let (displays, timers) =
         with_state(|s| (s.glut.displays_without_frame, s.glut.timers_without_frame));

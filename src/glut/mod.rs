@@ -125,6 +125,54 @@ pub enum OnClose {
     Continue,
 }
 
+/// A context version, flags and profile asked for with `glutInitContextVersion`,
+/// `glutInitContextFlags`, `glutInitContextProfile` (or `glutSetOption`), as freeglut
+/// keeps them: 1.0, no flags, no profile until set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContextRequest {
+    /// Major and minor version.
+    pub version: (i32, i32),
+    /// `GLUT_DEBUG`, `GLUT_FORWARD_COMPATIBLE`.
+    pub flags: i32,
+    /// `GLUT_CORE_PROFILE`, `GLUT_COMPATIBILITY_PROFILE` or 0.
+    pub profile: i32,
+}
+
+impl Default for ContextRequest {
+    fn default() -> Self {
+        ContextRequest {
+            version: (1, 0),
+            flags: 0,
+            profile: 0,
+        }
+    }
+}
+
+impl ContextRequest {
+    /// Why a context as asked cannot be made, in freeglut's words, or None when softgl
+    /// gives it: any version up to the one softgl implements (`implemented`, GL_VERSION's);
+    /// a higher one would promise functions softgl does not have. The profile and flags
+    /// matter only from 3.0 and 3.2 on (GLX_ARB_create_context_profile; freeglut asks
+    /// for a legacy context below), which is above any version softgl gives.
+    pub fn refusal(&self, implemented: (i32, i32)) -> Option<String> {
+        if self.version <= implemented {
+            return None;
+        }
+        Some(format!(
+            "Unable to create OpenGL {}.{} context (flags {:x}, profile {:x})",
+            self.version.0, self.version.1, self.flags, self.profile
+        ))
+    }
+}
+
+/// The GL version softgl implements, read from the front of its GL_VERSION string.
+pub fn implemented_gl_version() -> (i32, i32) {
+    let v = crate::VERSION_STRING;
+    let number = v.split(' ').next().unwrap_or("1.1");
+    let mut parts = number.split('.').map(|p| p.parse::<i32>().unwrap_or(0));
+    (parts.next().unwrap_or(1), parts.next().unwrap_or(1))
+}
+
 /// `GLUT_KEY_REPEAT_OFF` / `_ON` / `_DEFAULT`.
 pub const KEY_REPEAT_OFF: i32 = 0;
 /// `GLUT_KEY_REPEAT_DEFAULT`
@@ -487,6 +535,9 @@ pub struct Glut<W> {
     pub key_repeat: i32,
     /// The window system (None: headless).
     pub backend: Option<Box<dyn Backend>>,
+    /// What `glutInitContextVersion`, `glutInitContextFlags` and `glutInitContextProfile`
+    /// asked for (checked at `glutCreateWindow`, [`ContextRequest::refusal`]).
+    pub context_request: ContextRequest,
     script: Option<Script>,
     phase: Phase,
     queue: std::collections::VecDeque<Action>,
@@ -524,6 +575,7 @@ impl<W: WindowCallbacks> Default for Glut<W> {
             on_close: OnClose::Exit,
             key_repeat: KEY_REPEAT_DEFAULT,
             backend: None,
+            context_request: ContextRequest::default(),
             script: None,
             phase: Phase::Events,
             queue: Default::default(),
@@ -874,6 +926,12 @@ impl<W: WindowCallbacks> Glut<W> {
     /// `glutLeaveMainLoop`.
     pub fn leave_main_loop(&mut self) {
         self.leave = true;
+    }
+
+    /// The program is leaving the main loop: `glutLeaveMainLoop`, a window closed with
+    /// `GLUT_ACTION_GLUTMAINLOOP_RETURNS`, or its last window destroyed.
+    pub fn leaving(&self) -> bool {
+        self.leave || (self.initialized && self.windows.iter().flatten().next().is_none())
     }
 
     /// `glutTimerFunc`: a timer `ms` from now; returns its id.

@@ -88,9 +88,10 @@ impl<W: WindowCallbacks> Glut<W> {
             },
             get2::RENDERING_CONTEXT => 0, // GLUT_CREATE_NEW_CONTEXT
             get2::DIRECT_RENDERING => 0,
-            get2::INIT_MAJOR_VERSION => 1,
-            get2::INIT_MINOR_VERSION => 0,
-            get2::INIT_FLAGS | get2::INIT_PROFILE => 0,
+            get2::INIT_MAJOR_VERSION => self.context_request.version.0,
+            get2::INIT_MINOR_VERSION => self.context_request.version.1,
+            get2::INIT_FLAGS => self.context_request.flags,
+            get2::INIT_PROFILE => self.context_request.profile,
             get2::SKIP_STALE_MOTION_EVENTS
             | get2::GEOMETRY_VISUALIZE_NORMALS
             | get2::STROKE_FONT_DRAW_JOIN_DOTS
