@@ -30,6 +30,7 @@ const TESTED_ELSEWHERE: &[&str] = &["animated", "interactive"];
 
 /// Every other program in `c_examples/` (checked by `every_example_has_a_test_and_a_reference`).
 const EXAMPLES: &[&str] = &[
+    "aligned",
     "attribute_forms",
     "clipping",
     "color_material",
@@ -107,6 +108,47 @@ fn check_example(name: &str, headers: Headers) {
     compare::assert_matches_reference(&folder, &out, &reference(name));
 }
 
+/// `aligned.c` draws only exactly aligned geometry in flat colours, where a tie decided the
+/// other way moves a whole edge by one pixel — which the image rule forgives. So it must
+/// equal Mesa's picture pixel for pixel (within 2 counts for colour rounding), no shift
+/// forgiven: polygon edges through pixel centers, lines on pixel edges and through
+/// centers, wide lines, points on corners, polygon modes.
+#[test]
+fn aligned_geometry_equals_mesa_pixel_for_pixel() {
+    let dir = common::scratch("aligned-exact");
+    let exe = dir.join("aligned");
+    common::compile_c(&source("aligned"), &exe, &[]);
+    let out = dir.join("out.png");
+    let run = common::run_headless(&exe, &dir, &[("SOFTGL_CAPTURE", out.to_str().unwrap())]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let ours = Image::read_png(&out).unwrap();
+    let reference = load_ref("aligned");
+    assert_eq!(
+        (ours.width, ours.height),
+        (reference.width, reference.height)
+    );
+    let mut wrong = Vec::new();
+    for y in 0..ours.height {
+        for x in 0..ours.width {
+            let (a, b) = (ours.pixel(x, y), reference.pixel(x, y));
+            if (0..3).any(|i| a[i].abs_diff(b[i]) > 2) {
+                // GL window coordinates (y up), as the program draws them.
+                wrong.push((x, ours.height - 1 - y, a, b));
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{} pixels differ from Mesa's (x, GL y, ours, Mesa's), first: {:?}",
+        wrong.len(),
+        &wrong[..wrong.len().min(16)]
+    );
+}
+
 macro_rules! example_tests {
     ($headers:expr; $($name:ident),* $(,)?) => {
         $(
@@ -121,7 +163,7 @@ macro_rules! example_tests {
 /// Built against softgl's own headers.
 mod ours {
     example_tests!(super::Headers::Ours;
-        attribute_forms, clipping, color_material, culling, depth_funcs, flat_provoking,
+        aligned, attribute_forms, clipping, color_material, culling, depth_funcs, flat_provoking,
         four_spheres, glut_shapes, light_sphere, local_viewer_separate_specular, matrix_stack,
         normalize, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
         wire_shapes,
@@ -131,7 +173,7 @@ mod ours {
 /// Built against the system's (freeglut/Mesa) headers, linked to softgl only.
 mod system_headers {
     example_tests!(super::Headers::System;
-        attribute_forms, clipping, color_material, culling, depth_funcs, flat_provoking,
+        aligned, attribute_forms, clipping, color_material, culling, depth_funcs, flat_provoking,
         four_spheres, glut_shapes, light_sphere, local_viewer_separate_specular, matrix_stack,
         normalize, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
         wire_shapes,

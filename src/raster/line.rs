@@ -1,8 +1,16 @@
 //! Line rasterization (GL 1.5 section 3.4): the diamond-exit rule as a DDA over the major
 //! axis. For an x-major segment, each column whose center lies in [x0, x1) (half-open, so
 //! connected segments do not both draw their shared vertex) gets the fragment in the row
-//! the segment crosses at that center; y-major likewise. Wide lines repeat the fragment
-//! across the minor axis. Color is interpolated perspective-correctly, depth linearly.
+//! the segment crosses at that center; y-major likewise. A segment crossing exactly on
+//! the edge between two rows (columns) is decided as Mesa decides it (the spec's diamonds
+//! leave it open: it perturbs the segment by a tiny amount): as if the segment were the
+//! parallelogram one pixel across it, filled by the triangles' rule (left and bottom edges
+//! owned). So a y-major segment takes the column on the left; an x-major one the row
+//! below, or the row above when it rises to the right (its upper side is then a left
+//! edge). Wide lines are the
+//! spec's: the segment offset by -(w - 1) / 2 in the minor direction, rasterized as a
+//! width-1 segment, each fragment the lowest of a column (row) of w. Color is interpolated
+//! perspective-correctly, depth linearly.
 
 use super::{RasterOps, RasterVertex};
 use crate::fragment;
@@ -28,6 +36,7 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
         (a.y, b.y, a.x, dy, dx)
     };
     let width = (ops.line_width.round() as i32).max(1);
+    let rising_x_major = x_major && (d_major > 0.0) == (d_minor > 0.0) && d_minor != 0.0;
     let [bx0, by0, bx1, by1] = ops.bounds_in(fb);
     // Centers c + 0.5 in [min, max) along the major axis, ordered from a to b.
     let (lo, hi) = if d_major > 0.0 {
@@ -55,8 +64,13 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
     for m in lo..=hi {
         let center = m as f32 + 0.5;
         let t = (center - a_major) / d_major;
-        let minor = a_minor + t * d_minor;
-        let minor_px = minor.floor() as i64 - ((width - 1) / 2) as i64;
+        let minor = a_minor + t * d_minor - (width - 1) as f32 * 0.5;
+        // The row (column) holding `minor`; on the edge between two, as the module says.
+        let minor_px = if rising_x_major {
+            minor.floor() as i64
+        } else {
+            minor.ceil() as i64 - 1
+        };
         // Perspective-correct weights.
         let qa = (1.0 - t) * a.inv_w;
         let qb = t * b.inv_w;
@@ -99,6 +113,58 @@ mod tests {
         fb.draw_each(|tg| draw(tg, &ops, &rv(1.0, 1.5), &rv(6.0, 1.5)));
         let lit: Vec<u32> = (0..10).filter(|&x| fb.pixel(x, 1)[0] != 0).collect();
         assert_eq!(lit, vec![1, 2, 3, 4, 5]);
+    }
+
+    /// The rows a horizontal segment at `y` of width `w` covers in column 3.
+    fn rows(y: f32, w: f32) -> Vec<u32> {
+        let mut fb = Framebuffer::new(8, 12, false);
+        let ops = RasterOps {
+            bounds: [0, 0, 8, 12],
+            line_width: w,
+            ..RasterOps::default()
+        };
+        fb.draw_each(|tg| draw(tg, &ops, &rv(1.0, y), &rv(6.0, y)));
+        (0..12).filter(|&r| fb.pixel(3, r)[0] != 0).collect()
+    }
+
+    #[test]
+    fn ties_between_rows_go_to_the_lower_row_and_wide_lines_follow_the_spec() {
+        // On the edge between rows 5 and 6: row 5. Through row 5's centers: row 5.
+        assert_eq!(rows(6.0, 1.0), vec![5]);
+        assert_eq!(rows(5.5, 1.0), vec![5]);
+        assert_eq!(rows(5.9, 1.0), vec![5]);
+        assert_eq!(rows(6.1, 1.0), vec![6]);
+        // Width 2 at 6.0: offset to 5.5, row 5 and the one above. At 6.5: offset to 6.0,
+        // a tie, so row 5 and 6. Width 3 at 6.0: offset to 5.0, a tie: rows 4 to 6.
+        assert_eq!(rows(6.0, 2.0), vec![5, 6]);
+        assert_eq!(rows(6.5, 2.0), vec![5, 6]);
+        assert_eq!(rows(6.0, 3.0), vec![4, 5, 6]);
+        assert_eq!(rows(6.5, 3.0), vec![5, 6, 7]);
+    }
+
+    #[test]
+    fn a_rising_x_major_segment_takes_the_row_above_at_a_tie() {
+        // Slope 1/2 through (1.5, 2.0): at the center x = 2.5 it crosses y = 2.5, at 3.5
+        // exactly y = 3.0, the edge between rows 2 and 3: row 3, either direction.
+        for (a, b) in [(rv(1.5, 2.0), rv(7.5, 5.0)), (rv(7.5, 5.0), rv(1.5, 2.0))] {
+            let mut fb = Framebuffer::new(10, 8, false);
+            let ops = RasterOps {
+                bounds: [0, 0, 10, 8],
+                ..RasterOps::default()
+            };
+            fb.draw_each(|tg| draw(tg, &ops, &a, &b));
+            assert_ne!(fb.pixel(3, 3)[0], 0);
+            assert_eq!(fb.pixel(3, 2)[0], 0);
+        }
+        // Falling: the row below.
+        let mut fb = Framebuffer::new(10, 8, false);
+        let ops = RasterOps {
+            bounds: [0, 0, 10, 8],
+            ..RasterOps::default()
+        };
+        fb.draw_each(|tg| draw(tg, &ops, &rv(1.5, 5.0), &rv(7.5, 2.0)));
+        assert_ne!(fb.pixel(3, 3)[0], 0); // at x = 3.5: y = 4.0, row 3
+        assert_eq!(fb.pixel(3, 4)[0], 0);
     }
 
     #[test]

@@ -2,9 +2,9 @@
 //!
 //! Rules (GL 1.5 section 3.5.1 and common practice that Mesa follows):
 //! - a pixel is covered when its center (x + 0.5, y + 0.5) is inside the triangle;
-//! - centers exactly on an edge belong to the triangle only for top and left edges (as
-//!   the viewer sees the window), so triangles sharing an edge never both cover, and never
-//!   both miss, a pixel on it;
+//! - centers exactly on an edge belong to the triangle only for left and bottom edges (in
+//!   GL's window coordinates, y up), as Mesa decides these ties (the spec leaves them open),
+//!   so triangles sharing an edge never both cover, and never both miss, a pixel on it;
 //! - vertices are snapped to 1/256 pixel first, which makes the rule exact;
 //! - color is interpolated perspective-correctly (through 1/w) from plane equations
 //!   evaluated at each row's first pixel and stepped per pixel; depth linearly in window
@@ -66,10 +66,10 @@ struct Edge {
 impl Edge {
     fn new(xa: i64, ya: i64, xb: i64, yb: i64) -> Edge {
         let (dx, dy) = (xb - xa, yb - ya);
-        // Inside of a counter-clockwise (y up) triangle: E > 0. Left edges go down and top
-        // edges go left; only those keep centers that lie exactly on them.
-        let top_left = dy < 0 || (dy == 0 && dx < 0);
-        let bias = if top_left { 0 } else { -1 };
+        // Inside of a counter-clockwise (y up) triangle: E > 0. Left edges go down and
+        // bottom edges go right; only those keep centers that lie exactly on them.
+        let owned = dy < 0 || (dy == 0 && dx > 0);
+        let bias = if owned { 0 } else { -1 };
         Edge {
             a: -dy,
             b: dx,
@@ -641,9 +641,9 @@ mod tests {
     }
 
     #[test]
-    fn top_left_rule_on_an_axis_aligned_square() {
+    fn left_bottom_rule_on_an_axis_aligned_square() {
         // The square [2, 6] x [2, 6] has edges exactly through no centers; [2.5, 6.5] has
-        // edges through centers: left and top ones are in, right and bottom ones out.
+        // edges through centers: left and bottom ones are in, right and top ones out.
         let mut fb = Framebuffer::new(10, 10, false);
         let (a, b, c, d) = (rv(2.5, 2.5), rv(6.5, 2.5), rv(6.5, 6.5), rv(2.5, 6.5));
         fb.draw_each(|tg| draw(tg, &ops(10, 10), [&a, &b, &c]));
@@ -651,8 +651,8 @@ mod tests {
         let covered = |x, y| fb.pixel(x, y)[0] != 0;
         assert!(covered(2, 3)); // left edge x = 2.5: in
         assert!(!covered(6, 3)); // right edge x = 6.5: out
-        assert!(covered(3, 6)); // top edge y = 6.5: in
-        assert!(!covered(3, 2)); // bottom edge y = 2.5: out
+        assert!(!covered(3, 6)); // top edge y = 6.5: out
+        assert!(covered(3, 2)); // bottom edge y = 2.5: in
         let total = fb.color_pixels().iter().filter(|p| p[0] != 0).count();
         assert_eq!(total, 16);
     }
