@@ -71,8 +71,9 @@ if [[ "$prefix" != /* ]]; then
   [[ -z "$destdir" ]] || die "PREFIX must be absolute with DESTDIR (got $prefix)"
   prefix="$(pwd)/$prefix"
 fi
-# Tidy: no trailing slash (but keep "/"), no "//".
-prefix=$(echo "$prefix" | sed -e 's://*:/:g' -e 's:\(.\)/$:\1:')
+# Tidy: no "//", no trailing slash (but keep "/").
+while [[ "$prefix" == *//* ]]; do prefix="${prefix//\/\//\/}"; done
+[[ "$prefix" == / ]] || prefix="${prefix%/}"
 root="${destdir%/}$prefix" # where the files go
 [[ "$prefix" == / ]] && root="${destdir%/}"
 [[ -n "$root" ]] || root=/
@@ -107,8 +108,8 @@ remove_listed() {
   # Deepest first; only empty ones (anything foreign keeps its folder).
   grep '^dir ' "$list" | cut -d' ' -f2- | awk '{ print length($0) " " $0 }' | sort -rn |
     cut -d' ' -f2- | while read -r rel; do
-    [[ "$rel" == . ]] && rel=""
-    [[ -d "$root/$rel" ]] && rmdir -- "$root/$rel" 2>/dev/null || true
+    [[ "$rel" != . ]] || rel=""
+    if [[ -d "$root/$rel" ]]; then rmdir -- "$root/$rel" 2>/dev/null || true; fi
   done
 }
 
@@ -144,9 +145,14 @@ up_to_date() {
 }
 
 if [[ $build -eq 1 ]] && ! up_to_date; then
+  # Under sudo, a build would leave root's files in the user's target folder.
+  if [[ $(id -u) -eq 0 && -n "${SUDO_USER:-}" ]]; then
+    die "$so is missing or older than the sources: build it as $SUDO_USER first (cargo build --release), then install (or pass --no-build to install what is built)"
+  fi
   command -v "${CARGO:-cargo}" >/dev/null || die "cargo not found (needed to build; or build first and use --no-build)"
   echo "$me: building: cargo build --release --lib" >&2
-  (cd "$repo" && "${CARGO:-cargo}" build --release --lib) || die "cargo build --release failed"
+  (cd "$repo" && CARGO_TARGET_DIR="$target" "${CARGO:-cargo}" build --release --lib) ||
+    die "cargo build --release failed"
 fi
 [[ -f "$so" ]] || die "$so is missing: build with cargo build --release (or drop --no-build)"
 [[ -f "$a" ]] || die "$a is missing: build with cargo build --release (or drop --no-build)"

@@ -17,6 +17,8 @@
 //!   with `LD_LIBRARY_PATH=<prefix>/lib/softgl`;
 //! * `uninstall_reinstall_and_errors`, `destdir_and_makefile`: uninstall removes exactly
 //!   what was installed, re-installing works, and the failures say what is wrong.
+//! * `builds_only_when_needed`: without `--no-build`, cargo runs when the library is missing
+//!   or older than the sources, and not otherwise.
 //!
 //! Every install uses `--no-build` with `CARGO_TARGET_DIR` set to the folder the tests built
 //! the library in (`common::lib_dir`). cmake and pkg-config must be installed (scripts/deps.sh);
@@ -707,4 +709,59 @@ fn destdir_and_makefile() {
     assert!(prefix.join("lib/cmake/softgl/softglConfig.cmake").is_file());
     check("make uninstall", make("uninstall"));
     assert!(!prefix.exists(), "left: {:?}", tree(&prefix));
+}
+
+/// Without `--no-build` the script runs `cargo build --release --lib` (in the repository,
+/// with the absolute `CARGO_TARGET_DIR`) when the library is missing or older than the
+/// sources, and not when it is up to date. `CARGO` is a stand-in that logs its call and
+/// "builds" by copying the real library.
+#[test]
+fn builds_only_when_needed() {
+    let dir = common::scratch("install-build");
+    let log = dir.join("cargo.log");
+    let fake = dir.join("fake-cargo");
+    let lib = common::lib_dir();
+    std::fs::write(
+        &fake,
+        format!(
+            "#!/bin/sh\necho \"$PWD|$*|$CARGO_TARGET_DIR\" >>'{log}'\n\
+             mkdir -p \"$CARGO_TARGET_DIR/release\"\n\
+             cp '{so}' '{a}' \"$CARGO_TARGET_DIR/release/\"\n",
+            log = log.display(),
+            so = lib.join("libsoftgl.so").display(),
+            a = lib.join("libsoftgl.a").display(),
+        ),
+    )
+    .unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&fake, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let run = |prefix: &str| {
+        let out = Command::new("bash")
+            .arg(script())
+            .arg(dir.join(prefix))
+            .current_dir(&dir)
+            .env("CARGO", &fake)
+            .env("CARGO_TARGET_DIR", "target") // relative: to the caller's folder
+            .env_remove("DESTDIR")
+            .env_remove("SUDO_USER")
+            .output()
+            .expect("running scripts/install.sh");
+        check("scripts/install.sh (building)", out);
+        std::fs::read_to_string(&log).unwrap_or_default()
+    };
+    let first = run("p1");
+    assert_eq!(
+        first.trim(),
+        format!(
+            "{}|build --release --lib|{}",
+            common::repo().display(),
+            dir.join("target").display()
+        ),
+        "the build was not run as expected"
+    );
+    assert!(dir.join("p1/lib/libsoftgl.so").is_file());
+    // now built and newer than the sources: no second build
+    let second = run("p2");
+    assert_eq!(second, first, "cargo ran again for an up-to-date library");
+    assert!(dir.join("p2/lib/libsoftgl.so").is_file());
 }
