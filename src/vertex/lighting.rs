@@ -167,18 +167,23 @@ pub fn shade4(setup: &LightSetup, m: &MaterialLanes, vx: &VertexLanes) -> V3 {
             let k = l.attenuation;
             let denom =
                 f32x4::splat(k.x) + f32x4::splat(k.y) * dist + f32x4::splat(k.z) * dist * dist;
-            let mut factor = denom
+            let factor = denom
                 .simd_ne(f32x4::ZERO)
                 .select(f32x4::ONE / denom, f32x4::ZERO);
-            if let Some((dir, cos_cutoff, exponent)) = l.spot {
-                let cos_angle = dot(unit.map(|c| -c), splat3(dir));
-                let inside = cos_angle.simd_ge(f32x4::splat(cos_cutoff));
-                let spot = power(cos_angle.fast_max(f32x4::ZERO), exponent);
-                factor *= inside.select(spot, f32x4::ZERO);
-            }
             (unit, factor)
         } else {
             (splat3(l.direction), f32x4::ONE)
+        };
+        // The spot factor, for directional lights too (GL 1.5 section 2.14.1: VPpli is
+        // then the light's direction; Mesa leaves directional lights unspotted).
+        let factor = match l.spot {
+            Some((dir, cos_cutoff, exponent)) => {
+                let cos_angle = dot(to_light.map(|c| -c), splat3(dir));
+                let inside = cos_angle.simd_ge(f32x4::splat(cos_cutoff));
+                let spot = power(cos_angle.fast_max(f32x4::ZERO), exponent);
+                factor * inside.select(spot, f32x4::ZERO)
+            }
+            None => factor,
         };
         let active = factor.simd_ne(f32x4::ZERO);
         if !active.any() {
@@ -311,8 +316,8 @@ mod tests {
         shininess: f64,
     }
 
-    /// The spec's equation, written out directly, with Mesa's convention that spot lights
-    /// only affect positional lights.
+    /// The spec's equation, written out directly: the spot factor applies to directional
+    /// lights too, with VPpli their direction (Mesa leaves those unspotted).
     fn reference(
         lights: &[RefLight],
         scene: [f64; 4],
@@ -328,7 +333,7 @@ mod tests {
             c[i] = m.e[i] + m.a[i] * scene[i];
         }
         for l in lights {
-            let (vp, att, spot) = if l.pos[3] != 0.0 {
+            let (vp, att) = if l.pos[3] != 0.0 {
                 let p = [
                     l.pos[0] / l.pos[3],
                     l.pos[1] / l.pos[3],
@@ -338,19 +343,19 @@ mod tests {
                 let dist = dot(dvec, dvec).sqrt();
                 let vp = unit(dvec);
                 let att = 1.0 / (l.k[0] + l.k[1] * dist + l.k[2] * dist * dist);
-                let spot = if l.spot_cut == 180.0 {
-                    1.0
-                } else {
-                    let cosang = dot([-vp[0], -vp[1], -vp[2]], unit(l.spot_dir));
-                    if cosang >= l.spot_cut.to_radians().cos() {
-                        cosang.max(0.0).powf(l.spot_exp)
-                    } else {
-                        0.0
-                    }
-                };
-                (vp, att, spot)
+                (vp, att)
             } else {
-                (unit([l.pos[0], l.pos[1], l.pos[2]]), 1.0, 1.0)
+                (unit([l.pos[0], l.pos[1], l.pos[2]]), 1.0)
+            };
+            let spot = if l.spot_cut == 180.0 {
+                1.0
+            } else {
+                let cosang = dot([-vp[0], -vp[1], -vp[2]], unit(l.spot_dir));
+                if cosang >= l.spot_cut.to_radians().cos() {
+                    cosang.max(0.0).powf(l.spot_exp)
+                } else {
+                    0.0
+                }
             };
             let ve = if local_viewer {
                 unit([-v[0], -v[1], -v[2]])
@@ -513,6 +518,52 @@ mod tests {
         }
     }
 
+    /// Issue 11's case: a directional light at (0, 0, -1, 0), spot direction
+    /// (0.866, 0, 0.5), cutoff 89, exponent 1. VPpli is (0, 0, -1), so the spot factor is
+    /// -VPpli . (0.866, 0, 0.5) = 0.5 and scales the light's ambient term by it (GL 1.5
+    /// section 2.14.1). Mesa gives 1.0 here: it applies spots to positional lights only.
+    #[test]
+    fn a_directional_spot_light_is_spotted_as_the_spec_says() {
+        let mut state = crate::state::LightingState {
+            enabled: true,
+            ..Default::default()
+        };
+        state.model_ambient = Vec4::ZERO;
+        let light = &mut state.lights[0];
+        light.enabled = true;
+        light.ambient = Vec4::ONE;
+        light.diffuse = Vec4::ZERO;
+        light.specular = Vec4::ZERO;
+        light.position = Vec4::new(0.0, 0.0, -1.0, 0.0);
+        light.spot_direction = Vec3::new(0.866, 0.0, 0.5);
+        light.spot_cutoff = 89.0;
+        light.spot_exponent = 1.0;
+        let setup = prepared(&state);
+        let mat = Material {
+            ambient: Vec4::ONE,
+            diffuse: Vec4::ZERO,
+            specular: Vec4::ZERO,
+            emission: Vec4::ZERO,
+            shininess: 0.0,
+        };
+        let got = shade(&setup, &mat, Vec4::new(0.0, 0.0, -3.0, 1.0), Vec3::Z);
+        let expected = 0.5 / (0.866f32 * 0.866 + 0.25).sqrt();
+        assert!(
+            (got.x - expected).abs() < 1e-5,
+            "{got}, expected {expected}"
+        );
+        // Outside the cone (cutoff 45, cos 0.707 > the 0.5 here): no light at all.
+        let mut state = state;
+        state.lights[0].spot_cutoff = 45.0;
+        let got = shade(
+            &prepared(&state),
+            &mat,
+            Vec4::new(0.0, 0.0, -3.0, 1.0),
+            Vec3::Z,
+        );
+        assert_eq!(got.x, 0.0);
+    }
+
     #[test]
     fn matches_the_spec_equation_in_f64() {
         let mut r = Rng(0x9E3779B97F4A7C15);
@@ -525,7 +576,7 @@ mod tests {
             for i in 0..1 + case % 4 {
                 let positional = r.f() < 0.6;
                 let p = r.v3(5.0);
-                let spot = positional && r.f() < 0.5;
+                let spot = r.f() < 0.5;
                 let l = RefLight {
                     amb: r4(r.color()),
                     dif: r4(r.color()),
