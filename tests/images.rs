@@ -43,6 +43,7 @@ const EXAMPLES: &[&str] = &[
     "local_viewer_separate_specular",
     "matrix_stack",
     "normalize",
+    "polygon_offset",
     "primitives",
     "scissor_colormask",
     "single_buffer",
@@ -165,7 +166,7 @@ mod ours {
     example_tests!(super::Headers::Ours;
         aligned, attribute_forms, clipping, color_material, culling, depth_funcs, flat_provoking,
         four_spheres, glut_shapes, light_sphere, local_viewer_separate_specular, matrix_stack,
-        normalize, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
+        normalize, polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
         wire_shapes,
     );
 }
@@ -175,7 +176,7 @@ mod system_headers {
     example_tests!(super::Headers::System;
         aligned, attribute_forms, clipping, color_material, culling, depth_funcs, flat_provoking,
         four_spheres, glut_shapes, light_sphere, local_viewer_separate_specular, matrix_stack,
-        normalize, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
+        normalize, polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
         wire_shapes,
     );
 }

@@ -1206,6 +1206,7 @@ GLAPI void GLAPIENTRY glScissor (GLint x, GLint y, GLsizei width, GLsizei height
 GLAPI void GLAPIENTRY glPointSize (GLfloat size);
 GLAPI void GLAPIENTRY glLineWidth (GLfloat width);
 GLAPI void GLAPIENTRY glPolygonMode (GLenum face, GLenum mode);
+GLAPI void GLAPIENTRY glPolygonOffset (GLfloat factor, GLfloat units);
 GLAPI void GLAPIENTRY glHint (GLenum target, GLenum mode);
 GLAPI void GLAPIENTRY glDrawBuffer (GLenum mode);
 GLAPI void GLAPIENTRY glReadBuffer (GLenum mode);

@@ -21,9 +21,6 @@ pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
         gl::COLOR_LOGIC_OP | gl::INDEX_LOGIC_OP => "logic ops",
         gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => "antialiasing",
         gl::LINE_STIPPLE | gl::POLYGON_STIPPLE => "stippling",
-        gl::POLYGON_OFFSET_FILL | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_POINT => {
-            "polygon offset"
-        }
         gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => "user clip planes",
         gl::AUTO_NORMAL => "evaluators",
         gl::MAP1_COLOR_4..=gl::MAP1_VERTEX_4 | gl::MAP2_COLOR_4..=gl::MAP2_VERTEX_4 => "evaluators",
@@ -77,6 +74,9 @@ impl Context {
             gl::CULL_FACE => self.raster.cull_enabled = on,
             gl::SCISSOR_TEST => self.fragment.scissor_test = on,
             gl::DITHER => self.fragment.dither = on,
+            gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0] = on,
+            gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1] = on,
+            gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2] = on,
             _ => {
                 let what = unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
                 if on {
@@ -117,6 +117,9 @@ impl Context {
             gl::CULL_FACE => self.raster.cull_enabled,
             gl::SCISSOR_TEST => self.fragment.scissor_test,
             gl::DITHER => self.fragment.dither,
+            gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0],
+            gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1],
+            gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2],
             _ => {
                 unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
                 self.unimplemented_caps.contains(&cap)
@@ -224,6 +227,16 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         self.raster.point_size = size;
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glPolygonOffset` (GL 1.5 section 3.5.5): the depth offset of polygons is
+    /// `factor * m + units * r`, m the polygon's largest depth slope, r one depth unit.
+    pub fn polygon_offset(&mut self, factor: f32, units: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.raster.offset_factor = factor;
+        self.raster.offset_units = units;
         self.dirty();
         Ok(())
     }

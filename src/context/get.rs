@@ -200,6 +200,11 @@ impl Context {
             ]),
             gl::POINT_SIZE => f(&[r.point_size]),
             gl::LINE_WIDTH => f(&[r.line_width]),
+            gl::POLYGON_OFFSET_POINT => b(r.offset_enabled[0]),
+            gl::POLYGON_OFFSET_LINE => b(r.offset_enabled[1]),
+            gl::POLYGON_OFFSET_FILL => b(r.offset_enabled[2]),
+            gl::POLYGON_OFFSET_FACTOR => f(&[r.offset_factor]),
+            gl::POLYGON_OFFSET_UNITS => f(&[r.offset_units]),
             gl::POINT_SIZE_RANGE
             | gl::LINE_WIDTH_RANGE
             | gl::ALIASED_POINT_SIZE_RANGE

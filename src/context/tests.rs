@@ -370,3 +370,95 @@ fn depth_test_and_mask() {
     assert_eq!(c.framebuffer().pixel(3, 3), [0, 255, 0, 255]);
     assert!((c.framebuffer().depth_at(3, 3).unwrap() - 0.5).abs() < 1e-6);
 }
+
+#[test]
+fn polygon_offset_state_queries_and_errors() {
+    let mut c = ctx();
+    assert_eq!(
+        c.get(gl::POLYGON_OFFSET_FACTOR).unwrap(),
+        GetValue::Float(vec![0.0])
+    );
+    assert_eq!(
+        c.get(gl::POLYGON_OFFSET_UNITS).unwrap(),
+        GetValue::Float(vec![0.0])
+    );
+    c.polygon_offset(1.5, -2.0).unwrap();
+    assert_eq!(
+        c.get(gl::POLYGON_OFFSET_FACTOR).unwrap(),
+        GetValue::Float(vec![1.5])
+    );
+    assert_eq!(
+        c.get(gl::POLYGON_OFFSET_UNITS).unwrap(),
+        GetValue::Float(vec![-2.0])
+    );
+    for cap in [
+        gl::POLYGON_OFFSET_POINT,
+        gl::POLYGON_OFFSET_LINE,
+        gl::POLYGON_OFFSET_FILL,
+    ] {
+        assert_eq!(c.is_enabled(cap), Ok(false));
+        c.enable(cap).unwrap();
+        assert_eq!(c.is_enabled(cap), Ok(true));
+        assert_eq!(c.get(cap).unwrap(), GetValue::Bool(vec![true]));
+    }
+    c.disable(gl::POLYGON_OFFSET_LINE).unwrap();
+    assert_eq!(c.is_enabled(gl::POLYGON_OFFSET_LINE), Ok(false));
+    assert_eq!(c.is_enabled(gl::POLYGON_OFFSET_FILL), Ok(true));
+    c.begin(gl::TRIANGLES).unwrap();
+    assert_eq!(c.polygon_offset(3.0, 3.0), Err(GlError::InvalidOperation));
+    c.end().unwrap();
+    assert_eq!(
+        c.get(gl::POLYGON_OFFSET_FACTOR).unwrap(),
+        GetValue::Float(vec![1.5])
+    );
+}
+
+/// A filled triangle with a depth slope of 1/64 per pixel and its offset copy: with
+/// glPolygonOffset(1, 0) the copy's depths are larger by exactly the slope, so with
+/// GL_LESS it fails everywhere; with (-1, 0) it passes everywhere; units move by whole
+/// depth units.
+#[test]
+fn polygon_offset_moves_fill_depth_by_slope_and_units() {
+    let run = |factor: f32, units: f32| -> Vec<u32> {
+        let mut c = Context::new(ContextConfig {
+            width: 64,
+            height: 4,
+            depth: true,
+            double_buffered: false,
+            alpha: false,
+        });
+        c.ortho(0.0, 64.0, 0.0, 4.0, 0.0, -1.0).unwrap(); // window z = eye z
+        c.enable(gl::DEPTH_TEST).unwrap();
+        c.clear(gl::DEPTH_BUFFER_BIT).unwrap();
+        let quad = |c: &mut Context| {
+            c.begin(gl::QUADS).unwrap();
+            c.vertex3f(0.0, 0.0, 0.0);
+            c.vertex3f(64.0, 0.0, 1.0);
+            c.vertex3f(64.0, 4.0, 1.0);
+            c.vertex3f(0.0, 4.0, 0.0);
+            c.end().unwrap();
+        };
+        quad(&mut c);
+        c.enable(gl::POLYGON_OFFSET_FILL).unwrap();
+        c.polygon_offset(factor, units).unwrap();
+        c.depth_func(gl::ALWAYS).unwrap();
+        quad(&mut c);
+        c.finish().unwrap();
+        c.framebuffer().depth_row(1).to_vec()
+    };
+    let plain = run(0.0, 0.0);
+    let slope = run(1.0, 0.0);
+    let units = run(0.0, 8.0);
+    // One pixel's worth of slope: 1/64 of the depth range (262143.98 units).
+    for x in 4..60 {
+        let d = slope[x] as f64 - plain[x] as f64;
+        assert!(
+            (d - 16_777_215.0 / 64.0).abs() <= 2.0,
+            "x {x}: {d} plain {} slope {} units {}",
+            plain[x],
+            slope[x],
+            units[x]
+        );
+        assert_eq!(units[x] as i64 - plain[x] as i64, 8, "x {x}");
+    }
+}

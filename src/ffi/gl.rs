@@ -717,6 +717,9 @@ entry! {
     fn glPolygonMode(face: u32, mode: u32) {
         call(|c| c.polygon_mode(face, mode));
     }
+    fn glPolygonOffset(factor: f32, units: f32) {
+        call(|c| c.polygon_offset(factor, units));
+    }
 
     fn glLightf(light: u32, pname: u32, param: f32) {
         call(|c| c.light_f(light, pname, param));

@@ -48,6 +48,32 @@ fn to_window(d: &Derived, v: &ClipVertex) -> RasterVertex {
     raster_vertex(crate::vertex::window(d, v.pos), v.color)
 }
 
+/// One unit of the 24-bit depth buffer in window depth: polygon offset's r.
+const DEPTH_UNIT: f32 = 1.0 / 16_777_215.0;
+
+/// `z` moved by a polygon offset. Not clamped here: the rasterizer clamps each
+/// fragment's depth to [0, 1], as the spec says of the offset depth (clamping the vertices
+/// would tilt the polygon's depth plane).
+fn offset_depth(z: f32, offset: f32) -> f32 {
+    z + offset
+}
+
+/// The depth offset of a polygon through window points `p` (x, y, depth) (GL 1.5 section
+/// 3.5.5): `factor * m + units * r`, m = max(|dz/dx|, |dz/dy|), r one depth unit.
+fn polygon_offset(raster: &RasterState, p: [Vec4; 3]) -> f32 {
+    let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
+    let area = e1.x * e2.y - e1.y * e2.x;
+    let m = if area != 0.0 {
+        let dzdx = (e1.z * e2.y - e2.z * e1.y) / area;
+        let dzdy = (e2.z * e1.x - e1.z * e2.x) / area;
+        dzdx.abs().max(dzdy.abs())
+    } else {
+        0.0
+    };
+    let o = raster.offset_factor * m + raster.offset_units * DEPTH_UNIT;
+    if o.is_finite() { o } else { 0.0 }
+}
+
 fn raster_vertex(win: Vec4, color: Vec4) -> RasterVertex {
     RasterVertex {
         x: win.x,
@@ -87,15 +113,46 @@ impl<'a> Pipeline<'a> {
     }
 
     fn emit_line(&mut self, a: ClipVertex, b: ClipVertex) {
+        self.emit_offset_line(a, b, 0.0);
+    }
+
+    /// A line whose window depth is moved by `offset` (a polygon's edge in GL_LINE mode).
+    fn emit_offset_line(&mut self, a: ClipVertex, b: ClipVertex, offset: f32) {
         let gb = self.derived.guard_band;
         if let Some((a, b)) = clip::clip_line(a, b, gb) {
-            let (ra, rb) = (to_window(self.derived, &a), to_window(self.derived, &b));
+            let (mut ra, mut rb) = (to_window(self.derived, &a), to_window(self.derived, &b));
+            if offset != 0.0 {
+                ra.z = offset_depth(ra.z, offset);
+                rb.z = offset_depth(rb.z, offset);
+            }
             let half = self.derived.ops.line_width * 0.5 + 1.0;
             self.record(
                 Command::Line([ra, rb]),
                 ra.y.min(rb.y) - half,
                 ra.y.max(rb.y) + half,
             );
+        }
+    }
+}
+
+impl Pipeline<'_> {
+    /// The depth offset of the triangle `cv`, from its window coordinates (after clipping
+    /// when a vertex is behind the eye; a triangle clipped away has none).
+    fn offset_of(&mut self, cv: &[ClipVertex; 3]) -> f32 {
+        let d = self.derived;
+        let win = |c: &ClipVertex| crate::vertex::window(d, c.pos);
+        if cv.iter().all(|c| c.pos.w > 0.0) {
+            return polygon_offset(self.raster, [win(&cv[0]), win(&cv[1]), win(&cv[2])]);
+        }
+        let gb = d.guard_band;
+        let clipped: Vec<Vec4> = clip::clip_triangle(*cv, gb, self.scratch)
+            .iter()
+            .map(win)
+            .take(3)
+            .collect();
+        match clipped[..] {
+            [a, b, c] => polygon_offset(self.raster, [a, b, c]),
+            _ => 0.0,
         }
     }
 }
@@ -177,6 +234,11 @@ impl PrimitiveSink for Pipeline<'_> {
             },
         ];
         let mode = self.raster.polygon_mode[usize::from(!front)];
+        let offset = if self.raster.offset_for(mode) {
+            self.offset_of(&cv)
+        } else {
+            0.0
+        };
         if mode != PolygonMode::Fill {
             // Unfilled polygons: edges with their flag set become lines, or vertices points.
             for i in 0..3 {
@@ -184,9 +246,12 @@ impl PrimitiveSink for Pipeline<'_> {
                     continue;
                 }
                 if mode == PolygonMode::Line {
-                    self.emit_line(cv[i], cv[(i + 1) % 3]);
+                    self.emit_offset_line(cv[i], cv[(i + 1) % 3], offset);
                 } else if clip::point_inside(cv[i].pos) {
-                    let rv = to_window(self.derived, &cv[i]);
+                    let mut rv = to_window(self.derived, &cv[i]);
+                    if offset != 0.0 {
+                        rv.z = offset_depth(rv.z, offset);
+                    }
                     self.record_point(rv);
                 }
             }
@@ -197,11 +262,16 @@ impl PrimitiveSink for Pipeline<'_> {
         if cv.iter().all(|c| clip::inside_guard_band(c.pos, gb)) {
             // Nothing to clip (the common case): straight to window coordinates.
             // Window coordinates were computed once per vertex.
-            let t = [
+            let mut t = [
                 raster_vertex(v[0].win, cv[0].color),
                 raster_vertex(v[1].win, cv[1].color),
                 raster_vertex(v[2].win, cv[2].color),
             ];
+            if offset != 0.0 {
+                for r in &mut t {
+                    r.z = offset_depth(r.z, offset);
+                }
+            }
             let y_min = t[0].y.min(t[1].y).min(t[2].y);
             let y_max = t[0].y.max(t[1].y).max(t[2].y);
             self.record(Command::Triangle(t), y_min, y_max);
@@ -210,7 +280,11 @@ impl PrimitiveSink for Pipeline<'_> {
         let mut win = std::mem::take(&mut self.scratch.window);
         win.clear();
         for c in clip::clip_triangle(cv, gb, self.scratch) {
-            win.push(to_window(d, c));
+            let mut r = to_window(d, c);
+            if offset != 0.0 {
+                r.z = offset_depth(r.z, offset);
+            }
+            win.push(r);
         }
         for i in 2..win.len() {
             let t = [win[0], win[i - 1], win[i]];

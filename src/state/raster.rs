@@ -16,11 +16,11 @@ pub enum CullMode {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PolygonMode {
     /// `GL_POINT`
-    Point,
+    Point = 0,
     /// `GL_LINE`
-    Line,
+    Line = 1,
     /// `GL_FILL`
-    Fill,
+    Fill = 2,
 }
 
 /// Rasterization state.
@@ -40,6 +40,19 @@ pub struct RasterState {
     pub point_size: f32,
     /// `GL_LINE_WIDTH`
     pub line_width: f32,
+    /// `GL_POLYGON_OFFSET_POINT`, `_LINE`, `_FILL`, by [`PolygonMode`] order.
+    pub offset_enabled: [bool; 3],
+    /// `GL_POLYGON_OFFSET_FACTOR`
+    pub offset_factor: f32,
+    /// `GL_POLYGON_OFFSET_UNITS`
+    pub offset_units: f32,
+}
+
+impl RasterState {
+    /// Whether polygon offset applies to polygons drawn in `mode`.
+    pub fn offset_for(&self, mode: PolygonMode) -> bool {
+        self.offset_enabled[mode as usize]
+    }
 }
 
 impl Default for RasterState {
@@ -52,6 +65,9 @@ impl Default for RasterState {
             polygon_mode: [PolygonMode::Fill; 2],
             point_size: 1.0,
             line_width: 1.0,
+            offset_enabled: [false; 3],
+            offset_factor: 0.0,
+            offset_units: 0.0,
         }
     }
 }
