@@ -21,7 +21,6 @@ pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
         gl::COLOR_LOGIC_OP | gl::INDEX_LOGIC_OP => "logic ops",
         gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => "antialiasing",
         gl::LINE_STIPPLE | gl::POLYGON_STIPPLE => "stippling",
-        gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => "user clip planes",
         gl::AUTO_NORMAL => "evaluators",
         gl::MAP1_COLOR_4..=gl::MAP1_VERTEX_4 | gl::MAP2_COLOR_4..=gl::MAP2_VERTEX_4 => "evaluators",
         gl::SAMPLE_ALPHA_TO_COVERAGE | gl::SAMPLE_ALPHA_TO_ONE | gl::SAMPLE_COVERAGE => {
@@ -74,6 +73,9 @@ impl Context {
             gl::CULL_FACE => self.raster.cull_enabled = on,
             gl::SCISSOR_TEST => self.fragment.scissor_test = on,
             gl::DITHER => self.fragment.dither = on,
+            gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => {
+                self.transform.clip_enabled[(cap - gl::CLIP_PLANE0) as usize] = on
+            }
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0] = on,
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1] = on,
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2] = on,
@@ -117,6 +119,9 @@ impl Context {
             gl::CULL_FACE => self.raster.cull_enabled,
             gl::SCISSOR_TEST => self.fragment.scissor_test,
             gl::DITHER => self.fragment.dither,
+            gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => {
+                self.transform.clip_enabled[(cap - gl::CLIP_PLANE0) as usize]
+            }
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0],
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1],
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2],

@@ -161,6 +161,10 @@ impl Context {
             gl::LIGHTING => b(l.enabled),
             gl::LIGHT0..=gl::LIGHT7 => b(l.lights[(pname - gl::LIGHT0) as usize].enabled),
             gl::MAX_LIGHTS => i(l.lights.len() as i64),
+            gl::MAX_CLIP_PLANES => i(crate::state::transform::MAX_CLIP_PLANES as i64),
+            gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => {
+                b(self.transform.clip_enabled[(pname - gl::CLIP_PLANE0) as usize])
+            }
             gl::COLOR_MATERIAL => b(l.color_material),
             gl::COLOR_MATERIAL_FACE => e(
                 match (l.color_material_faces.front, l.color_material_faces.back) {

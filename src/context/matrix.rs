@@ -185,4 +185,38 @@ impl Context {
         let v = self.transform.viewport;
         [v.x, v.y, v.width, v.height]
     }
+
+    /// `glClipPlane`: the plane (a, b, c, d) in object coordinates, stored in eye
+    /// coordinates: multiplied by the inverse of the current modelview matrix (GL 1.5
+    /// section 2.12). GL_INVALID_ENUM for a plane other than GL_CLIP_PLANE0..5.
+    pub fn clip_plane(&mut self, plane: u32, equation: [f64; 4]) -> GlResult {
+        self.outside_begin_end()?;
+        let i = clip_plane_index(plane)?;
+        let mv = self.transform.modelview.top().as_dmat4();
+        // A singular modelview has no inverse; the plane then keeps nothing it cannot map
+        // (all zeros: every point is on it, so inside).
+        let inv = if mv.determinant() != 0.0 {
+            mv.inverse()
+        } else {
+            DMat4::ZERO
+        };
+        // p_eye = p_obj M^-1 (a row vector): (M^-1)^T p_obj.
+        let eye = inv.transpose() * glam::DVec4::from_array(equation);
+        self.transform.clip_planes[i] = eye.to_array();
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glGetClipPlane`: the plane in eye coordinates.
+    pub fn get_clip_plane(&mut self, plane: u32) -> GlResult<[f64; 4]> {
+        self.outside_begin_end()?;
+        Ok(self.transform.clip_planes[clip_plane_index(plane)?])
+    }
+}
+
+fn clip_plane_index(plane: u32) -> GlResult<usize> {
+    match plane {
+        gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => Ok((plane - gl::CLIP_PLANE0) as usize),
+        _ => Err(GlError::InvalidEnum),
+    }
 }

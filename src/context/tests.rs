@@ -462,3 +462,40 @@ fn polygon_offset_moves_fill_depth_by_slope_and_units() {
         assert_eq!(units[x] as i64 - plain[x] as i64, 8, "x {x}");
     }
 }
+
+#[test]
+fn clip_planes_are_stored_in_eye_coordinates_with_their_enables() {
+    let mut c = ctx();
+    assert_eq!(c.get(gl::MAX_CLIP_PLANES).unwrap().to_ints(), vec![6]);
+    assert_eq!(c.get_clip_plane(gl::CLIP_PLANE3), Ok([0.0; 4]));
+    // Under a translation by (0, 0, -8), the plane z >= 0 (0, 0, 1, 0) in object
+    // coordinates is z_eye + 8 >= 0: (0, 0, 1, 8) = p M^-1.
+    c.translate(0.0, 0.0, -8.0).unwrap();
+    c.clip_plane(gl::CLIP_PLANE0, [0.0, 0.0, 1.0, 0.0]).unwrap();
+    assert_eq!(c.get_clip_plane(gl::CLIP_PLANE0), Ok([0.0, 0.0, 1.0, 8.0]));
+    // A rotation by 90 degrees about z turns x >= 0 into y_eye >= 0.
+    c.load_identity().unwrap();
+    c.rotate(90.0, 0.0, 0.0, 1.0).unwrap();
+    c.clip_plane(gl::CLIP_PLANE5, [1.0, 0.0, 0.0, 0.0]).unwrap();
+    let p = c.get_clip_plane(gl::CLIP_PLANE5).unwrap();
+    assert!(
+        p[0].abs() < 1e-6 && (p[1] - 1.0).abs() < 1e-6 && p[2] == 0.0,
+        "{p:?}"
+    );
+    assert_eq!(
+        c.clip_plane(gl::CLIP_PLANE0 + 6, [1.0; 4]),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(c.get_clip_plane(gl::LIGHT0), Err(GlError::InvalidEnum));
+    assert_eq!(c.is_enabled(gl::CLIP_PLANE2), Ok(false));
+    c.enable(gl::CLIP_PLANE2).unwrap();
+    assert_eq!(c.is_enabled(gl::CLIP_PLANE2), Ok(true));
+    assert_eq!(c.get(gl::CLIP_PLANE2).unwrap(), GetValue::Bool(vec![true]));
+    c.begin(gl::POINTS).unwrap();
+    assert_eq!(
+        c.clip_plane(gl::CLIP_PLANE0, [0.0; 4]),
+        Err(GlError::InvalidOperation)
+    );
+    c.end().unwrap();
+    assert_eq!(c.get_clip_plane(gl::CLIP_PLANE0), Ok([0.0, 0.0, 1.0, 8.0]));
+}

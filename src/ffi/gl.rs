@@ -717,6 +717,22 @@ entry! {
     fn glPolygonMode(face: u32, mode: u32) {
         call(|c| c.polygon_mode(face, mode));
     }
+    fn glClipPlane(plane: u32, equation: *const f64) {
+        // SAFETY: GL requires equation to point at four doubles (read unaligned; NULL:
+        // nothing to read, the call is ignored).
+        match unsafe { read_array::<f64, 4>(equation) } {
+            Some(eq) => call(|c| c.clip_plane(plane, eq)),
+            None => eprintln!("softgl: glClipPlane: NULL equation; ignored"),
+        }
+    }
+    fn glGetClipPlane(plane: u32, equation: *mut f64) {
+        with_ctx(|c| {
+            let r = c.get_clip_plane(plane);
+            if let Some(v) = c.record(r) {
+                write_out(equation, &v);
+            }
+        });
+    }
     fn glPolygonOffset(factor: f32, units: f32) {
         call(|c| c.polygon_offset(factor, units));
     }

@@ -13,6 +13,39 @@ use glam::Vec4;
 /// How far beyond the viewport, in pixels, geometry may reach before x/y clipping.
 pub const GUARD_BAND_PIXELS: f32 = 8192.0;
 
+/// What primitives are clipped against: the view volume (x and y beyond the guard band)
+/// and the enabled user clip planes, in clip coordinates (GL 1.5 section 2.12).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClipVolume {
+    /// The guard band as multiples of w in x and y.
+    pub gb: (f32, f32),
+    /// The enabled user planes as (a, b, c, d): inside where a x + b y + c z + d w >= 0.
+    pub user: [Vec4; 6],
+    /// How many of `user` are in use.
+    pub user_count: usize,
+}
+
+impl ClipVolume {
+    /// The view volume with guard band `gb` and no user planes.
+    pub fn new(gb: (f32, f32)) -> ClipVolume {
+        ClipVolume {
+            gb,
+            user: [Vec4::ZERO; 6],
+            user_count: 0,
+        }
+    }
+
+    fn user_planes(&self) -> &[Vec4] {
+        &self.user[..self.user_count]
+    }
+
+    /// Whether `p` is on the inside of every user plane.
+    #[inline(always)]
+    pub fn inside_user_planes(&self, p: Vec4) -> bool {
+        self.user_planes().iter().all(|pl| pl.dot(p) >= 0.0)
+    }
+}
+
 /// A vertex in clip coordinates with the attributes to interpolate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClipVertex {
@@ -43,9 +76,15 @@ pub struct Scratch {
 /// Smallest w kept, so the perspective division is finite.
 const W_EPSILON: f32 = 1e-30;
 
-/// The clip planes as (a, b, c, d) with inside meaning a x + b y + c z + d w >= 0.
-fn planes(gb: (f32, f32)) -> [Vec4; 7] {
-    [
+/// Fixed planes, then user planes.
+const MAX_PLANES: usize = 7 + 6;
+
+/// The clip planes as (a, b, c, d) with inside meaning a x + b y + c z + d w >= 0, and how
+/// many there are: the view volume's seven, then the user planes.
+fn planes(vol: &ClipVolume) -> ([Vec4; MAX_PLANES], usize) {
+    let gb = vol.gb;
+    let mut p = [Vec4::ZERO; MAX_PLANES];
+    p[..7].copy_from_slice(&[
         Vec4::new(0.0, 0.0, 1.0, 1.0),   // near: z >= -w
         Vec4::new(0.0, 0.0, -1.0, 1.0),  // far: z <= w
         Vec4::new(0.0, 0.0, 0.0, 1.0),   // w > 0
@@ -53,7 +92,10 @@ fn planes(gb: (f32, f32)) -> [Vec4; 7] {
         Vec4::new(-1.0, 0.0, 0.0, gb.0), // right
         Vec4::new(0.0, 1.0, 0.0, gb.1),  // bottom
         Vec4::new(0.0, -1.0, 0.0, gb.1), // top
-    ]
+    ]);
+    let user = vol.user_planes();
+    p[7..7 + user.len()].copy_from_slice(user);
+    (p, 7 + user.len())
 }
 
 fn distance(plane: Vec4, p: Vec4, index: usize) -> f32 {
@@ -61,7 +103,7 @@ fn distance(plane: Vec4, p: Vec4, index: usize) -> f32 {
     if index == 2 { d - W_EPSILON } else { d }
 }
 
-fn outcode(p: Vec4, planes: &[Vec4; 7]) -> u32 {
+fn outcode(p: Vec4, planes: &[Vec4]) -> u32 {
     let mut code = 0;
     for (i, pl) in planes.iter().enumerate() {
         // NaN coordinates count as outside every plane, so such primitives are dropped.
@@ -72,11 +114,16 @@ fn outcode(p: Vec4, planes: &[Vec4; 7]) -> u32 {
     code
 }
 
-/// Whether a vertex needs no clipping: inside the near, far and w > 0 planes and within
-/// the guard band `gb` (multiples of w) in x and y.
+/// Whether a vertex needs no clipping: inside the near, far and w > 0 planes, within the
+/// guard band (multiples of w) in x and y, and inside every user plane.
 #[inline(always)]
-pub fn inside_guard_band(p: Vec4, gb: (f32, f32)) -> bool {
-    p.w > W_EPSILON && p.z.abs() <= p.w && p.x.abs() <= gb.0 * p.w && p.y.abs() <= gb.1 * p.w
+pub fn inside_guard_band(p: Vec4, vol: &ClipVolume) -> bool {
+    let gb = vol.gb;
+    p.w > W_EPSILON
+        && p.z.abs() <= p.w
+        && p.x.abs() <= gb.0 * p.w
+        && p.y.abs() <= gb.1 * p.w
+        && vol.inside_user_planes(p)
 }
 
 /// Whether a point is inside the view volume (points are clipped whole).
@@ -84,17 +131,26 @@ pub fn point_inside(p: Vec4) -> bool {
     p.x >= -p.w && p.x <= p.w && p.y >= -p.w && p.y <= p.w && p.z >= -p.w && p.z <= p.w && p.w > 0.0
 }
 
+/// Whether a point is drawn: inside the view volume and every user plane.
+pub fn point_kept(p: Vec4, vol: &ClipVolume) -> bool {
+    point_inside(p) && vol.inside_user_planes(p)
+}
+
 /// Clips a triangle; returns the clipped convex polygon (empty when nothing is left).
-/// `gb` is the guard band as multiples of w in x and y.
-pub fn clip_triangle(tri: [ClipVertex; 3], gb: (f32, f32), s: &mut Scratch) -> &[ClipVertex] {
+pub fn clip_triangle<'s>(
+    tri: [ClipVertex; 3],
+    vol: &ClipVolume,
+    s: &'s mut Scratch,
+) -> &'s [ClipVertex] {
     // (The pipeline sends triangles here only when some vertex is outside the guard band;
     // an inside triangle still comes back whole through the outcodes.)
     s.a.clear();
-    let planes = planes(gb);
+    let (planes, n) = planes(vol);
+    let planes = &planes[..n];
     let codes = [
-        outcode(tri[0].pos, &planes),
-        outcode(tri[1].pos, &planes),
-        outcode(tri[2].pos, &planes),
+        outcode(tri[0].pos, planes),
+        outcode(tri[1].pos, planes),
+        outcode(tri[2].pos, planes),
     ];
     s.a.clear();
     if codes[0] & codes[1] & codes[2] != 0 {
@@ -138,9 +194,14 @@ pub fn clip_triangle(tri: [ClipVertex; 3], gb: (f32, f32), s: &mut Scratch) -> &
 }
 
 /// Clips a line segment; None when nothing is left.
-pub fn clip_line(a: ClipVertex, b: ClipVertex, gb: (f32, f32)) -> Option<(ClipVertex, ClipVertex)> {
-    let planes = planes(gb);
-    let (ca, cb) = (outcode(a.pos, &planes), outcode(b.pos, &planes));
+pub fn clip_line(
+    a: ClipVertex,
+    b: ClipVertex,
+    vol: &ClipVolume,
+) -> Option<(ClipVertex, ClipVertex)> {
+    let (planes, n) = planes(vol);
+    let planes = &planes[..n];
+    let (ca, cb) = (outcode(a.pos, planes), outcode(b.pos, planes));
     if ca & cb != 0 {
         return None;
     }
@@ -186,7 +247,10 @@ mod tests {
             v(0.5, 0.0, 0.0, 1.0, 0.5),
             v(0.0, 0.5, 0.0, 1.0, 1.0),
         ];
-        assert_eq!(clip_triangle(tri, (4.0, 4.0), &mut s), &tri);
+        assert_eq!(
+            clip_triangle(tri, &ClipVolume::new((4.0, 4.0)), &mut s),
+            &tri
+        );
     }
 
     #[test]
@@ -197,7 +261,7 @@ mod tests {
             v(0.5, 0.0, 3.0, 1.0, 0.5),
             v(0.0, 0.5, 2.5, 1.0, 1.0),
         ];
-        assert!(clip_triangle(tri, (4.0, 4.0), &mut s).is_empty());
+        assert!(clip_triangle(tri, &ClipVolume::new((4.0, 4.0)), &mut s).is_empty());
     }
 
     #[test]
@@ -209,7 +273,7 @@ mod tests {
             v(0.5, 0.0, 0.0, 1.0, 1.0),
             v(0.0, 0.5, 0.0, 1.0, 1.0),
         ];
-        let poly = clip_triangle(tri, (4.0, 4.0), &mut s).to_vec();
+        let poly = clip_triangle(tri, &ClipVolume::new((4.0, 4.0)), &mut s).to_vec();
         assert_eq!(poly.len(), 4);
         for p in &poly {
             assert!(p.pos.z >= -p.pos.w - 1e-6, "{p:?}");
@@ -226,8 +290,8 @@ mod tests {
         let b = v(0.5, 0.2, 0.5, 1.0, 1.0);
         let c = v(0.0, 0.9, 0.0, 1.0, 0.3);
         let d = v(0.0, -0.9, 0.0, 1.0, 0.7);
-        let p1 = clip_triangle([a, b, c], (4.0, 4.0), &mut s).to_vec();
-        let p2 = clip_triangle([b, a, d], (4.0, 4.0), &mut s).to_vec();
+        let p1 = clip_triangle([a, b, c], &ClipVolume::new((4.0, 4.0)), &mut s).to_vec();
+        let p2 = clip_triangle([b, a, d], &ClipVolume::new((4.0, 4.0)), &mut s).to_vec();
         let on_edge = |p: &Vec<ClipVertex>| -> Vec<ClipVertex> {
             p.iter()
                 .filter(|q| (q.pos.z + q.pos.w).abs() < 1e-6)
@@ -247,7 +311,7 @@ mod tests {
             v(1e9, -1e9, 0.0, 1.0, 0.0),
             v(0.0, 1e9, 0.0, 1.0, 0.0),
         ];
-        let poly = clip_triangle(tri, (4.0, 4.0), &mut s);
+        let poly = clip_triangle(tri, &ClipVolume::new((4.0, 4.0)), &mut s);
         assert!(poly.len() >= 3);
         for p in poly {
             assert!(
@@ -262,7 +326,7 @@ mod tests {
         let (a, b) = clip_line(
             v(0.0, 0.0, -2.0, 1.0, 0.0),
             v(0.0, 0.0, 0.0, 1.0, 1.0),
-            (4.0, 4.0),
+            &ClipVolume::new((4.0, 4.0)),
         )
         .unwrap();
         assert!((a.pos.z + 1.0).abs() < 1e-6 && (a.color.x - 0.5).abs() < 1e-6);
@@ -271,9 +335,39 @@ mod tests {
             clip_line(
                 v(0.0, 0.0, 2.0, 1.0, 0.0),
                 v(0.0, 0.0, 3.0, 1.0, 1.0),
-                (4.0, 4.0)
+                &ClipVolume::new((4.0, 4.0))
             )
             .is_none()
         );
+    }
+
+    #[test]
+    fn user_planes_cut_triangles_lines_and_points() {
+        // x <= 0.25 (inside where -x + 0.25 w >= 0).
+        let mut vol = ClipVolume::new((4.0, 4.0));
+        vol.user[0] = Vec4::new(-1.0, 0.0, 0.0, 0.25);
+        vol.user_count = 1;
+        let mut s = Scratch::default();
+        let tri = [
+            v(-0.5, -0.5, 0.0, 1.0, 0.0),
+            v(0.5, -0.5, 0.0, 1.0, 1.0),
+            v(-0.5, 0.5, 0.0, 1.0, 0.0),
+        ];
+        assert!(!inside_guard_band(tri[1].pos, &vol));
+        let poly = clip_triangle(tri, &vol, &mut s).to_vec();
+        assert_eq!(poly.len(), 4);
+        for p in &poly {
+            assert!(p.pos.x <= 0.25 + 1e-6, "{p:?}");
+        }
+        // The new vertex on the bottom edge is at x = 0.25, color 0.75 of the way.
+        assert!(poly.iter().any(|p| (p.pos.x - 0.25).abs() < 1e-6
+            && (p.pos.y + 0.5).abs() < 1e-6
+            && (p.color.x - 0.75).abs() < 1e-6));
+        let (a, b) = clip_line(tri[0], tri[1], &vol).unwrap();
+        assert_eq!(a.pos, tri[0].pos);
+        assert!((b.pos.x - 0.25).abs() < 1e-6);
+        assert!(point_kept(tri[0].pos, &vol));
+        assert!(!point_kept(tri[1].pos, &vol));
+        assert!(point_kept(tri[1].pos, &ClipVolume::new((4.0, 4.0))));
     }
 }

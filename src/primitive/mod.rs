@@ -118,8 +118,7 @@ impl<'a> Pipeline<'a> {
 
     /// A line whose window depth is moved by `offset` (a polygon's edge in GL_LINE mode).
     fn emit_offset_line(&mut self, a: ClipVertex, b: ClipVertex, offset: f32) {
-        let gb = self.derived.guard_band;
-        if let Some((a, b)) = clip::clip_line(a, b, gb) {
+        if let Some((a, b)) = clip::clip_line(a, b, &self.derived.clip) {
             let (mut ra, mut rb) = (to_window(self.derived, &a), to_window(self.derived, &b));
             if offset != 0.0 {
                 ra.z = offset_depth(ra.z, offset);
@@ -142,10 +141,10 @@ impl Pipeline<'_> {
         let d = self.derived;
         let win = |c: &ClipVertex| crate::vertex::window(d, c.pos);
         if cv.iter().all(|c| c.pos.w > 0.0) {
+            // (User planes do not change a polygon's plane.)
             return polygon_offset(self.raster, [win(&cv[0]), win(&cv[1]), win(&cv[2])]);
         }
-        let gb = d.guard_band;
-        let clipped: Vec<Vec4> = clip::clip_triangle(*cv, gb, self.scratch)
+        let clipped: Vec<Vec4> = clip::clip_triangle(*cv, &d.clip, self.scratch)
             .iter()
             .map(win)
             .take(3)
@@ -159,7 +158,7 @@ impl Pipeline<'_> {
 
 impl PrimitiveSink for Pipeline<'_> {
     fn point(&mut self, v: &VertexOut) {
-        if !clip::point_inside(v.clip) {
+        if !clip::point_kept(v.clip, &self.derived.clip) {
             return;
         }
         let rv = to_window(
@@ -247,7 +246,7 @@ impl PrimitiveSink for Pipeline<'_> {
                 }
                 if mode == PolygonMode::Line {
                     self.emit_offset_line(cv[i], cv[(i + 1) % 3], offset);
-                } else if clip::point_inside(cv[i].pos) {
+                } else if clip::point_kept(cv[i].pos, &self.derived.clip) {
                     let mut rv = to_window(self.derived, &cv[i]);
                     if offset != 0.0 {
                         rv.z = offset_depth(rv.z, offset);
@@ -257,9 +256,9 @@ impl PrimitiveSink for Pipeline<'_> {
             }
             return;
         }
-        let gb = self.derived.guard_band;
         let d = self.derived;
-        if cv.iter().all(|c| clip::inside_guard_band(c.pos, gb)) {
+        let vol = &d.clip;
+        if cv.iter().all(|c| clip::inside_guard_band(c.pos, vol)) {
             // Nothing to clip (the common case): straight to window coordinates.
             // Window coordinates were computed once per vertex.
             let mut t = [
@@ -279,7 +278,7 @@ impl PrimitiveSink for Pipeline<'_> {
         }
         let mut win = std::mem::take(&mut self.scratch.window);
         win.clear();
-        for c in clip::clip_triangle(cv, gb, self.scratch) {
+        for c in clip::clip_triangle(cv, vol, self.scratch) {
             let mut r = to_window(d, c);
             if offset != 0.0 {
                 r.z = offset_depth(r.z, offset);

@@ -1,6 +1,7 @@
 //! Derived state: everything computed from the GL state rather than set by a call.
 //! Recomputed in one place, [`Derived::validate`], at the first vertex work after a change.
 
+use crate::primitive::clip::ClipVolume;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
 use super::fragment::{CompareFunc, FragmentState};
@@ -73,8 +74,9 @@ pub struct Derived {
     pub vp_offset: Vec3,
     /// Rasterizer state without GL enums.
     pub ops: RasterOps,
-    /// How far x and y may reach before clipping, as multiples of w (see `primitive::clip`).
-    pub guard_band: (f32, f32),
+    /// What primitives are clipped against: the guard band in x and y as multiples of w,
+    /// and the enabled user clip planes in clip coordinates (see `primitive::clip`).
+    pub clip: ClipVolume,
     /// What glClear touches: the framebuffer within the scissor box (not the viewport).
     pub clear_bounds: [i32; 4],
 }
@@ -92,7 +94,7 @@ impl Default for Derived {
             vp_scale: Vec3::ONE,
             vp_offset: Vec3::ZERO,
             ops: RasterOps::default(),
-            guard_band: (1.0, 1.0),
+            clip: ClipVolume::new((1.0, 1.0)),
             clear_bounds: [0; 4],
         }
     }
@@ -151,10 +153,29 @@ impl Derived {
         // Geometry is clipped to x/y only beyond a guard band, so the viewport rectangle
         // bounds rasterization like a scissor (the view volume's sides).
         let gb = crate::primitive::clip::GUARD_BAND_PIXELS;
-        self.guard_band = (
+        self.clip = ClipVolume::new((
             gb / self.vp_scale.x.abs().max(1.0),
             gb / self.vp_scale.y.abs().max(1.0),
-        );
+        ));
+        // User clip planes, from eye to clip coordinates: a point c = P e is inside
+        // where plane . e = plane . P^-1 c >= 0, i.e. (P^-1)^T plane . c >= 0. (A singular
+        // projection maps no volume; its planes are left out.)
+        if transform.clip_enabled.iter().any(|&on| on) {
+            let p = transform.projection.top().as_dmat4();
+            if p.determinant() != 0.0 {
+                let to_clip = p.inverse().transpose();
+                for (plane, _) in transform
+                    .clip_planes
+                    .iter()
+                    .zip(transform.clip_enabled)
+                    .filter(|(_, on)| *on)
+                {
+                    let c = to_clip * glam::DVec4::from_array(*plane);
+                    self.clip.user[self.clip.user_count] = c.as_vec4();
+                    self.clip.user_count += 1;
+                }
+            }
+        }
         let (w, h) = (fb_size.0 as i32, fb_size.1 as i32);
         let mut bounds = [
             vp.x.max(0),

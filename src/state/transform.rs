@@ -104,7 +104,15 @@ pub struct TransformState {
     pub normalize: bool,
     /// `GL_RESCALE_NORMAL`
     pub rescale_normal: bool,
+    /// User clip planes in eye coordinates (`glClipPlane`, transformed by the inverse of
+    /// the modelview matrix in force then), with `GL_CLIP_PLANEi` enabled or not.
+    pub clip_planes: [[f64; 4]; MAX_CLIP_PLANES],
+    /// `GL_CLIP_PLANEi`
+    pub clip_enabled: [bool; MAX_CLIP_PLANES],
 }
+
+/// `GL_MAX_CLIP_PLANES`.
+pub const MAX_CLIP_PLANES: usize = 6;
 
 impl TransformState {
     /// The initial state for a window of the given size.
@@ -123,6 +131,8 @@ impl TransformState {
             depth_range: [0.0, 1.0],
             normalize: false,
             rescale_normal: false,
+            clip_planes: [[0.0; 4]; MAX_CLIP_PLANES],
+            clip_enabled: [false; MAX_CLIP_PLANES],
         }
     }
 
