@@ -77,6 +77,11 @@
  */
 typedef struct SoftglContext SoftglContext;
 
+/**
+ * A function found by softgl_get_proc_address: cast it to the function's real type.
+ */
+typedef void (*SoftglProc)(void);
+
 #ifdef __cplusplus
 extern "C" {
 #endif /* __cplusplus */
@@ -137,6 +142,13 @@ int softgl_write_image(SoftglContext *ctx, const char *path);
  * softgl's version, "softgl X.Y.Z" (a static string).
  */
 const char *softgl_version(void);
+
+/**
+ * The entry point of the GL function `name` (as glXGetProcAddress): the functions
+ * softgl exports, by their names and by the extension names GL_EXTENSIONS promises
+ * (glActiveTextureARB for glActiveTexture...). NULL for any other name, and for NULL.
+ */
+SoftglProc softgl_get_proc_address(const char *name);
 
 #ifdef __cplusplus
 } /* extern "C" */

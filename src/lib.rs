@@ -66,5 +66,6 @@ pub use framebuffer::Framebuffer;
 pub const VENDOR: &str = "softgl";
 /// `GL_RENDERER`.
 pub const RENDERER: &str = "softgl software rasterizer";
-/// `GL_VERSION`: the GL version whose semantics softgl follows, then softgl's version.
-pub const VERSION_STRING: &str = concat!("1.1 softgl ", env!("CARGO_PKG_VERSION"));
+// `VERSION_STRING` (GL_VERSION) and `EXTENSIONS` (GL_EXTENSIONS), computed by build.rs from
+// the exported functions and src/ffi/gl_features.txt.
+include!(concat!(env!("OUT_DIR"), "/gl_strings.rs"));

@@ -24,8 +24,8 @@
 
 /*
  * Every GLUT_ constant freeglut 3.4's freeglut_ext.h defines, with its value.
- * None of the freeglut extension functions is implemented yet, so none is
- * declared; when one is, its prototype (identical to freeglut's) goes here.
+ * Only the freeglut extension functions softgl implements are declared, each
+ * with freeglut's prototype.
  */
 
 #ifndef __FREEGLUT_EXT_H__
@@ -154,6 +154,24 @@ FGAPI void FGAPIENTRY glutWMCloseFunc (void (* callback)( void ));
 
 /* State */
 FGAPI void FGAPIENTRY glutSetOption (GLenum option_flag, int value);
+
+/*
+ * Extension functions: the GLUT function procName, else the GL function as
+ * glXGetProcAddress gives it (core names, and the extension names of core
+ * functions GL_EXTENSIONS promises); NULL for anything softgl does not implement.
+ * GLUTproc is freeglut's, an old-style declaration (kept so that the type is the
+ * same as with freeglut's header; strict-prototype warnings are silenced for this
+ * line only): cast the result to the function's real type.
+ */
+#if defined(__GNUC__) && !defined(__cplusplus)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstrict-prototypes"
+#endif
+typedef void (*GLUTproc)();
+#if defined(__GNUC__) && !defined(__cplusplus)
+#pragma GCC diagnostic pop
+#endif
+FGAPI GLUTproc FGAPIENTRY glutGetProcAddress( const char *procName );
 
 #ifdef __cplusplus
 }

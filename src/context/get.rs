@@ -278,7 +278,7 @@ impl Context {
             gl::VENDOR => crate::VENDOR,
             gl::RENDERER => crate::RENDERER,
             gl::VERSION => crate::VERSION_STRING,
-            gl::EXTENSIONS => "",
+            gl::EXTENSIONS => crate::EXTENSIONS,
             _ => return Err(GlError::InvalidEnum),
         })
     }

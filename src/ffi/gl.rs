@@ -895,14 +895,14 @@ entry! {
 
 /// The NUL-terminated strings glGetString returns (valid for the program's lifetime).
 fn static_string(name: u32) -> *const u8 {
-    const VERSION: &str = concat!("1.1 softgl ", env!("CARGO_PKG_VERSION"), "\0");
-    let s: &'static str = match name {
-        gl::VENDOR => "softgl\0",
-        gl::RENDERER => "softgl software rasterizer\0",
-        gl::VERSION => VERSION,
-        _ => "\0",
+    let s: &'static std::ffi::CStr = match name {
+        gl::VENDOR => c"softgl",
+        gl::RENDERER => c"softgl software rasterizer",
+        gl::VERSION => super::procs::VERSION_C,
+        gl::EXTENSIONS => super::procs::EXTENSIONS_C,
+        _ => c"",
     };
-    s.as_ptr()
+    s.as_ptr().cast()
 }
 
 #[cfg(test)]
@@ -913,6 +913,7 @@ mod tests {
             (super::gl::VENDOR, crate::VENDOR),
             (super::gl::RENDERER, crate::RENDERER),
             (super::gl::VERSION, crate::VERSION_STRING),
+            (super::gl::EXTENSIONS, crate::EXTENSIONS),
         ] {
             let p = super::static_string(name);
             // SAFETY: static_string returns a pointer to a NUL-terminated 'static string.

@@ -77,6 +77,9 @@ pub const SOFTGL_DEPTH: c_uint = 0x1;
 pub const SOFTGL_DOUBLE: c_uint = 0x2;
 /// Flag: destination alpha (GL_ALPHA_BITS is 8; otherwise 0 and alpha reads as 255).
 pub const SOFTGL_ALPHA: c_uint = 0x4;
+/// A function found by softgl_get_proc_address: cast it to the function's real type.
+pub type SoftglProc = Option<unsafe extern "C" fn()>;
+
 /// The largest width and height of a context.
 pub const SOFTGL_MAX_SIZE: c_int = 16384;
 
@@ -422,5 +425,12 @@ entry! {
     /// softgl's version, "softgl X.Y.Z" (a static string).
     fn softgl_version() -> *const c_char {
         VERSION.as_ptr()
+    }
+
+    /// The entry point of the GL function `name` (as glXGetProcAddress): the functions
+    /// softgl exports, by their names and by the extension names GL_EXTENSIONS promises
+    /// (glActiveTextureARB for glActiveTexture...). NULL for any other name, and for NULL.
+    fn softgl_get_proc_address(name: *const c_char) -> SoftglProc {
+        super::procs::lookup(name)
     }
 }
