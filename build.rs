@@ -615,7 +615,7 @@ mod procs {
             "glut_export",
             is_glut,
         );
-        s.push_str("/// The core function's entry point for an alias in [`ALIASES`]; null otherwise.\npub(crate) fn alias_export(name: &[u8]) -> *const () {\n    match name {\n");
+        s.push_str("/// The core function's entry point for an alias in [`ALIASES`]; null otherwise.\n// (A match with no alias but `_` while no extension with aliases is listed.)\n#[allow(clippy::match_single_binding)]\npub(crate) fn alias_export(name: &[u8]) -> *const () {\n    match name {\n");
         for (a, c) in &f.aliases {
             let _ = writeln!(
                 s,
