@@ -494,11 +494,12 @@ fn aliases_are_exactly_those_of_the_listed_extensions() {
     let l = all_lookups(&h);
     let exports = exports();
     let listed: BTreeSet<&str> = l.extensions.split_whitespace().collect();
-    let of_listed: BTreeSet<&str> = h
+    // function -> the listed extension declaring it
+    let of_listed: BTreeMap<&str, &str> = h
         .blocks
         .iter()
         .filter(|(b, _)| listed.contains(b.as_str()))
-        .flat_map(|(_, fns)| fns.iter().map(String::as_str))
+        .flat_map(|(b, fns)| fns.iter().map(move |f| (f.as_str(), b.as_str())))
         .collect();
     let by_address: BTreeMap<u64, &str> = exports
         .iter()
@@ -516,13 +517,13 @@ fn aliases_are_exactly_those_of_the_listed_extensions() {
             continue; // checked above
         }
         assert_eq!(f.dlsym, 0, "{name}: dlsym finds what nm does not list");
-        if !of_listed.contains(name.as_str()) {
+        let Some(ext) = of_listed.get(name.as_str()) else {
             assert_eq!(
                 f.arb, 0,
                 "{name} resolves, but is no function of a listed extension"
             );
             continue;
-        }
+        };
         assert_ne!(
             f.arb, 0,
             "{name}: of a listed extension, and does not resolve"
@@ -534,6 +535,14 @@ fn aliases_are_exactly_those_of_the_listed_extensions() {
             h.protos.get(name),
             h.protos.get(*core),
             "{name} resolves to {core}, whose prototype differs"
+        );
+        // The core function is the extension's name without the vendor suffix
+        // (glActiveTextureARB of GL_ARB_multitexture is glActiveTexture).
+        let vendor = ext.split('_').nth(1).unwrap();
+        assert_eq!(
+            Some(*core),
+            name.strip_suffix(vendor),
+            "{name} ({ext}) resolves to {core}"
         );
         aliases.insert(name.as_str(), *core);
     }
@@ -666,6 +675,12 @@ fn the_table_says_what_the_headers_say() {
                                 h.protos.get(alias),
                                 h.protos.get(core),
                                 "{name}: {alias} and {core} have different prototypes"
+                            );
+                            let vendor = name.split('_').nth(1).unwrap();
+                            assert_eq!(
+                                alias.strip_suffix(vendor),
+                                Some(core),
+                                "{name}: {alias} is not {core} with the suffix {vendor}"
                             );
                             alias
                         }
