@@ -11,6 +11,10 @@
 //! Both frames must be the frame of the same program linked to softgl directly, and pass
 //! the Mesa reference `tests/ref/<name>.png` under the rule of `tests/common/compare.rs`.
 //! What the loader did comes from its own trace (`LD_DEBUG=libs,bindings`).
+//!
+//! And `tests/c/dropin_procs.c`, built with the system's `GL/glx.h` and `GL/freeglut.h`,
+//! gets softgl's functions from glXGetProcAddress[ARB] and glutGetProcAddress through the
+//! drop-in folder.
 mod common;
 #[path = "common/compare.rs"]
 mod compare;
@@ -297,6 +301,78 @@ fn check_program(name: &str) {
         "{name}: the preloaded frame differs from the directly linked one"
     );
     compare::assert_matches_reference(&format!("{folder}-preload"), &png, &reference);
+}
+
+/// `tests/c/dropin_procs.c`, built with the system's `GL/glx.h` and `GL/freeglut.h` and
+/// linked to the system's libGL and freeglut, run through the drop-in folder: the
+/// look-ups with the system's prototypes give softgl's functions (dlsym's addresses) for
+/// softgl's names, and NULL for what softgl lacks (where Mesa's glXGetProcAddress would
+/// give a stub for any `gl` name).
+#[test]
+fn get_proc_address_through_the_drop_in_folder() {
+    let dir = common::scratch("dropin-procs");
+    let exe = dir.join("dropin_procs");
+    let out = Command::new("cc")
+        .arg(common::repo().join("tests/c/dropin_procs.c"))
+        .arg("-o")
+        .arg(&exe)
+        .args([
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-Wl,--no-as-needed",
+            "-lglut",
+            "-lGL",
+        ])
+        .output()
+        .expect("running cc");
+    assert!(
+        out.status.success(),
+        "compiling dropin_procs.c against the system libraries failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // (name, resolves through glX, resolves through glut)
+    let names: &[(&str, bool, bool)] = &[
+        ("glBegin", true, true),
+        ("glGetString", true, true),
+        ("glXGetProcAddressARB", true, true),
+        ("glutInit", false, true),
+        ("glutSolidSphere", false, true),
+        ("gluPerspective", false, false),
+        ("glFooBar", false, false),
+        ("", false, false),
+    ];
+    let drop_in = drop_in_dir();
+    let run = Command::new(&exe)
+        .args(names.iter().map(|n| n.0))
+        .env("LD_LIBRARY_PATH", &drop_in)
+        .env("SOFTGL_HEADLESS", "1")
+        .env_remove("DISPLAY")
+        .output()
+        .expect("running dropin_procs");
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert!(run.status.success(), "{:?}\n{stdout}", run.status);
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines.len(), names.len(), "{stdout}");
+    for (line, (name, gl, glut)) in lines.iter().zip(names) {
+        let v: Vec<u64> = line
+            .rsplitn(5, ' ')
+            .take(4)
+            .map(|x| u64::from_str_radix(x, 16).unwrap())
+            .collect();
+        let (dlsym, arb, glx, glut_p) = (v[3], v[2], v[1], v[0]);
+        assert_eq!(
+            dlsym != 0,
+            *gl || *glut || name.starts_with("glu"),
+            "{line}"
+        );
+        assert_eq!(
+            (arb, glx),
+            if *gl { (dlsym, dlsym) } else { (0, 0) },
+            "{line}"
+        );
+        assert_eq!(glut_p, if *glut { dlsym } else { 0 }, "{line}");
+    }
 }
 
 macro_rules! programs {
