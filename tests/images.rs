@@ -32,6 +32,7 @@ const TESTED_ELSEWHERE: &[&str] = &["animated", "interactive"];
 const EXAMPLES: &[&str] = &[
     "aligned",
     "attribute_forms",
+    "blending",
     "clip_planes",
     "clipping",
     "color_material",
@@ -165,7 +166,7 @@ macro_rules! example_tests {
 /// Built against softgl's own headers.
 mod ours {
     example_tests!(super::Headers::Ours;
-        aligned, attribute_forms, clip_planes, clipping, color_material, culling, depth_funcs, flat_provoking,
+        aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling, depth_funcs, flat_provoking,
         four_spheres, glut_shapes, light_sphere, local_viewer_separate_specular, matrix_stack,
         normalize, polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
         wire_shapes,
@@ -175,7 +176,7 @@ mod ours {
 /// Built against the system's (freeglut/Mesa) headers, linked to softgl only.
 mod system_headers {
     example_tests!(super::Headers::System;
-        aligned, attribute_forms, clip_planes, clipping, color_material, culling, depth_funcs, flat_provoking,
+        aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling, depth_funcs, flat_provoking,
         four_spheres, glut_shapes, light_sphere, local_viewer_separate_specular, matrix_stack,
         normalize, polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
         wire_shapes,

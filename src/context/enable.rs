@@ -3,7 +3,7 @@
 use super::Context;
 use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
-use crate::state::fragment::{CompareFunc, Rect};
+use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, LogicOp, Rect};
 use crate::state::raster::{CullMode, PolygonMode};
 
 /// GL 1.x capabilities glEnable accepts that softgl does not implement yet, with what
@@ -15,10 +15,8 @@ pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
             "texture coordinate generation"
         }
         gl::FOG => "fog",
-        gl::BLEND => "blending",
-        gl::ALPHA_TEST => "the alpha test",
         gl::STENCIL_TEST => "the stencil test",
-        gl::COLOR_LOGIC_OP | gl::INDEX_LOGIC_OP => "logic ops",
+        gl::INDEX_LOGIC_OP => "color-index logic ops",
         gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => "antialiasing",
         gl::LINE_STIPPLE | gl::POLYGON_STIPPLE => "stippling",
         gl::AUTO_NORMAL => "evaluators",
@@ -42,6 +40,85 @@ fn compare_func(func: u32) -> GlResult<CompareFunc> {
         gl::ALWAYS => CompareFunc::Always,
         _ => return Err(GlError::InvalidEnum),
     })
+}
+
+/// A blend factor enum (GL 1.5 table 4.1). `GL_SRC_ALPHA_SATURATE` is a source factor only.
+fn blend_factor(f: u32, source: bool) -> GlResult<BlendFactor> {
+    Ok(match f {
+        gl::ZERO => BlendFactor::Zero,
+        gl::ONE => BlendFactor::One,
+        gl::SRC_COLOR => BlendFactor::SrcColor,
+        gl::ONE_MINUS_SRC_COLOR => BlendFactor::OneMinusSrcColor,
+        gl::DST_COLOR => BlendFactor::DstColor,
+        gl::ONE_MINUS_DST_COLOR => BlendFactor::OneMinusDstColor,
+        gl::SRC_ALPHA => BlendFactor::SrcAlpha,
+        gl::ONE_MINUS_SRC_ALPHA => BlendFactor::OneMinusSrcAlpha,
+        gl::DST_ALPHA => BlendFactor::DstAlpha,
+        gl::ONE_MINUS_DST_ALPHA => BlendFactor::OneMinusDstAlpha,
+        gl::CONSTANT_COLOR => BlendFactor::ConstantColor,
+        gl::ONE_MINUS_CONSTANT_COLOR => BlendFactor::OneMinusConstantColor,
+        gl::CONSTANT_ALPHA => BlendFactor::ConstantAlpha,
+        gl::ONE_MINUS_CONSTANT_ALPHA => BlendFactor::OneMinusConstantAlpha,
+        gl::SRC_ALPHA_SATURATE if source => BlendFactor::SrcAlphaSaturate,
+        _ => return Err(GlError::InvalidEnum),
+    })
+}
+
+/// The enum of a blend factor (for glGet).
+pub(crate) fn blend_factor_enum(f: BlendFactor) -> u32 {
+    match f {
+        BlendFactor::Zero => gl::ZERO,
+        BlendFactor::One => gl::ONE,
+        BlendFactor::SrcColor => gl::SRC_COLOR,
+        BlendFactor::OneMinusSrcColor => gl::ONE_MINUS_SRC_COLOR,
+        BlendFactor::DstColor => gl::DST_COLOR,
+        BlendFactor::OneMinusDstColor => gl::ONE_MINUS_DST_COLOR,
+        BlendFactor::SrcAlpha => gl::SRC_ALPHA,
+        BlendFactor::OneMinusSrcAlpha => gl::ONE_MINUS_SRC_ALPHA,
+        BlendFactor::DstAlpha => gl::DST_ALPHA,
+        BlendFactor::OneMinusDstAlpha => gl::ONE_MINUS_DST_ALPHA,
+        BlendFactor::ConstantColor => gl::CONSTANT_COLOR,
+        BlendFactor::OneMinusConstantColor => gl::ONE_MINUS_CONSTANT_COLOR,
+        BlendFactor::ConstantAlpha => gl::CONSTANT_ALPHA,
+        BlendFactor::OneMinusConstantAlpha => gl::ONE_MINUS_CONSTANT_ALPHA,
+        BlendFactor::SrcAlphaSaturate => gl::SRC_ALPHA_SATURATE,
+    }
+}
+
+/// The enum of a blend equation (for glGet).
+pub(crate) fn blend_equation_enum(e: BlendEquation) -> u32 {
+    match e {
+        BlendEquation::Add => gl::FUNC_ADD,
+        BlendEquation::Subtract => gl::FUNC_SUBTRACT,
+        BlendEquation::ReverseSubtract => gl::FUNC_REVERSE_SUBTRACT,
+        BlendEquation::Min => gl::MIN,
+        BlendEquation::Max => gl::MAX,
+    }
+}
+
+/// Logic ops in enum order: `GL_CLEAR` (0x1500) to `GL_SET` (0x150F).
+const LOGIC_OPS: [LogicOp; 16] = [
+    LogicOp::Clear,
+    LogicOp::And,
+    LogicOp::AndReverse,
+    LogicOp::Copy,
+    LogicOp::AndInverted,
+    LogicOp::Noop,
+    LogicOp::Xor,
+    LogicOp::Or,
+    LogicOp::Nor,
+    LogicOp::Equiv,
+    LogicOp::Invert,
+    LogicOp::OrReverse,
+    LogicOp::CopyInverted,
+    LogicOp::OrInverted,
+    LogicOp::Nand,
+    LogicOp::Set,
+];
+
+/// The enum of a logic op (for glGet).
+pub(crate) fn logic_op_enum(op: LogicOp) -> u32 {
+    gl::CLEAR + LOGIC_OPS.iter().position(|&o| o == op).unwrap_or(3) as u32
 }
 
 /// Hint targets in the order of `Context::hints`.
@@ -76,6 +153,9 @@ impl Context {
             gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => {
                 self.transform.clip_enabled[(cap - gl::CLIP_PLANE0) as usize] = on
             }
+            gl::ALPHA_TEST => self.fragment.alpha_test = on,
+            gl::BLEND => self.fragment.blend = on,
+            gl::COLOR_LOGIC_OP => self.fragment.color_logic_op = on,
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0] = on,
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1] = on,
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2] = on,
@@ -122,6 +202,9 @@ impl Context {
             gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => {
                 self.transform.clip_enabled[(cap - gl::CLIP_PLANE0) as usize]
             }
+            gl::ALPHA_TEST => self.fragment.alpha_test,
+            gl::BLEND => self.fragment.blend,
+            gl::COLOR_LOGIC_OP => self.fragment.color_logic_op,
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0],
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1],
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2],
@@ -301,6 +384,78 @@ impl Context {
             return Err(GlError::InvalidEnum);
         }
         self.read_buffer = self.color_buffer(mode)?;
+        Ok(())
+    }
+
+    /// `glAlphaFunc`: the reference is clamped to [0, 1].
+    pub fn alpha_func(&mut self, func: u32, reference: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.fragment.alpha_func = compare_func(func)?;
+        self.fragment.alpha_ref = if reference.is_nan() {
+            0.0
+        } else {
+            reference.clamp(0.0, 1.0)
+        };
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glBlendFunc`: the same factors for RGB and alpha.
+    pub fn blend_func(&mut self, src: u32, dst: u32) -> GlResult {
+        self.blend_func_separate(src, dst, src, dst)
+    }
+
+    /// `glBlendFuncSeparate` (GL 1.4).
+    pub fn blend_func_separate(
+        &mut self,
+        src_rgb: u32,
+        dst_rgb: u32,
+        src_alpha: u32,
+        dst_alpha: u32,
+    ) -> GlResult {
+        self.outside_begin_end()?;
+        let src = [blend_factor(src_rgb, true)?, blend_factor(src_alpha, true)?];
+        let dst = [
+            blend_factor(dst_rgb, false)?,
+            blend_factor(dst_alpha, false)?,
+        ];
+        self.fragment.blend_src = src;
+        self.fragment.blend_dst = dst;
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glBlendEquation` (GL 1.4; the imaging subset's in 1.2): for RGB and alpha.
+    pub fn blend_equation(&mut self, mode: u32) -> GlResult {
+        self.outside_begin_end()?;
+        let e = match mode {
+            gl::FUNC_ADD => BlendEquation::Add,
+            gl::FUNC_SUBTRACT => BlendEquation::Subtract,
+            gl::FUNC_REVERSE_SUBTRACT => BlendEquation::ReverseSubtract,
+            gl::MIN => BlendEquation::Min,
+            gl::MAX => BlendEquation::Max,
+            _ => return Err(GlError::InvalidEnum),
+        };
+        self.fragment.blend_equation = [e, e];
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glBlendColor`: each value clamped to [0, 1] (GL 1.4; unclamped only from 3.0).
+    pub fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.fragment.blend_color =
+            [r, g, b, a].map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
+        self.dirty();
+        Ok(())
+    }
+
+    /// `glLogicOp`: one of the sixteen operations (used with `GL_COLOR_LOGIC_OP`).
+    pub fn logic_op(&mut self, op: u32) -> GlResult {
+        self.outside_begin_end()?;
+        let i = op.wrapping_sub(gl::CLEAR) as usize;
+        self.fragment.logic_op = *LOGIC_OPS.get(i).ok_or(GlError::InvalidEnum)?;
+        self.dirty();
         Ok(())
     }
 

@@ -239,6 +239,7 @@ impl Context {
             &self.fragment,
             size,
             has_depth,
+            self.config.alpha,
         );
     }
 

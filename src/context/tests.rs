@@ -499,3 +499,92 @@ fn clip_planes_are_stored_in_eye_coordinates_with_their_enables() {
     c.end().unwrap();
     assert_eq!(c.get_clip_plane(gl::CLIP_PLANE0), Ok([0.0, 0.0, 1.0, 8.0]));
 }
+
+#[test]
+fn blend_alpha_and_logic_op_state_queries_and_errors() {
+    let mut c = ctx();
+    let ints = |c: &mut Context, p: u32| c.get(p).unwrap().to_ints();
+    assert_eq!(ints(&mut c, gl::BLEND_SRC), vec![gl::ONE as i32]);
+    assert_eq!(ints(&mut c, gl::BLEND_DST), vec![gl::ZERO as i32]);
+    assert_eq!(ints(&mut c, gl::BLEND_EQUATION), vec![gl::FUNC_ADD as i32]);
+    assert_eq!(ints(&mut c, gl::ALPHA_TEST_FUNC), vec![gl::ALWAYS as i32]);
+    assert_eq!(ints(&mut c, gl::LOGIC_OP_MODE), vec![gl::COPY as i32]);
+    c.blend_func_separate(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA, gl::ONE, gl::ZERO)
+        .unwrap();
+    assert_eq!(ints(&mut c, gl::BLEND_SRC_RGB), vec![gl::SRC_ALPHA as i32]);
+    assert_eq!(
+        ints(&mut c, gl::BLEND_DST_RGB),
+        vec![gl::ONE_MINUS_SRC_ALPHA as i32]
+    );
+    assert_eq!(ints(&mut c, gl::BLEND_SRC_ALPHA), vec![gl::ONE as i32]);
+    assert_eq!(ints(&mut c, gl::BLEND_DST_ALPHA), vec![gl::ZERO as i32]);
+    // GL_SRC_ALPHA_SATURATE is a source factor only; a bad call changes nothing.
+    assert_eq!(
+        c.blend_func(gl::ONE, gl::SRC_ALPHA_SATURATE),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(c.blend_func(0x1234, gl::ONE), Err(GlError::InvalidEnum));
+    assert_eq!(ints(&mut c, gl::BLEND_SRC_RGB), vec![gl::SRC_ALPHA as i32]);
+    c.blend_func(gl::SRC_ALPHA_SATURATE, gl::ONE).unwrap();
+    assert_eq!(c.blend_equation(gl::LOGIC_OP), Err(GlError::InvalidEnum));
+    c.blend_equation(gl::MAX).unwrap();
+    assert_eq!(ints(&mut c, gl::BLEND_EQUATION), vec![gl::MAX as i32]);
+    c.blend_color(2.0, -1.0, 0.5, 0.25).unwrap();
+    assert_eq!(
+        c.get(gl::BLEND_COLOR).unwrap(),
+        GetValue::Normalized(vec![1.0, 0.0, 0.5, 0.25])
+    );
+    assert_eq!(c.alpha_func(0x7777, 0.5), Err(GlError::InvalidEnum));
+    c.alpha_func(gl::GEQUAL, 3.0).unwrap();
+    assert_eq!(
+        c.get(gl::ALPHA_TEST_REF).unwrap(),
+        GetValue::Normalized(vec![1.0])
+    );
+    assert_eq!(c.logic_op(gl::SET + 1), Err(GlError::InvalidEnum));
+    assert_eq!(c.logic_op(gl::CLEAR - 1), Err(GlError::InvalidEnum));
+    c.logic_op(gl::XOR).unwrap();
+    assert_eq!(ints(&mut c, gl::LOGIC_OP_MODE), vec![gl::XOR as i32]);
+    for cap in [gl::BLEND, gl::ALPHA_TEST, gl::COLOR_LOGIC_OP] {
+        assert_eq!(c.is_enabled(cap), Ok(false));
+        c.enable(cap).unwrap();
+        assert_eq!(c.is_enabled(cap), Ok(true));
+    }
+    c.begin(gl::POINTS).unwrap();
+    assert_eq!(
+        c.blend_func(gl::ONE, gl::ONE),
+        Err(GlError::InvalidOperation)
+    );
+    assert_eq!(c.alpha_func(gl::LESS, 0.0), Err(GlError::InvalidOperation));
+    c.end().unwrap();
+}
+
+/// The alpha test runs before the depth test: a fragment it discards writes no depth.
+#[test]
+fn fragments_failing_the_alpha_test_write_no_depth() {
+    let mut c = Context::new(ContextConfig {
+        width: 8,
+        height: 8,
+        depth: true,
+        double_buffered: false,
+        alpha: false,
+    });
+    c.ortho(0.0, 8.0, 0.0, 8.0, -1.0, 1.0).unwrap();
+    c.enable(gl::DEPTH_TEST).unwrap();
+    c.enable(gl::ALPHA_TEST).unwrap();
+    c.alpha_func(gl::GREATER, 0.5).unwrap();
+    c.clear(gl::DEPTH_BUFFER_BIT | gl::COLOR_BUFFER_BIT)
+        .unwrap();
+    // Left half alpha 0.25 (discarded), right half 0.75 (kept), at depth 0.5.
+    for (x0, a) in [(0.0, 0.25), (4.0, 0.75)] {
+        c.color4f(1.0, 1.0, 1.0, a);
+        c.rect(x0, 0.0, x0 + 4.0, 8.0).unwrap();
+    }
+    c.finish().unwrap();
+    let fb = c.framebuffer();
+    for x in 0..8u32 {
+        let kept = x >= 4;
+        assert_eq!(fb.pixel(x, 3)[0] == 255, kept, "color at x {x}");
+        let d = fb.depth_at(x, 3).unwrap();
+        assert_eq!(d < 0.9, kept, "depth at x {x}: {d}");
+    }
+}

@@ -733,6 +733,24 @@ entry! {
             }
         });
     }
+    fn glAlphaFunc(func: u32, reference: f32) {
+        call(|c| c.alpha_func(func, reference));
+    }
+    fn glBlendFunc(sfactor: u32, dfactor: u32) {
+        call(|c| c.blend_func(sfactor, dfactor));
+    }
+    fn glBlendFuncSeparate(src_rgb: u32, dst_rgb: u32, src_alpha: u32, dst_alpha: u32) {
+        call(|c| c.blend_func_separate(src_rgb, dst_rgb, src_alpha, dst_alpha));
+    }
+    fn glBlendEquation(mode: u32) {
+        call(|c| c.blend_equation(mode));
+    }
+    fn glBlendColor(red: f32, green: f32, blue: f32, alpha: f32) {
+        call(|c| c.blend_color(red, green, blue, alpha));
+    }
+    fn glLogicOp(opcode: u32) {
+        call(|c| c.logic_op(opcode));
+    }
     fn glPolygonOffset(factor: f32, units: f32) {
         call(|c| c.polygon_offset(factor, units));
     }

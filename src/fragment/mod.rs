@@ -1,8 +1,13 @@
 //! Per-fragment operations (GL 1.5 chapter 4, in order): scissor (folded into the raster
-//! bounds), depth test, then the masked write of the color, after the color sum's clamp.
+//! bounds), the alpha test, the depth test, then blending or the logic op and the masked
+//! write of the color, after the color sum's clamp. Which of them run is decided once per
+//! state change ([`RasterOps`]); fragments that need none take the rasterizer's fast spans.
+
+use glam::Vec4;
 
 use crate::framebuffer::{DEPTH_MAX, Target};
-use crate::raster::RasterOps;
+use crate::raster::{Blend, RasterOps};
+use crate::state::fragment::{BlendEquation, BlendFactor};
 
 /// Converts a color channel in [0, 1] (clamped here) to 8 bits, rounding to nearest with
 /// ties to even in f32, as Mesa does (0.3 becomes 76, not 77).
@@ -84,20 +89,102 @@ pub fn write_color(fb: &mut Target, ops: &RasterOps, idx: usize, rgba: [u8; 4]) 
     }
 }
 
-/// One fragment at window pixel (x, y), already inside the bounds: depth test, then write.
+/// One fragment at window pixel (x, y), already inside the bounds: alpha test, depth
+/// test, then blending or the logic op and the write.
 #[inline(always)]
 pub fn fragment(fb: &mut Target, ops: &RasterOps, x: i32, y: i32, z: f64, color: [f32; 4]) {
     let idx = fb.index(x, y);
+    if !alpha_passes(ops, color[3]) {
+        return;
+    }
     if ops.depth_test && !depth_test(fb, ops, idx, to_depth24(z)) {
         return;
     }
-    let rgba = [
-        to_unorm8(color[0]),
-        to_unorm8(color[1]),
-        to_unorm8(color[2]),
-        to_unorm8(color[3]),
-    ];
+    write_fragment(fb, ops, idx, Vec4::from_array(color));
+}
+
+/// The alpha test (GL 1.5 section 4.1.4) on the fragment's alpha, clamped to [0, 1] as
+/// the color is, against the clamped reference. True when the fragment survives.
+#[inline(always)]
+pub fn alpha_passes(ops: &RasterOps, alpha: f32) -> bool {
+    match ops.alpha_test {
+        None => true,
+        Some((func, reference)) => func.test_f32(alpha.clamp(0.0, 1.0), reference),
+    }
+}
+
+/// A fragment that passed the tests: blended with, or logic-opped onto, the stored color
+/// when those are on, then written through the color mask.
+#[inline(always)]
+pub fn write_fragment(fb: &mut Target, ops: &RasterOps, idx: usize, color: Vec4) {
+    let rgba = if let Some(op) = ops.logic_op {
+        let s = to_unorm8x4(color);
+        let d = fb.color[idx];
+        std::array::from_fn(|i| op.apply(s[i], d[i]))
+    } else if let Some(b) = &ops.blend {
+        to_unorm8x4(blend(b, color, fb.color[idx]))
+    } else {
+        to_unorm8x4(color)
+    };
     write_color(fb, ops, idx, rgba);
+}
+
+/// Blending (GL 1.5 section 4.1.8) in floats: the source color (clamped to [0, 1]) and
+/// the stored one (alpha 1 without an alpha buffer), each times its factor, combined by
+/// the equation, per RGB and alpha. The result is clamped when it is stored.
+pub fn blend(b: &Blend, src: Vec4, dst: [u8; 4]) -> Vec4 {
+    let s = src.clamp(Vec4::ZERO, Vec4::ONE);
+    let mut d = Vec4::new(dst[0] as f32, dst[1] as f32, dst[2] as f32, dst[3] as f32) / 255.0;
+    if !b.dst_alpha {
+        d.w = 1.0;
+    }
+    let c = Vec4::from_array(b.color);
+    let factor = |f: BlendFactor, alpha: bool| -> Vec4 {
+        let v = match f {
+            BlendFactor::Zero => Vec4::ZERO,
+            BlendFactor::One => Vec4::ONE,
+            BlendFactor::SrcColor => s,
+            BlendFactor::OneMinusSrcColor => Vec4::ONE - s,
+            BlendFactor::DstColor => d,
+            BlendFactor::OneMinusDstColor => Vec4::ONE - d,
+            BlendFactor::SrcAlpha => Vec4::splat(s.w),
+            BlendFactor::OneMinusSrcAlpha => Vec4::splat(1.0 - s.w),
+            BlendFactor::DstAlpha => Vec4::splat(d.w),
+            BlendFactor::OneMinusDstAlpha => Vec4::splat(1.0 - d.w),
+            BlendFactor::ConstantColor => c,
+            BlendFactor::OneMinusConstantColor => Vec4::ONE - c,
+            BlendFactor::ConstantAlpha => Vec4::splat(c.w),
+            BlendFactor::OneMinusConstantAlpha => Vec4::splat(1.0 - c.w),
+            BlendFactor::SrcAlphaSaturate => {
+                if alpha {
+                    Vec4::ONE
+                } else {
+                    Vec4::splat(s.w.min(1.0 - d.w))
+                }
+            }
+        };
+        v
+    };
+    let combine = |eq: BlendEquation, sf: Vec4, df: Vec4| -> Vec4 {
+        match eq {
+            BlendEquation::Add => s * sf + d * df,
+            BlendEquation::Subtract => s * sf - d * df,
+            BlendEquation::ReverseSubtract => d * df - s * sf,
+            BlendEquation::Min => s.min(d),
+            BlendEquation::Max => s.max(d),
+        }
+    };
+    let rgb = combine(
+        b.equation[0],
+        factor(b.src[0], false),
+        factor(b.dst[0], false),
+    );
+    let a = combine(
+        b.equation[1],
+        factor(b.src[1], true),
+        factor(b.dst[1], true),
+    );
+    Vec4::new(rgb.x, rgb.y, rgb.z, a.w)
 }
 
 /// Clears color and/or depth inside `ops.bounds` (as far as they lie in the target),
@@ -162,5 +249,136 @@ mod tests {
         assert_eq!(to_unorm8(-1.0), 0);
         assert_eq!(to_unorm8(7.0), 255);
         assert_eq!(to_unorm8(f32::NAN), 0);
+    }
+
+    use crate::state::fragment::{BlendEquation as E, BlendFactor as F, CompareFunc, LogicOp};
+
+    fn b(src: F, dst: F, eq: E) -> Blend {
+        Blend {
+            src: [src; 2],
+            dst: [dst; 2],
+            equation: [eq; 2],
+            color: [0.2, 0.4, 0.6, 0.8],
+            dst_alpha: true,
+        }
+    }
+
+    /// Blend rows computed by hand (GL 1.5 table 4.1 and section 4.1.8): source color s
+    /// = (0.8, 0.4, 0.2, 0.5), stored d = (51, 102, 153, 204)/255 = (0.2, 0.4, 0.6, 0.8),
+    /// constant c = (0.2, 0.4, 0.6, 0.8). The stored result rounds to nearest.
+    #[test]
+    fn blend_factors_and_equations_by_hand() {
+        let s = Vec4::new(0.8, 0.4, 0.2, 0.5);
+        let d = [51, 102, 153, 204];
+        let rows: &[(F, F, E, [f32; 4])] = &[
+            // s*1 + d*0 = s
+            (F::One, F::Zero, E::Add, [0.8, 0.4, 0.2, 0.5]),
+            // s*0 + d*1 = d
+            (F::Zero, F::One, E::Add, [0.2, 0.4, 0.6, 0.8]),
+            // s*As + d*(1-As): 0.5 s + 0.5 d
+            (
+                F::SrcAlpha,
+                F::OneMinusSrcAlpha,
+                E::Add,
+                [0.5, 0.4, 0.4, 0.65],
+            ),
+            // s*s + d*d
+            (F::SrcColor, F::DstColor, E::Add, [0.68, 0.32, 0.40, 0.89]),
+            // s*(1-s) + d*(1-d)
+            (
+                F::OneMinusSrcColor,
+                F::OneMinusDstColor,
+                E::Add,
+                [0.32, 0.48, 0.40, 0.41],
+            ),
+            // s*d + d*0 (multiply)
+            (F::DstColor, F::Zero, E::Add, [0.16, 0.16, 0.12, 0.4]),
+            // s*Ad + d*(1-Ad): 0.8 s + 0.2 d
+            (
+                F::DstAlpha,
+                F::OneMinusDstAlpha,
+                E::Add,
+                [0.68, 0.40, 0.28, 0.56],
+            ),
+            // s*c + d*(1-Ac): s*c + 0.2 d
+            (
+                F::ConstantColor,
+                F::OneMinusConstantAlpha,
+                E::Add,
+                [0.20, 0.24, 0.24, 0.56],
+            ),
+            // s*Ac + d*(1-c)
+            (
+                F::ConstantAlpha,
+                F::OneMinusConstantColor,
+                E::Add,
+                [0.80, 0.56, 0.40, 0.56],
+            ),
+            // saturate: rgb factor min(As, 1-Ad) = 0.2, alpha factor 1; + d
+            (F::SrcAlphaSaturate, F::One, E::Add, [0.36, 0.48, 0.64, 1.0]),
+            // s - d, clamped at 0
+            (F::One, F::One, E::Subtract, [0.6, 0.0, 0.0, 0.0]),
+            // d - s
+            (F::One, F::One, E::ReverseSubtract, [0.0, 0.0, 0.4, 0.3]),
+            // min and max ignore the factors
+            (F::Zero, F::Zero, E::Min, [0.2, 0.4, 0.2, 0.5]),
+            (F::Zero, F::Zero, E::Max, [0.8, 0.4, 0.6, 0.8]),
+            // s + d, clamped at 1
+            (F::One, F::One, E::Add, [1.0, 0.8, 0.8, 1.0]),
+        ];
+        for &(src, dst, eq, want) in rows {
+            let got = to_unorm8x4(blend(&b(src, dst, eq), s, d));
+            let want = want.map(|c| (c * 255.0f32).round() as u8);
+            for i in 0..4 {
+                assert!(
+                    got[i].abs_diff(want[i]) <= 1,
+                    "{src:?} {dst:?} {eq:?}: got {got:?}, want {want:?}"
+                );
+            }
+        }
+        // Without an alpha buffer destination alpha is 1: GL_ONE_MINUS_DST_ALPHA is 0.
+        let mut no_alpha = b(F::One, F::OneMinusDstAlpha, E::Add);
+        no_alpha.dst_alpha = false;
+        assert_eq!(to_unorm8x4(blend(&no_alpha, s, d)), to_unorm8x4(s));
+    }
+
+    #[test]
+    fn logic_ops_by_hand() {
+        let (s, d) = (0b1100_1010u8, 0b1010_0110u8);
+        let rows = [
+            (LogicOp::Clear, 0),
+            (LogicOp::And, 0b1000_0010),
+            (LogicOp::AndReverse, 0b0100_1000),
+            (LogicOp::Copy, s),
+            (LogicOp::AndInverted, 0b0010_0100),
+            (LogicOp::Noop, d),
+            (LogicOp::Xor, 0b0110_1100),
+            (LogicOp::Or, 0b1110_1110),
+            (LogicOp::Nor, 0b0001_0001),
+            (LogicOp::Equiv, 0b1001_0011),
+            (LogicOp::Invert, 0b0101_1001),
+            (LogicOp::OrReverse, 0b1101_1011),
+            (LogicOp::CopyInverted, 0b0011_0101),
+            (LogicOp::OrInverted, 0b1011_0111),
+            (LogicOp::Nand, 0b0111_1101),
+            (LogicOp::Set, 0xFF),
+        ];
+        for (op, want) in rows {
+            assert_eq!(op.apply(s, d), want, "{op:?}");
+        }
+    }
+
+    #[test]
+    fn the_alpha_test_compares_clamped_alpha_with_the_reference() {
+        let mut ops = RasterOps::default();
+        assert!(alpha_passes(&ops, 0.0));
+        ops.alpha_test = Some((CompareFunc::Greater, 0.5));
+        assert!(!alpha_passes(&ops, 0.5));
+        assert!(alpha_passes(&ops, 0.51));
+        assert!(alpha_passes(&ops, 7.0)); // clamped to 1
+        ops.alpha_test = Some((CompareFunc::LessEqual, 0.0));
+        assert!(alpha_passes(&ops, -3.0)); // clamped to 0
+        ops.alpha_test = Some((CompareFunc::Never, 0.0));
+        assert!(!alpha_passes(&ops, 1.0));
     }
 }

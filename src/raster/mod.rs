@@ -9,7 +9,7 @@ pub mod point;
 pub mod scene;
 pub mod triangle;
 
-use crate::state::fragment::CompareFunc;
+use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, LogicOp};
 
 /// A vertex in window coordinates (y up, pixel centers at .5).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -45,6 +45,39 @@ pub struct RasterOps {
     pub point_size: f32,
     /// Line width.
     pub line_width: f32,
+    /// The alpha test's function and reference, when it runs (before the depth test).
+    pub alpha_test: Option<(CompareFunc, f32)>,
+    /// Blending, when on (and no logic op replaces it).
+    pub blend: Option<Blend>,
+    /// The color logic op, when on (it replaces blending).
+    pub logic_op: Option<LogicOp>,
+}
+
+/// Blending state for the fragment stage (GL 1.5 section 4.1.8).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Blend {
+    /// Source factors for RGB and alpha.
+    pub src: [BlendFactor; 2],
+    /// Destination factors for RGB and alpha.
+    pub dst: [BlendFactor; 2],
+    /// Equations for RGB and alpha.
+    pub equation: [BlendEquation; 2],
+    /// The constant color.
+    pub color: [f32; 4],
+    /// Whether the framebuffer has alpha (without, destination alpha is 1).
+    pub dst_alpha: bool,
+}
+
+impl RasterOps {
+    /// Whether fragments need the general per-fragment path: a color mask, the alpha
+    /// test, blending or a logic op.
+    #[inline]
+    pub fn needs_general_fragments(&self) -> bool {
+        self.color_mask != [true; 4]
+            || self.alpha_test.is_some()
+            || self.blend.is_some()
+            || self.logic_op.is_some()
+    }
 }
 
 impl RasterOps {
@@ -67,6 +100,9 @@ impl Default for RasterOps {
             smooth: true,
             point_size: 1.0,
             line_width: 1.0,
+            alpha_test: None,
+            blend: None,
+            logic_op: None,
         }
     }
 }

@@ -379,10 +379,10 @@ const NO_DEPTH: u8 = 8;
 
 /// Picks the span routine for the state, once per triangle: straight-line code for every
 /// depth function with and without depth writes, with and without perspective
-/// correction; the general routine (any color mask) otherwise. Each is tested against the
-/// general one.
+/// correction; the general routine (color masks, the alpha test, blending, logic ops)
+/// otherwise. Each is tested against the general one.
 fn choose_span(ops: &RasterOps, perspective: bool) -> SpanFn {
-    if ops.color_mask != [true; 4] {
+    if ops.needs_general_fragments() {
         return if perspective {
             span_general::<true>
         } else {
@@ -456,12 +456,18 @@ fn depth24(zf: i64) -> u32 {
 /// The color at step `k` of a span.
 #[inline(always)]
 fn shade<const PERSP: bool>(s: &Setup, q_row: f32, c_row: Vec4, k: usize) -> [u8; 4] {
+    fragment::to_unorm8x4(shade_color::<PERSP>(s, q_row, c_row, k))
+}
+
+/// The color at step `k` of a span, unclamped.
+#[inline(always)]
+fn shade_color<const PERSP: bool>(s: &Setup, q_row: f32, c_row: Vec4, k: usize) -> Vec4 {
     let kf = k as f32;
     let mut c = c_row + s.color.dx * kf;
     if PERSP {
         c *= 1.0 / (q_row + s.q.dx * kf);
     }
-    fragment::to_unorm8x4(c)
+    c
 }
 
 /// The fast span: all color channels written, depth function `F` (or none), depth
@@ -512,14 +518,16 @@ fn span_general<const PERSP: bool>(
     let (mut zf, q_row, c_row) = span_start(s, py, lo);
     let (lo, hi) = (lo as usize, hi as usize);
     for (k, idx) in (row + lo..=row + hi).enumerate() {
-        if ops.depth_test {
-            let z = depth24(zf);
-            zf += s.dz_fixed;
-            if !fragment::depth_test(fb, ops, idx, z) {
-                continue;
-            }
+        let z = depth24(zf);
+        zf += s.dz_fixed;
+        let color = shade_color::<PERSP>(s, q_row, c_row, k);
+        if !fragment::alpha_passes(ops, color.w) {
+            continue;
         }
-        fragment::write_color(fb, ops, idx, shade::<PERSP>(s, q_row, c_row, k));
+        if ops.depth_test && !fragment::depth_test(fb, ops, idx, z) {
+            continue;
+        }
+        fragment::write_fragment(fb, ops, idx, color);
     }
 }
 

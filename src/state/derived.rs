@@ -4,11 +4,11 @@
 use crate::primitive::clip::ClipVolume;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
-use super::fragment::{CompareFunc, FragmentState};
+use super::fragment::{CompareFunc, FragmentState, LogicOp};
 use super::lighting::LightingState;
 use super::raster::RasterState;
 use super::transform::TransformState;
-use crate::raster::RasterOps;
+use crate::raster::{Blend, RasterOps};
 
 /// One enabled light, with the parts that do not depend on the vertex precomputed.
 #[derive(Clone, Copy, Debug)]
@@ -110,6 +110,7 @@ impl Derived {
         fragment: &FragmentState,
         fb_size: (u32, u32),
         has_depth: bool,
+        has_alpha: bool,
     ) {
         if !self.dirty {
             return;
@@ -203,6 +204,18 @@ impl Derived {
             smooth: raster.smooth,
             point_size: raster.point_size,
             line_width: raster.line_width,
+            alpha_test: (fragment.alpha_test && fragment.alpha_func != CompareFunc::Always)
+                .then_some((fragment.alpha_func, fragment.alpha_ref)),
+            // The logic op replaces blending (GL 1.5 section 4.1.10).
+            blend: (fragment.blend && !fragment.color_logic_op).then_some(Blend {
+                src: fragment.blend_src,
+                dst: fragment.blend_dst,
+                equation: fragment.blend_equation,
+                color: fragment.blend_color,
+                dst_alpha: has_alpha,
+            }),
+            logic_op: (fragment.color_logic_op && fragment.logic_op != LogicOp::Copy)
+                .then_some(fragment.logic_op),
         };
     }
 }

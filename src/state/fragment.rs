@@ -38,6 +38,135 @@ impl CompareFunc {
     }
 }
 
+impl CompareFunc {
+    /// Whether `incoming` passes against `reference` (the alpha test, in floats).
+    #[inline(always)]
+    pub fn test_f32(self, incoming: f32, reference: f32) -> bool {
+        match self {
+            CompareFunc::Never => false,
+            CompareFunc::Less => incoming < reference,
+            CompareFunc::Equal => incoming == reference,
+            CompareFunc::LessEqual => incoming <= reference,
+            CompareFunc::Greater => incoming > reference,
+            CompareFunc::NotEqual => incoming != reference,
+            CompareFunc::GreaterEqual => incoming >= reference,
+            CompareFunc::Always => true,
+        }
+    }
+}
+
+/// A blend factor (GL 1.5 table 4.1), without GL enums.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BlendFactor {
+    /// `GL_ZERO`
+    Zero,
+    /// `GL_ONE`
+    One,
+    /// `GL_SRC_COLOR`
+    SrcColor,
+    /// `GL_ONE_MINUS_SRC_COLOR`
+    OneMinusSrcColor,
+    /// `GL_DST_COLOR`
+    DstColor,
+    /// `GL_ONE_MINUS_DST_COLOR`
+    OneMinusDstColor,
+    /// `GL_SRC_ALPHA`
+    SrcAlpha,
+    /// `GL_ONE_MINUS_SRC_ALPHA`
+    OneMinusSrcAlpha,
+    /// `GL_DST_ALPHA`
+    DstAlpha,
+    /// `GL_ONE_MINUS_DST_ALPHA`
+    OneMinusDstAlpha,
+    /// `GL_CONSTANT_COLOR`
+    ConstantColor,
+    /// `GL_ONE_MINUS_CONSTANT_COLOR`
+    OneMinusConstantColor,
+    /// `GL_CONSTANT_ALPHA`
+    ConstantAlpha,
+    /// `GL_ONE_MINUS_CONSTANT_ALPHA`
+    OneMinusConstantAlpha,
+    /// `GL_SRC_ALPHA_SATURATE` (source factors only)
+    SrcAlphaSaturate,
+}
+
+/// A blend equation (`glBlendEquation`), without GL enums.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BlendEquation {
+    /// `GL_FUNC_ADD`: s * S + d * D
+    Add,
+    /// `GL_FUNC_SUBTRACT`: s * S - d * D
+    Subtract,
+    /// `GL_FUNC_REVERSE_SUBTRACT`: d * D - s * S
+    ReverseSubtract,
+    /// `GL_MIN`: min(s, d), factors unused
+    Min,
+    /// `GL_MAX`: max(s, d), factors unused
+    Max,
+}
+
+/// A logic operation (GL 1.5 table 4.2), without GL enums.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LogicOp {
+    /// `GL_CLEAR`: 0
+    Clear,
+    /// `GL_AND`: s & d
+    And,
+    /// `GL_AND_REVERSE`: s & !d
+    AndReverse,
+    /// `GL_COPY`: s
+    Copy,
+    /// `GL_AND_INVERTED`: !s & d
+    AndInverted,
+    /// `GL_NOOP`: d
+    Noop,
+    /// `GL_XOR`: s ^ d
+    Xor,
+    /// `GL_OR`: s | d
+    Or,
+    /// `GL_NOR`: !(s | d)
+    Nor,
+    /// `GL_EQUIV`: !(s ^ d)
+    Equiv,
+    /// `GL_INVERT`: !d
+    Invert,
+    /// `GL_OR_REVERSE`: s | !d
+    OrReverse,
+    /// `GL_COPY_INVERTED`: !s
+    CopyInverted,
+    /// `GL_OR_INVERTED`: !s | d
+    OrInverted,
+    /// `GL_NAND`: !(s & d)
+    Nand,
+    /// `GL_SET`: all ones
+    Set,
+}
+
+impl LogicOp {
+    /// The operation on source `s` and destination `d` bits.
+    #[inline(always)]
+    pub fn apply(self, s: u8, d: u8) -> u8 {
+        match self {
+            LogicOp::Clear => 0,
+            LogicOp::And => s & d,
+            LogicOp::AndReverse => s & !d,
+            LogicOp::Copy => s,
+            LogicOp::AndInverted => !s & d,
+            LogicOp::Noop => d,
+            LogicOp::Xor => s ^ d,
+            LogicOp::Or => s | d,
+            LogicOp::Nor => !(s | d),
+            LogicOp::Equiv => !(s ^ d),
+            LogicOp::Invert => !d,
+            LogicOp::OrReverse => s | !d,
+            LogicOp::CopyInverted => !s,
+            LogicOp::OrInverted => !s | d,
+            LogicOp::Nand => !(s & d),
+            LogicOp::Set => 0xFF,
+        }
+    }
+}
+
 /// A rectangle in window pixels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Rect {
@@ -68,6 +197,26 @@ pub struct FragmentState {
     pub scissor: Rect,
     /// `GL_DITHER` (no visible effect: dithering is implementation-dependent).
     pub dither: bool,
+    /// `GL_ALPHA_TEST`
+    pub alpha_test: bool,
+    /// `GL_ALPHA_TEST_FUNC`
+    pub alpha_func: CompareFunc,
+    /// `GL_ALPHA_TEST_REF`, clamped to [0, 1].
+    pub alpha_ref: f32,
+    /// `GL_BLEND`
+    pub blend: bool,
+    /// `GL_BLEND_SRC_RGB`, `GL_BLEND_SRC_ALPHA`.
+    pub blend_src: [BlendFactor; 2],
+    /// `GL_BLEND_DST_RGB`, `GL_BLEND_DST_ALPHA`.
+    pub blend_dst: [BlendFactor; 2],
+    /// `GL_BLEND_EQUATION` (RGB and alpha: `glBlendEquation` sets both).
+    pub blend_equation: [BlendEquation; 2],
+    /// `GL_BLEND_COLOR`, clamped to [0, 1].
+    pub blend_color: [f32; 4],
+    /// `GL_COLOR_LOGIC_OP`
+    pub color_logic_op: bool,
+    /// `GL_LOGIC_OP_MODE`
+    pub logic_op: LogicOp,
     /// `GL_COLOR_CLEAR_VALUE`
     pub clear_color: [f32; 4],
     /// `GL_DEPTH_CLEAR_VALUE`
@@ -90,6 +239,16 @@ impl FragmentState {
                 height: height as i32,
             },
             dither: true,
+            alpha_test: false,
+            alpha_func: CompareFunc::Always,
+            alpha_ref: 0.0,
+            blend: false,
+            blend_src: [BlendFactor::One; 2],
+            blend_dst: [BlendFactor::Zero; 2],
+            blend_equation: [BlendEquation::Add; 2],
+            blend_color: [0.0; 4],
+            color_logic_op: false,
+            logic_op: LogicOp::Copy,
             clear_color: [0.0; 4],
             clear_depth: 1.0,
         }

@@ -420,6 +420,7 @@ mod tests {
             &crate::state::FragmentState::new(1, 1),
             (1, 1),
             true,
+            false,
         );
         derived.lighting.expect("lighting on")
     }
