@@ -861,6 +861,7 @@ entry! {
         })
         .is_some()
         {
+            super::osmesa::flush_current();
             super::glut::frame_end(FrameEnd::Flush);
         }
     }
@@ -871,6 +872,7 @@ entry! {
         })
         .is_some()
         {
+            super::osmesa::flush_current();
             super::glut::frame_end(FrameEnd::Flush);
         }
     }

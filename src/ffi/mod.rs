@@ -1,5 +1,6 @@
 //! The C ABI: every `extern "C"` function softgl exports, one file per API family
-//! (`gl.rs`, `glu.rs`, `glut.rs`). All of softgl's `unsafe` code is in this module.
+//! (`gl.rs`, `glu.rs`, `glut.rs`, `softgl.rs`, `osmesa.rs`). All of softgl's `unsafe` code
+//! is in this module.
 //!
 //! Every entry point is defined through [`entry!`], which wraps its body in
 //! [`guard`]: a panic never crosses into C; the call returns a neutral value instead
@@ -13,6 +14,7 @@
 pub mod gl;
 pub mod glu;
 pub mod glut;
+pub mod osmesa;
 pub mod softgl;
 
 use std::cell::RefCell;

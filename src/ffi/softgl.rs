@@ -47,6 +47,9 @@
 // Ownership: every context has exactly one owner at any time.
 // - A handle is an id (never a dereferenced address; ids are never reused) into the global
 //   `REGISTRY`, which owns the contexts current nowhere (`Slot::Idle`).
+// - OSMesa's contexts (`ffi/osmesa.rs`) are contexts of this registry too, made by
+//   `register`; osmesa.rs keeps what OSMesa adds (the caller's buffer) by handle id, and
+//   `release_current` lets it copy the frame out before a context stops being current.
 // - A current context is in its thread's `CURRENT` slot (`ffi/mod.rs`); its registry entry
 //   says so (`Slot::Current`, with a token that dies with the thread), and the thread-local
 //   `ACTIVE` names its handle. Only this thread moves it back (`release_current`).
@@ -158,27 +161,36 @@ fn create(width: c_int, height: c_int, flags: c_uint) -> Result<usize, String> {
     if flags & !ALL_FLAGS != 0 {
         return Err(format!("unknown flags 0x{:x}", flags & !ALL_FLAGS));
     }
-    let ctx = Box::new(Context::new(ContextConfig {
+    Ok(register(ContextConfig {
         width: w,
         height: h,
         depth: flags & SOFTGL_DEPTH != 0,
         double_buffered: flags & SOFTGL_DOUBLE != 0,
         alpha: flags & SOFTGL_ALPHA != 0,
-    }));
+    }))
+}
+
+/// Creates a context (not current) and returns its handle id (OSMesa's contexts are made
+/// here too).
+pub(crate) fn register(config: ContextConfig) -> usize {
+    let ctx = Box::new(Context::new(config));
     let mut reg = registry();
     let id = reg.next;
     reg.next += 1;
     reg.entries.insert(id, Slot::Idle(ctx));
-    Ok(id)
+    id
 }
 
 /// Gives the softgl context current on this thread, if any, back to its handle; afterwards
 /// no context is current (GLUT calls this before making a window's context current).
 pub(crate) fn release_current() {
-    let id = ACTIVE.replace(0);
+    let id = ACTIVE.get();
     if id == 0 {
         return;
     }
+    // Leaving a context flushes it: an OSMesa context's frame goes to its buffer.
+    super::osmesa::before_release(id);
+    ACTIVE.set(0);
     let ctx = swap_current(None);
     let mut reg = registry();
     // The entry is there: a context current here cannot be destroyed from elsewhere.
@@ -192,7 +204,14 @@ pub(crate) fn is_current() -> bool {
     ACTIVE.get() != 0
 }
 
-fn make_current(id: usize) -> Result<(), String> {
+/// The handle id of the softgl context current on this thread (0: none).
+pub(crate) fn current_id() -> usize {
+    ACTIVE.get()
+}
+
+/// Makes context `id` current on this thread (0: releases the current one); see
+/// softgl_make_current.
+pub(crate) fn make_current(id: usize) -> Result<(), String> {
     let active = ACTIVE.get();
     if id == 0 {
         if active != 0 {
@@ -239,7 +258,8 @@ fn make_current(id: usize) -> Result<(), String> {
     Ok(())
 }
 
-fn destroy(id: usize) -> Result<(), String> {
+/// Destroys context `id` (0: nothing); see softgl_context_destroy.
+pub(crate) fn destroy(id: usize) -> Result<(), String> {
     if id == 0 {
         return Ok(());
     }
@@ -264,7 +284,7 @@ fn destroy(id: usize) -> Result<(), String> {
 }
 
 /// Runs `f` on a context wherever it is on this thread: current here, or in its handle.
-fn with_context<R>(id: usize, f: impl FnOnce(&mut Context) -> R) -> Result<R, String> {
+pub(crate) fn with_context<R>(id: usize, f: impl FnOnce(&mut Context) -> R) -> Result<R, String> {
     if id == 0 {
         return Err("the context is NULL".to_string());
     }
