@@ -3,7 +3,7 @@
 //!
 //! - every function our headers declare is exported by `libsoftgl.so`;
 //! - every macro our headers define that the system headers also define has the same value,
-//!   and every GL 1.0-1.5, GLU and GLUT constant of the system headers is defined;
+//!   and every GL 1.0-1.5, GLU, GLUT and OSMesa constant of the system headers is defined;
 //! - every prototype (and GL type) is the system header's, checked by the compiler;
 //! - every spelling (`<gl/glut.h>`, `<GLUT/glut.h>`, `<OpenGL/gl.h>`...) compiles cleanly as
 //!   C89, C99 and C++, and never pulls a system GL header in.
@@ -144,6 +144,17 @@ fn statements(src: &str) -> Vec<String> {
         .collect()
 }
 
+/// The name a typedef declares: the last word, or the `name` of `(*name)(...)`.
+fn typedef_name(stmt: &str) -> &str {
+    match stmt.find("(*") {
+        Some(i) => {
+            let rest = &stmt[i + 2..];
+            rest[..rest.find(')').unwrap_or(rest.len())].trim()
+        }
+        None => stmt.rsplit(' ').next().unwrap(),
+    }
+}
+
 /// The identifier just before the first `(` of a declaration: the declared function's name.
 fn called_name(stmt: &str) -> Option<&str> {
     let head = stmt[..stmt.find('(')?].trim_end();
@@ -209,7 +220,7 @@ fn macros(header: &str, ours: bool, scratch: &Path) -> BTreeMap<String, String> 
 }
 
 fn is_api_macro(name: &str) -> bool {
-    ["GL_", "GLU_", "GLUT_", "FREEGLUT"]
+    ["GL_", "GLU_", "GLUT_", "FREEGLUT", "OSMESA_"]
         .iter()
         .any(|p| name.starts_with(p))
 }
@@ -296,12 +307,24 @@ fn the_declaration_reader_sees_every_function() {
 #[test]
 fn macros_have_the_system_headers_values() {
     let dir = common::scratch("headers-macros");
-    for h in ["gl.h", "glu.h", "freeglut_std.h", "freeglut_ext.h"] {
+    for h in [
+        "gl.h",
+        "glu.h",
+        "freeglut_std.h",
+        "freeglut_ext.h",
+        "osmesa.h",
+    ] {
         system_header(h);
     }
     let mut mismatches = BTreeMap::new();
     let mut counts = BTreeMap::new();
-    for header in ["GL/gl.h", "GL/glu.h", "GL/glut.h", "GL/freeglut.h"] {
+    for header in [
+        "GL/gl.h",
+        "GL/glu.h",
+        "GL/glut.h",
+        "GL/freeglut.h",
+        "GL/osmesa.h",
+    ] {
         let ours = macros(header, true, &dir);
         let system = macros(header, false, &dir);
         for (name, value) in &ours {
@@ -347,6 +370,11 @@ fn macros_have_the_system_headers_values() {
         count("GL/freeglut.h", "GLUT") >= 215,
         "only {} GLUT_ values matched in freeglut.h",
         count("GL/freeglut.h", "GLUT")
+    );
+    assert!(
+        count("GL/osmesa.h", "OSMESA") >= 26,
+        "only {} OSMESA_ values matched",
+        count("GL/osmesa.h", "OSMESA")
     );
 }
 
@@ -437,6 +465,23 @@ fn every_system_constant_is_defined() {
             missing.push(name.clone());
         }
     }
+
+    // OSMesa: all of osmesa.h's.
+    let ours_osmesa = macros("GL/osmesa.h", true, &dir);
+    let osmesa: Vec<String> = macros("GL/osmesa.h", false, &dir)
+        .into_keys()
+        .filter(|n| n.starts_with("OSMESA"))
+        .collect();
+    assert!(
+        osmesa.len() >= 27,
+        "read only {} OSMESA names from osmesa.h",
+        osmesa.len()
+    );
+    for name in osmesa {
+        if !ours_osmesa.contains_key(&name) {
+            missing.push(name);
+        }
+    }
     assert!(
         missing.is_empty(),
         "{} system constants not defined by our headers:\n  {}",
@@ -507,10 +552,14 @@ fn prototypes_and_types_are_the_system_headers() {
         "glu.h",
         "freeglut_std.h",
         "freeglut_ext.h",
+        "osmesa.h",
     ] {
         let src = fs::read_to_string(system_header(h)).unwrap();
         for stmt in statements(&src) {
-            if stmt.starts_with("typedef ") {
+            if h == "osmesa.h" && stmt.starts_with("typedef ") {
+                // Its function-pointer type (OSMESAproc) too.
+                system_typedefs.insert(typedef_name(&stmt).to_string(), stmt.clone());
+            } else if stmt.starts_with("typedef ") {
                 if !stmt.contains('(') {
                     let name = stmt.rsplit(' ').next().unwrap().to_string();
                     system_typedefs.entry(name).or_insert(stmt);
@@ -526,8 +575,10 @@ fn prototypes_and_types_are_the_system_headers() {
     let declared = declared_functions();
     let mut unknown = Vec::new();
     // freeglut.h: freeglut_std.h and freeglut_ext.h (glut.h has only the former).
-    let mut c =
-        String::from("#include <GL/freeglut.h>\n#include <KHR/khrplatform.h>\n\n/* types */\n");
+    let mut c = String::from(
+        "#include <GL/freeglut.h>\n#include <GL/osmesa.h>\n#include <KHR/khrplatform.h>\n\n\
+         /* types */\n",
+    );
     let gl_h = fs::read_to_string(include_dir().join("GL/gl.h")).unwrap();
     let our_types: BTreeSet<String> = statements(&gl_h)
         .into_iter()
@@ -545,6 +596,27 @@ fn prototypes_and_types_are_the_system_headers() {
             None => unknown.push(format!("type {name}")),
         }
     }
+    // osmesa.h's types, written as Mesa writes them: OSMESAproc is `void (*)()`, which
+    // -Wstrict-prototypes points out in C (osmesa.h silences it the same way).
+    let osmesa_h = fs::read_to_string(include_dir().join("GL/osmesa.h")).unwrap();
+    let osmesa_types: Vec<String> = statements(&osmesa_h)
+        .into_iter()
+        .filter(|s| s.starts_with("typedef "))
+        .map(|s| typedef_name(&s).to_string())
+        .collect();
+    assert_eq!(
+        osmesa_types.len(),
+        2,
+        "osmesa.h's typedefs: {osmesa_types:?}"
+    );
+    c.push_str("#if !defined(__cplusplus)\n#pragma GCC diagnostic ignored \"-Wstrict-prototypes\"\n#endif\n");
+    for name in &osmesa_types {
+        match system_typedefs.get(name) {
+            Some(t) => c.push_str(&format!("{t};\n")),
+            None => unknown.push(format!("type {name}")),
+        }
+    }
+    c.push_str("#if !defined(__cplusplus)\n#pragma GCC diagnostic warning \"-Wstrict-prototypes\"\n#endif\n");
     c.push_str("\n/* functions */\n");
     for (name, header) in &declared {
         match system_decls.get(name) {
@@ -642,6 +714,7 @@ const SPELLINGS: &[&str] = &[
     "GLUT/glut.h",
     "OpenGL/gl.h",
     "OpenGL/glu.h",
+    "GL/osmesa.h",
 ];
 
 /// A small program using what `header` must give: GL, plus GLU, plus GLUT, plus freeglut's
@@ -651,6 +724,7 @@ fn program_for(header: &str) -> String {
     let glut = file.contains("glut") || header.starts_with("GLUT/");
     let glu = glut || file.starts_with("glu");
     let ext = file == "freeglut.h" || file == "freeglut_ext.h";
+    let osmesa = file == "osmesa.h";
     let mut body = String::from(
         "    GLfloat v[3] = { 0.0f, 1.0f, 0.0f };\n    const GLubyte *s;\n    \
          glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n    glBegin(GL_TRIANGLES);\n    \
@@ -667,6 +741,15 @@ fn program_for(header: &str) -> String {
     }
     if ext {
         body.push_str("    if (GLUT_ACTION_ON_WINDOW_CLOSE == 0) return 1;\n");
+    }
+    if osmesa {
+        body.push_str(
+            "    {\n        static GLubyte buf[4 * 4 * 4];\n        GLint w = 0;\n        \
+             OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, 0);\n        \
+             OSMESAproc p = OSMesaGetProcAddress(\"glBegin\");\n        (void)p;\n        \
+             if (!OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, 4, 4)) return 1;\n        \
+             OSMesaGetIntegerv(OSMESA_WIDTH, &w);\n        OSMesaDestroyContext(ctx);\n    }\n",
+        );
     }
     format!("#include <{header}>\n\nint main(void)\n{{\n{body}    return 0;\n}}\n")
 }
