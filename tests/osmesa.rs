@@ -365,3 +365,117 @@ fn renders_every_format_as_mesa() {
     println!("{}", summaries.join("\n"));
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+// ---------------------------------------------------------------------------------------------
+// The API's observable behaviour.
+
+/// The lines of osmesa_api.c where softgl differs from Mesa on purpose: key, Mesa's value,
+/// softgl's, why.
+const DEVIATIONS: &[(&str, &str, &str, &str)] = &[
+    (
+        "attribs_core_3_2",
+        "1",
+        "0",
+        "softgl is OpenGL 1.1: no core profile",
+    ),
+    ("attribs_2_1", "1", "0", "softgl is OpenGL 1.1"),
+    (
+        "make_bgr",
+        "0",
+        "1",
+        "gallium OSMesa refuses the BGR its header lists",
+    ),
+    (
+        "make_rgba_ushort",
+        "1",
+        "0",
+        "16-bit buffers are not implemented",
+    ),
+    (
+        "make_rgba_float",
+        "1",
+        "0",
+        "float buffers are not implemented",
+    ),
+    ("ext_8_8_stencil_bits", "8", "0", "no stencil buffer yet"),
+    ("ext_24_8_stencil_bits", "8", "0", "no stencil buffer yet"),
+    ("ext_0_8_stencil_bits", "8", "0", "no stencil buffer yet"),
+    (
+        "stencil_bits",
+        "8 -7 -7 -7",
+        "0 -7 -7 -7",
+        "no stencil buffer yet",
+    ),
+    (
+        "ext_16_0_depth_bits",
+        "16",
+        "24",
+        "the depth buffer is always 24-bit",
+    ),
+    (
+        "ext_16_0_depth_buffer",
+        "4 2 2 1",
+        "4 2 4 1",
+        "the depth buffer is always 24-bit",
+    ),
+    (
+        "row_length_after_negative",
+        "-3",
+        "10",
+        "Mesa keeps a negative row length (and crashes at the next copy); softgl ignores it",
+    ),
+    (
+        "make_huge",
+        "1",
+        "0",
+        "Mesa does not check OSMESA_MAX_WIDTH (and cannot render); softgl refuses",
+    ),
+];
+
+fn key_values(out: &Output) -> Vec<(String, String)> {
+    text(&out.stdout)
+        .lines()
+        .map(|l| {
+            let (k, v) = l.split_once(' ').unwrap_or((l, ""));
+            (k.to_string(), v.to_string())
+        })
+        .collect()
+}
+
+#[test]
+fn api_behaves_as_mesa() {
+    let ((_, mesa), (_, ours)) = run_both("osmesa_api");
+    let (mesa, ours) = (key_values(&mesa), key_values(&ours));
+    assert!(mesa.len() > 150, "only {} lines from Mesa", mesa.len());
+    assert_eq!(
+        mesa.iter().map(|(k, _)| k).collect::<Vec<_>>(),
+        ours.iter().map(|(k, _)| k).collect::<Vec<_>>(),
+        "the two runs printed different lines"
+    );
+    let deviations: BTreeMap<&str, (&str, &str, &str)> = DEVIATIONS
+        .iter()
+        .map(|&(k, m, o, why)| (k, (m, o, why)))
+        .collect();
+    let mut wrong = Vec::new();
+    for ((key, m), (_, o)) in mesa.iter().zip(&ours) {
+        match deviations.get(key.as_str()) {
+            Some(&(want_m, want_o, why)) => {
+                if (m.as_str(), o.as_str()) != (want_m, want_o) {
+                    wrong.push(format!(
+                        "{key}: Mesa {m:?}, softgl {o:?}; the deviation documented ({why}) is \
+                         Mesa {want_m:?}, softgl {want_o:?}"
+                    ));
+                }
+            }
+            None if m != o => wrong.push(format!("{key}: Mesa {m:?}, softgl {o:?}")),
+            None => {}
+        }
+    }
+    for key in deviations.keys() {
+        assert!(
+            mesa.iter().any(|(k, _)| k == key),
+            "deviation {key} is not printed by osmesa_api.c"
+        );
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}

@@ -30,7 +30,8 @@
  *
  * softgl renders into its own framebuffer and copies the frame into the
  * buffer given to OSMesaMakeCurrent at glFlush and glFinish, and when another
- * context is made current, as Mesa's gallium OSMesa does. Buffer formats:
+ * context is made current, if anything was drawn since the last copy, as
+ * Mesa's gallium OSMesa does. Buffer formats:
  * OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB, OSMESA_RGB and OSMESA_BGR with
  * GL_UNSIGNED_BYTE, OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5. The depth
  * buffer is 24-bit (OSMesaGetDepthBuffer: 4 bytes a value, the depth in the

@@ -151,6 +151,12 @@ impl Context {
         self.render.frame()
     }
 
+    /// How many primitives and clears were ever drawn: anything drawn between two moments
+    /// changes it.
+    pub fn draw_count(&self) -> u64 {
+        self.render.recorded()
+    }
+
     /// Rasterizes everything recorded so far (a sync point: glFlush, glFinish).
     pub fn sync(&mut self) {
         self.render.finish();

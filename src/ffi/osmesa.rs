@@ -9,8 +9,9 @@
 //! - Rendering goes to softgl's own framebuffer; the frame is copied into the caller's buffer
 //!   at glFlush and glFinish, and when the context stops being current because another one
 //!   is made current (OSMesaMakeCurrent of another context, OSMesaMakeCurrent(NULL, NULL),
-//!   softgl_make_current, GLUT). Not at OSMesaMakeCurrent of the context already current,
-//!   not at glReadPixels, not at OSMesaDestroyContext.
+//!   softgl_make_current, GLUT); each time only if something (a primitive, a glClear) was
+//!   drawn since the last copy. Not at OSMesaMakeCurrent of the context already current
+//!   (with the same buffer or another), not at glReadPixels, not at OSMesaDestroyContext.
 //! - Buffer formats: OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB (bytes in that order) and
 //!   OSMESA_RGB with GL_UNSIGNED_BYTE; OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5 (red in
 //!   the high bits of a native-endian 16-bit value); OSMESA_BGR with GL_UNSIGNED_BYTE, which
@@ -164,6 +165,9 @@ struct OsMesa {
     row_length: c_int,
     y_up: bool,
     ever_current: bool,
+    /// The context's draw count at the last copy into the buffer: a frame goes out only
+    /// when something was drawn since (Mesa's "front buffer defined").
+    copied: u64,
     has_depth: bool,
     depth_copy: Option<DepthCopy>,
     /// Depth copies replaced after a size change, kept until the context is destroyed so
@@ -215,11 +219,16 @@ fn put<T>(p: *mut T, v: T) {
 }
 
 /// Copies the frame into the caller's buffer, in its layout, as OSMESA_ROW_LENGTH and
-/// OSMESA_Y_UP say now; refreshes the depth copy if there is one.
+/// OSMESA_Y_UP say now, and refreshes the depth copy if there is one; if something was
+/// drawn since the last copy (as Mesa, which copies only a front buffer drawn into).
 fn copy_out(ctx: &mut Context, st: &mut OsMesa) -> Result<(), String> {
     let Some(b) = st.binding else {
         return Ok(());
     };
+    if ctx.draw_count() == st.copied {
+        return Ok(());
+    }
+    st.copied = ctx.draw_count();
     let fb = ctx.framebuffer();
     if (fb.width(), fb.height()) != (b.width, b.height) {
         return Err(format!(
@@ -345,6 +354,7 @@ fn create(req: Request, sharelist: OSMesaContext) -> Result<usize, String> {
             row_length: 0,
             y_up: true,
             ever_current: false,
+            copied: 0,
             has_depth,
             depth_copy: None,
             retired: Vec::new(),
@@ -404,7 +414,7 @@ fn parse_attribs(list: *const c_int) -> Result<Request, String> {
         p => return Err(format!("unknown profile 0x{p:x}")),
     }
     if major < 1 || minor < 0 {
-        return Err(format!("bad version {major}.{minor}"));
+        return Err(format!("bad version (major {major}, minor {minor})"));
     }
     if (major, minor) > (1, 1) {
         return Err(format!(

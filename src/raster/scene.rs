@@ -230,6 +230,8 @@ pub struct Renderer {
     /// doubling with each scene sent, up to [`MAX_COMMANDS`]. The worker, idle after a
     /// sync, starts drawing soon, and then has the next scene before it is done.
     limit: usize,
+    /// Commands recorded since the renderer was made (see [`Renderer::recorded`]).
+    recorded: u64,
 }
 
 /// The commands of the first scene sent after a sync (see `Renderer::limit`).
@@ -413,6 +415,7 @@ impl Renderer {
             worker: (threads > 1).then(|| Worker::spawn(threads)),
             threads,
             limit: first_scene(threads),
+            recorded: 0,
         }
     }
 
@@ -449,8 +452,15 @@ impl Renderer {
         }
     }
 
+    /// How many commands (primitives and clears) were ever recorded: whether anything was
+    /// drawn between two moments (OSMesa copies a frame out only then, as Mesa does).
+    pub fn recorded(&self) -> u64 {
+        self.recorded
+    }
+
     /// Records a command (see [`Scene::push`]); a full scene goes to the worker first.
     pub fn record(&mut self, command: Command, ops: &RasterOps, y_min: f32, y_max: f32) {
+        self.recorded += 1;
         // Full, or the worker has run out of scenes (checked every 128 commands).
         let n = self.scene.entries.len();
         if n >= self.limit || (n >= FIRST_SCENE && n.is_multiple_of(128) && self.worker_idle()) {
