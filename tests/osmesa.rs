@@ -479,3 +479,37 @@ fn api_behaves_as_mesa() {
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Misuse, and OSMesa with softgl's own contexts (softgl alone: Mesa crashes on most of it).
+
+#[test]
+fn misuse_and_mixed_contexts_never_crash() {
+    let dir = common::scratch("osmesa_misuse");
+    let exe = dir.join("prog");
+    common::compile_c(
+        &common::repo().join("tests/c/osmesa_misuse.c"),
+        &exe,
+        &["-std=c99", "-Wall", "-Wextra", "-Werror", "-pthread"],
+    );
+    let out = run_in(&exe, &dir, "llvmpipe");
+    let (stdout, stderr) = (text(&out.stdout), text(&out.stderr));
+    assert!(
+        out.status.success() && stdout.contains("osmesa_misuse: 48 checks passed"),
+        "osmesa_misuse failed ({}):\n{stdout}\n{stderr}",
+        out.status
+    );
+    // Every failure says so on stderr, as "softgl: OSMesaXxx: why".
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert!(
+        lines.len() >= 20,
+        "only {} messages:\n{stderr}",
+        lines.len()
+    );
+    for l in lines {
+        assert!(
+            l.starts_with("softgl: OSMesa"),
+            "a message not of the form \"softgl: OSMesaXxx: ...\": {l}"
+        );
+    }
+}

@@ -198,6 +198,9 @@ fn report(func: &str, msg: &str) {
 }
 
 fn not_osmesa(id: usize) -> String {
+    if id == 0 {
+        return "the context is NULL".to_string();
+    }
     format!(
         "{:p} is not an OSMesa context (never created, or destroyed)",
         handle(id)
