@@ -28,6 +28,15 @@
 //! - OSMESA_BGR: the header lists it; gallium OSMesa refuses it at OSMesaMakeCurrent.
 //!   softgl renders it (as Mesa's classic OSMesa did); it is compared with Mesa's RGB
 //!   buffer, bytes swapped.
+//! - OSMESA_RGB with GL_UNSIGNED_BYTE: Mesa's llvmpipe corrupts every other pixel of what
+//!   it draws (clears are right); softpipe's is right and is the reference.
+//! - OSMESA_RGB with GL_UNSIGNED_SHORT: Mesa (llvmpipe and softpipe) draws primitives but
+//!   leaves the buffer black where glClear should have written; the reference is the RGB
+//!   of Mesa's OSMESA_RGBA, GL_UNSIGNED_SHORT buffer.
+//! - 16-bit and float buffers: Mesa stores the channels in RGBA order whatever the format
+//!   (BGRA, ARGB); softgl does the same. Its values are softgl's 8-bit ones (c * 257,
+//!   c / 255), so GL_ALPHA_BITS is 8 where Mesa's is 16 or 32, and the pixels differ from
+//!   Mesa's by up to half an 8-bit count.
 //! - The header says OSMesaMakeCurrent fails for a size above the internal limit: Mesa does
 //!   not check it (16385 x 1 succeeds, and rendering then fails). softgl refuses a size
 //!   above OSMESA_MAX_WIDTH / OSMESA_MAX_HEIGHT (16384).
@@ -137,36 +146,49 @@ struct Format {
     bytes: usize,
 }
 
-const FORMATS: [Format; 6] = [
-    Format {
-        name: "rgba",
-        bytes: 4,
-    },
-    Format {
-        name: "bgra",
-        bytes: 4,
-    },
-    Format {
-        name: "argb",
-        bytes: 4,
-    },
-    Format {
-        name: "rgb",
-        bytes: 3,
-    },
-    Format {
-        name: "bgr",
-        bytes: 3,
-    },
-    Format {
-        name: "565",
-        bytes: 2,
-    },
+const fn format(name: &'static str, bytes: usize) -> Format {
+    Format { name, bytes }
+}
+
+const FORMATS: [Format; 12] = [
+    format("rgba", 4),
+    format("bgra", 4),
+    format("argb", 4),
+    format("rgb", 3),
+    format("bgr", 3),
+    format("565", 2),
+    format("rgbaus", 8),
+    format("bgraus", 8),
+    format("rgbus", 6),
+    format("rgbaf", 16),
+    format("argbf", 16),
+    format("rgbf", 12),
 ];
 
-/// A pixel of a buffer as (r, g, b, a), a = 255 for formats without alpha.
+impl Format {
+    /// Whether pixels have alpha.
+    fn alpha(self) -> bool {
+        !matches!(self.name, "rgb" | "bgr" | "565" | "rgbus" | "rgbf")
+    }
+}
+
+/// A pixel of a buffer as (r, g, b, a), a = 255 for formats without alpha; 16-bit and float
+/// channels rounded to 8 bits.
 fn decode(format: &str, p: &[u8]) -> [u8; 4] {
+    let u16s = |i: usize| {
+        let v = u16::from_ne_bytes([p[2 * i], p[2 * i + 1]]) as u32;
+        ((v * 255 + 32767) / 65535) as u8
+    };
+    let f32s = |i: usize| {
+        let v = f32::from_ne_bytes(p[4 * i..4 * i + 4].try_into().unwrap());
+        (v.clamp(0.0, 1.0) * 255.0).round() as u8
+    };
     match format {
+        // Mesa stores 16-bit and float channels in RGBA order whatever the format.
+        "rgbaus" | "bgraus" => [u16s(0), u16s(1), u16s(2), u16s(3)],
+        "rgbus" => [u16s(0), u16s(1), u16s(2), 255],
+        "rgbaf" | "argbf" => [f32s(0), f32s(1), f32s(2), f32s(3)],
+        "rgbf" => [f32s(0), f32s(1), f32s(2), 255],
         "rgba" => [p[0], p[1], p[2], p[3]],
         "bgra" => [p[2], p[1], p[0], p[3]],
         "argb" => [p[1], p[2], p[3], p[0]],
@@ -271,9 +293,16 @@ fn read_info(dir: &Path) -> BTreeMap<String, String> {
 #[test]
 fn renders_every_format_as_mesa() {
     let ((mesa, _), (ours, _)) = run_both("osmesa_render");
-    // llvmpipe (Mesa 22.3) corrupts OSMESA_RGB buffers: every drawn primitive leaves every
-    // other pixel wrong (clears are right). softpipe renders them right, so the RGB (and
-    // BGR) references are softpipe's.
+    // Where Mesa's own buffer is no reference (see the module documentation): BGR, which
+    // gallium OSMesa refuses, against Mesa's RGB; RGB (bytes) against softpipe's, as
+    // llvmpipe corrupts it; RGB with GL_UNSIGNED_SHORT against the RGB of Mesa's RGBA one,
+    // as both drivers leave it black where glClear should have written.
+    let reference = |f: Format| match f.name {
+        "bgr" => ("rgb", FORMATS[3], true),
+        "rgb" => ("rgb", f, true),
+        "rgbus" => ("rgbaus", FORMATS[6], false),
+        _ => (f.name, f, false),
+    };
     let softpipe = mesa.with_file_name("mesa-softpipe");
     fs::create_dir_all(&softpipe).unwrap();
     check(
@@ -281,56 +310,57 @@ fn renders_every_format_as_mesa() {
         "osmesa_render on Mesa's softpipe",
     );
     let (mesa_info, our_info) = (read_info(&mesa), read_info(&ours));
-    assert_eq!(mesa_info.len(), 24, "Mesa's info.txt: {mesa_info:?}");
+    assert_eq!(mesa_info.len(), 48, "Mesa's info.txt: {mesa_info:?}");
     let mut failures = Vec::new();
     let mut summaries = Vec::new();
     for f in FORMATS {
         for y_up in [true, false] {
             for pad in [0, PAD] {
                 let case = format!("{}_{}_{pad}", f.name, y_up as u8);
-                // softgl's BGR against Mesa's RGB: gallium OSMesa refuses BGR.
-                let reference = if f.name == "bgr" {
+                let (ref_name, ref_format, on_softpipe) = reference(f);
+                let ref_case = format!("{ref_name}_{}_{pad}", y_up as u8);
+                let mut want = mesa_info[&case].clone();
+                if f.name == "bgr" {
                     assert_eq!(
-                        mesa_info[&case], "make 0",
+                        want, "make 0",
                         "Mesa's OSMesa now takes BGR: compare with it directly"
                     );
-                    format!("rgb_{}_{pad}", y_up as u8)
-                } else {
-                    case.clone()
-                };
-                let mut want = mesa_info[&reference].clone();
-                if f.name == "bgr" {
-                    want = want.replace("format 6407", "format 4");
+                    want = mesa_info[&ref_case].replace("format 6407", "format 4");
                 }
-                assert!(want.starts_with("make 1"), "Mesa: {reference} {want}");
+                // softgl's framebuffer has 8-bit channels, whatever the buffer holds.
+                want = want
+                    .replace("alpha_bits 16", "alpha_bits 8")
+                    .replace("alpha_bits 32", "alpha_bits 8");
+                assert!(want.starts_with("make 1"), "Mesa: {case} {want}");
                 assert_eq!(our_info[&case], want, "{case}: softgl's values vs Mesa's");
 
-                // The bytes: same size, padding untouched in both.
-                let mesa = if f.bytes == 3 { &softpipe } else { &mesa };
-                let m = fs::read(mesa.join(format!("{reference}.color"))).unwrap();
+                // The bytes: the size of the format, padding untouched (as Mesa leaves it).
+                let mesa = if on_softpipe { &softpipe } else { &mesa };
+                let m = fs::read(mesa.join(format!("{ref_case}.color"))).unwrap();
                 let o = fs::read(ours.join(format!("{case}.color"))).unwrap();
                 let row = W + pad;
                 assert_eq!(o.len(), row * H * f.bytes, "{case}: buffer size");
-                assert_eq!(o.len(), m.len(), "{case}: buffer size vs Mesa's");
-                for r in 0..H {
-                    let span = (r * row + W) * f.bytes..(r + 1) * row * f.bytes;
-                    assert!(
-                        m[span.clone()].iter().all(|&b| b == FILL),
-                        "{reference}: Mesa wrote into the padding of row {r}"
-                    );
-                    assert!(
-                        o[span.clone()].iter().all(|&b| b == FILL),
-                        "{case}: softgl wrote into the padding of row {r}: {:02x?}",
-                        &o[span]
-                    );
+                assert_eq!(
+                    m.len(),
+                    row * H * ref_format.bytes,
+                    "{ref_case}: Mesa's size"
+                );
+                for (buf, bpp, who) in [(&m, ref_format.bytes, "Mesa"), (&o, f.bytes, "softgl")] {
+                    for r in 0..H {
+                        let span = (r * row + W) * bpp..(r + 1) * row * bpp;
+                        assert!(
+                            buf[span.clone()].iter().all(|&b| b == FILL),
+                            "{case}: {who} wrote into the padding of row {r}: {:02x?}",
+                            &buf[span]
+                        );
+                    }
                 }
 
                 // The pixels, by the image rule; alpha as its own image.
-                let mesa_format = if f.name == "bgr" { FORMATS[3] } else { f };
-                let (m_rgb, m_alpha) = images(&m, mesa_format, y_up, row);
+                let (m_rgb, m_alpha) = images(&m, ref_format, y_up, row);
                 let (o_rgb, o_alpha) = images(&o, f, y_up, row);
                 let mut results = vec![compare_images(&case, &o_rgb, &m_rgb)];
-                if f.bytes == 4 {
+                if f.alpha() {
                     results.push(compare_images(&format!("{case}-alpha"), &o_alpha, &m_alpha));
                 }
                 for r in results {
@@ -341,7 +371,7 @@ fn renders_every_format_as_mesa() {
                 }
 
                 // The depth buffer.
-                let (mw, mh, mb, mz) = read_depth(&mesa.join(format!("{reference}.depth")));
+                let (mw, mh, mb, mz) = read_depth(&mesa.join(format!("{ref_case}.depth")));
                 let (ow, oh, ob, oz) = read_depth(&ours.join(format!("{case}.depth")));
                 assert_eq!((ow, oh, ob), (mw, mh, mb), "{case}: depth buffer size");
                 assert!(
@@ -384,18 +414,6 @@ const DEVIATIONS: &[(&str, &str, &str, &str)] = &[
         "0",
         "1",
         "gallium OSMesa refuses the BGR its header lists",
-    ),
-    (
-        "make_rgba_ushort",
-        "1",
-        "0",
-        "16-bit buffers are not implemented",
-    ),
-    (
-        "make_rgba_float",
-        "1",
-        "0",
-        "float buffers are not implemented",
     ),
     ("ext_8_8_stencil_bits", "8", "0", "no stencil buffer yet"),
     ("ext_24_8_stencil_bits", "8", "0", "no stencil buffer yet"),

@@ -33,7 +33,9 @@
  * context is made current, if anything was drawn since the last copy, as
  * Mesa's gallium OSMesa does. Buffer formats:
  * OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB, OSMESA_RGB and OSMESA_BGR with
- * GL_UNSIGNED_BYTE, OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5. The depth
+ * GL_UNSIGNED_BYTE, OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5, and (as
+ * Mesa, in RGBA or RGB order, holding 8-bit values) OSMESA_RGBA, OSMESA_BGRA,
+ * OSMESA_ARGB and OSMESA_RGB with GL_UNSIGNED_SHORT or GL_FLOAT. The depth
  * buffer is 24-bit (OSMesaGetDepthBuffer: 4 bytes a value, the depth in the
  * low 24 bits); there is no stencil or accumulation buffer yet.
  * src/ffi/osmesa.rs documents every function, and where softgl differs.

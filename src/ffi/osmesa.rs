@@ -15,10 +15,12 @@
 //! - Buffer formats: OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB (bytes in that order) and
 //!   OSMESA_RGB with GL_UNSIGNED_BYTE; OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5 (red in
 //!   the high bits of a native-endian 16-bit value); OSMESA_BGR with GL_UNSIGNED_BYTE, which
-//!   Mesa's gallium OSMesa refuses (its classic OSMesa had it). Anything else, and
+//!   Mesa's gallium OSMesa refuses (its classic OSMesa had it); RGBA, BGRA, ARGB and RGB
+//!   with GL_UNSIGNED_SHORT or GL_FLOAT too, 16-bit or float channels in RGBA (RGB) order
+//!   whatever the format, as Mesa stores them, holding softgl's 8-bit values (c * 257,
+//!   c / 255; GL_*_BITS stay 8, where Mesa says 16 or 32). Anything else, and
 //!   OSMESA_COLOR_INDEX (which a context can be created with, as in Mesa), makes
-//!   OSMesaMakeCurrent fail. The GL_UNSIGNED_SHORT and GL_FLOAT buffers Mesa also accepts
-//!   are not implemented (OSMesaMakeCurrent fails, with a message).
+//!   OSMesaMakeCurrent fail.
 //! - OSMESA_Y_UP (default 1): row 0 of the buffer is the bottom row; 0 makes it the top row.
 //!   OSMESA_ROW_LENGTH (default 0, the width): pixels from one row to the next; the bytes
 //!   past the width are left alone. Both apply at the next copy.
@@ -98,6 +100,12 @@ enum Layout {
     Rgb,
     Bgr,
     Rgb565,
+    /// 16-bit RGBA, native-endian (also for BGRA and ARGB contexts, as Mesa).
+    Rgba16,
+    Rgb16,
+    /// `float` RGBA (also for BGRA and ARGB contexts, as Mesa).
+    RgbaF32,
+    RgbF32,
 }
 
 impl Layout {
@@ -110,6 +118,10 @@ impl Layout {
             (OSMESA_RGB, gl::UNSIGNED_BYTE) => Some(Layout::Rgb),
             (OSMESA_BGR, gl::UNSIGNED_BYTE) => Some(Layout::Bgr),
             (OSMESA_RGB_565, gl::UNSIGNED_SHORT_5_6_5) => Some(Layout::Rgb565),
+            (OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB, gl::UNSIGNED_SHORT) => Some(Layout::Rgba16),
+            (OSMESA_RGB, gl::UNSIGNED_SHORT) => Some(Layout::Rgb16),
+            (OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB, gl::FLOAT) => Some(Layout::RgbaF32),
+            (OSMESA_RGB, gl::FLOAT) => Some(Layout::RgbF32),
             _ => None,
         }
     }
@@ -119,6 +131,10 @@ impl Layout {
             Layout::Rgba | Layout::Bgra | Layout::Argb => 4,
             Layout::Rgb | Layout::Bgr => 3,
             Layout::Rgb565 => 2,
+            Layout::Rgba16 => 8,
+            Layout::Rgb16 => 6,
+            Layout::RgbaF32 => 16,
+            Layout::RgbF32 => 12,
         }
     }
 
@@ -134,6 +150,16 @@ impl Layout {
                 let q = |c: u8, max: u32| (c as u32 * max + 127) / 255;
                 let v = (q(r, 31) << 11) | (q(g, 63) << 5) | q(b, 31);
                 out.copy_from_slice(&(v as u16).to_ne_bytes());
+            }
+            Layout::Rgba16 | Layout::Rgb16 => {
+                for (o, c) in out.chunks_exact_mut(2).zip([r, g, b, a]) {
+                    o.copy_from_slice(&(c as u16 * 257).to_ne_bytes());
+                }
+            }
+            Layout::RgbaF32 | Layout::RgbF32 => {
+                for (o, c) in out.chunks_exact_mut(4).zip([r, g, b, a]) {
+                    o.copy_from_slice(&(c as f32 / 255.0).to_ne_bytes());
+                }
             }
         }
     }
@@ -451,8 +477,9 @@ fn make_current(
         let st = map.get(&id).ok_or_else(|| not_osmesa(id))?;
         Layout::of(st.format, ty).ok_or_else(|| {
             format!(
-                "unsupported format/type: 0x{:x} with 0x{ty:x} (RGBA, BGRA, ARGB, RGB and BGR \
-                 take GL_UNSIGNED_BYTE, RGB_565 GL_UNSIGNED_SHORT_5_6_5)",
+                "unsupported format/type: 0x{:x} with 0x{ty:x} (RGBA, BGRA, ARGB and RGB take \
+                 GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_FLOAT, BGR GL_UNSIGNED_BYTE, RGB_565 \
+                 GL_UNSIGNED_SHORT_5_6_5)",
                 st.format
             )
         })?

@@ -13,7 +13,8 @@
  *   <case>.depth   width, height, bytes per value (3 native ints), then the values;
  *   info.txt       one line a case: its name and what the calls returned.
  *
- * A case is <format>_<yup>_<pad>: format rgba, bgra, argb, rgb, bgr or 565; yup 1 (row 0
+ * A case is <format>_<yup>_<pad>: format rgba, bgra, argb, rgb, bgr or 565 (bytes), rgbaus,
+ * bgraus, rgbus (GL_UNSIGNED_SHORT), rgbaf, argbf or rgbf (GL_FLOAT); yup 1 (row 0
  * is the bottom, the default) or 0; pad 0 (OSMESA_ROW_LENGTH 0) or 7 (the row length is
  * the width + 7). A format the library refuses is written "make 0" and has no files.
  */
@@ -114,6 +115,12 @@ static const struct format formats[] = {
     { "rgb", OSMESA_RGB, GL_UNSIGNED_BYTE, 3 },
     { "bgr", OSMESA_BGR, GL_UNSIGNED_BYTE, 3 },
     { "565", OSMESA_RGB_565, GL_UNSIGNED_SHORT_5_6_5, 2 },
+    { "rgbaus", OSMESA_RGBA, GL_UNSIGNED_SHORT, 8 },
+    { "bgraus", OSMESA_BGRA, GL_UNSIGNED_SHORT, 8 },
+    { "rgbus", OSMESA_RGB, GL_UNSIGNED_SHORT, 6 },
+    { "rgbaf", OSMESA_RGBA, GL_FLOAT, 16 },
+    { "argbf", OSMESA_ARGB, GL_FLOAT, 16 },
+    { "rgbf", OSMESA_RGB, GL_FLOAT, 12 },
 };
 
 static int write_file(const char *path, const void *data, size_t n)
