@@ -477,14 +477,12 @@ fn api_behaves_as_mesa() {
     let mut wrong = Vec::new();
     for ((key, m), (_, o)) in mesa.iter().zip(&ours) {
         match deviations.get(key.as_str()) {
-            Some(&(want_m, want_o, why)) => {
-                if (m.as_str(), o.as_str()) != (want_m, want_o) {
-                    wrong.push(format!(
-                        "{key}: Mesa {m:?}, softgl {o:?}; the deviation documented ({why}) is \
-                         Mesa {want_m:?}, softgl {want_o:?}"
-                    ));
-                }
-            }
+            Some(&(want_m, want_o, why)) if (m.as_str(), o.as_str()) != (want_m, want_o) => wrong
+                .push(format!(
+                    "{key}: Mesa {m:?}, softgl {o:?}; the deviation documented ({why}) is \
+                     Mesa {want_m:?}, softgl {want_o:?}"
+                )),
+            Some(_) => {}
             None if m != o => wrong.push(format!("{key}: Mesa {m:?}, softgl {o:?}")),
             None => {}
         }
