@@ -37,7 +37,7 @@
 //!   first call and refreshed at every later copy of the frame: 4 bytes a value, the depth
 //!   in the low 24 bits (the high byte 0), bottom row first whatever OSMESA_Y_UP says.
 //!   After a size change a new copy is made; the old one stays readable until the context
-//!   is destroyed (Mesa keeps writing the old-size copy, past its end).
+//!   is destroyed (Mesa keeps filling its first copy, past its end when the buffer grew).
 //! - GL_RED_BITS, GL_GREEN_BITS, GL_BLUE_BITS are 8 for every format (Mesa: 5, 6, 5 for
 //!   RGB_565; 16 or 32 for 16-bit and float buffers): softgl renders in 8 bits a channel.
 //! - OSMesaColorClamp is accepted and does nothing: softgl's colors are always clamped

@@ -129,6 +129,27 @@ int main(void)
     CHECK(!OSMesaGetDepthBuffer(b, &w, NULL, NULL, NULL));
     CHECK(w == 0);
 
+    /* --- The depth copy after a size change: a new one, the old one still readable. */
+    {
+        static unsigned char big[16 * 8 * 4];
+        void *old_copy = NULL, *new_copy = NULL;
+        OSMesaContext d = OSMesaCreateContext(OSMESA_RGBA, NULL);
+        CHECK(OSMesaMakeCurrent(d, buf, GL_UNSIGNED_BYTE, 8, 4));
+        glClearDepth(0.5);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        CHECK(OSMesaGetDepthBuffer(d, &w, &h, &f, &old_copy));
+        CHECK(w == 8 && h == 4 && f == 4 && ((GLuint *)old_copy)[31] == 0x800000);
+        CHECK(OSMesaMakeCurrent(d, big, GL_UNSIGNED_BYTE, 16, 8));
+        glClearDepth(0.25);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glFinish();
+        CHECK(OSMesaGetDepthBuffer(d, &w, &h, &f, &new_copy));
+        CHECK(w == 16 && h == 8 && new_copy != old_copy);
+        CHECK(((GLuint *)new_copy)[16 * 8 - 1] == 0x400000);
+        CHECK(((GLuint *)old_copy)[31] == 0x800000);
+        OSMesaDestroyContext(d);
+    }
+
     /* --- Destroyed contexts. */
     dead = OSMesaCreateContext(OSMESA_RGBA, NULL);
     CHECK(OSMesaMakeCurrent(dead, buf, GL_UNSIGNED_BYTE, 8, 4));
