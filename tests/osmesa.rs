@@ -511,7 +511,7 @@ fn misuse_and_mixed_contexts_never_crash() {
     let out = run_in(&exe, &dir, "llvmpipe");
     let (stdout, stderr) = (text(&out.stdout), text(&out.stderr));
     assert!(
-        out.status.success() && stdout.contains("osmesa_misuse: 56 checks passed"),
+        out.status.success() && stdout.contains("osmesa_misuse: 60 checks passed"),
         "osmesa_misuse failed ({}):\n{stdout}\n{stderr}",
         out.status
     );

@@ -527,6 +527,11 @@ fn destroy(id: usize) -> Result<(), String> {
     if !contexts().contains_key(&id) {
         return Err(not_osmesa(id));
     }
+    if !softgl::exists(id) {
+        // Destroyed with softgl_context_destroy: only what OSMesa added is left.
+        contexts().remove(&id);
+        return Ok(());
+    }
     softgl::destroy(id)?;
     let gone = contexts().remove(&id);
     drop(gone);

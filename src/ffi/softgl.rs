@@ -204,6 +204,11 @@ pub(crate) fn is_current() -> bool {
     ACTIVE.get() != 0
 }
 
+/// Whether `id` is a context (destroyed ones are not).
+pub(crate) fn exists(id: usize) -> bool {
+    registry().entries.contains_key(&id)
+}
+
 /// The handle id of the softgl context current on this thread (0: none).
 pub(crate) fn current_id() -> usize {
     ACTIVE.get()

@@ -189,6 +189,14 @@ int main(void)
     CHECK(OSMesaMakeCurrent(NULL, NULL, 0, 0, 0));
     CHECK(softgl_get_current() == NULL);
     softgl_context_destroy(s);
+    /* An OSMesa context is a softgl context: softgl_context_destroy destroys it too. */
+    dead = OSMesaCreateContext(OSMESA_RGBA, NULL);
+    CHECK(OSMesaMakeCurrent(dead, buf, GL_UNSIGNED_BYTE, 8, 4));
+    softgl_context_destroy((SoftglContext *)dead);
+    CHECK(OSMesaGetCurrentContext() == NULL);
+    CHECK(!OSMesaMakeCurrent(dead, buf, GL_UNSIGNED_BYTE, 8, 4));
+    OSMesaDestroyContext(dead);
+    CHECK(!OSMesaGetColorBuffer(dead, &w, &h, &f, &p));
 
     /* --- A context current on another thread cannot be made current here. */
     shared = OSMesaCreateContext(OSMESA_RGBA, NULL);
