@@ -273,6 +273,7 @@ struct Found {
     glx: u64,
     softgl: u64,
     glut: u64,
+    osmesa: u64,
 }
 
 struct Lookups {
@@ -334,20 +335,21 @@ fn look_up(names: &BTreeSet<String>) -> Lookups {
             extensions = Some(String::new());
             continue;
         }
-        let parts: Vec<&str> = line.rsplitn(6, ' ').collect();
-        assert_eq!(parts.len(), 6, "cannot read `{line}`");
+        let parts: Vec<&str> = line.rsplitn(7, ' ').collect();
+        assert_eq!(parts.len(), 7, "cannot read `{line}`");
         let n = |i: usize| u64::from_str_radix(parts[i], 16).unwrap();
         let f = Found {
-            dlsym: n(4),
-            arb: n(3),
-            glx: n(2),
-            softgl: n(1),
-            glut: n(0),
+            dlsym: n(5),
+            arb: n(4),
+            glx: n(3),
+            softgl: n(2),
+            glut: n(1),
+            osmesa: n(0),
         };
-        if parts[5] == "(null)" {
+        if parts[6] == "(null)" {
             null = Some(f);
         } else {
-            found.insert(parts[5].to_string(), f);
+            found.insert(parts[6].to_string(), f);
         }
     }
     assert_eq!(found.len(), names.len(), "procs answered for other names");
@@ -437,23 +439,31 @@ fn every_export_resolves_to_its_address_and_nothing_else_does() {
         if gl_like(name, "glut") {
             assert_eq!(f.glut, f.dlsym, "glutGetProcAddress({name})");
             assert_eq!(
-                (f.arb, f.glx, f.softgl),
-                (0, 0, 0),
+                (f.arb, f.glx, f.softgl, f.osmesa),
+                (0, 0, 0, 0),
                 "{name} is no GL function"
             );
             checked.1 += 1;
         } else if gl_like(name, "gl") && !gl_like(name, "glu") {
             assert_eq!(
-                (f.arb, f.glx, f.softgl, f.glut),
-                (f.dlsym, f.dlsym, f.dlsym, f.dlsym),
+                (f.arb, f.glx, f.softgl, f.glut, f.osmesa),
+                (f.dlsym, f.dlsym, f.dlsym, f.dlsym, f.dlsym),
                 "{name}: glXGetProcAddressARB, glXGetProcAddress, softgl_get_proc_address, \
-                 glutGetProcAddress do not all give dlsym's address"
+                 glutGetProcAddress, OSMesaGetProcAddress do not all give dlsym's address"
             );
             checked.0 += 1;
+        } else if name.starts_with("OSMesa") {
+            // OSMesaGetProcAddress gives the OSMesa functions too, as Mesa's does.
+            assert_eq!(f.osmesa, f.dlsym, "OSMesaGetProcAddress({name})");
+            assert_eq!(
+                f.arb | f.glx | f.softgl | f.glut,
+                0,
+                "{name} resolved: {f:?}"
+            );
         } else {
             // GLU, softgl's own API: not GL functions.
             assert_eq!(
-                f.arb | f.glx | f.softgl | f.glut,
+                f.arb | f.glx | f.softgl | f.glut | f.osmesa,
                 0,
                 "{name} resolved: {f:?}"
             );
@@ -471,6 +481,10 @@ fn every_export_resolves_to_its_address_and_nothing_else_does() {
             0,
             "{name:?} resolved: {f:?}"
         );
+        // OSMesaCreateContext is an OSMesa function (checked with the exports).
+        if !name.starts_with("OSMesa") {
+            assert_eq!(f.osmesa, 0, "OSMesaGetProcAddress({name:?}) resolved");
+        }
     }
     assert_eq!(
         l.null,
@@ -479,7 +493,8 @@ fn every_export_resolves_to_its_address_and_nothing_else_does() {
             arb: 0,
             glx: 0,
             softgl: 0,
-            glut: 0
+            glut: 0,
+            osmesa: 0
         },
         "a NULL name"
     );
@@ -509,8 +524,8 @@ fn aliases_are_exactly_those_of_the_listed_extensions() {
     for name in h.protos.keys() {
         let f = l.found[name];
         assert_eq!(
-            (f.glx, f.softgl, f.glut),
-            (f.arb, f.arb, f.arb),
+            (f.glx, f.softgl, f.glut, f.osmesa),
+            (f.arb, f.arb, f.arb, f.arb),
             "{name}: {f:?}"
         );
         if exports.contains(name) {

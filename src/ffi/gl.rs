@@ -898,6 +898,7 @@ entry! {
         })
         .is_some()
         {
+            super::osmesa::flush_current();
             super::glut::frame_end(FrameEnd::Flush);
         }
     }
@@ -908,6 +909,7 @@ entry! {
         })
         .is_some()
         {
+            super::osmesa::flush_current();
             super::glut::frame_end(FrameEnd::Flush);
         }
     }

@@ -3,7 +3,7 @@
  *
  * Reads names from stdin, one a line (an empty line is the name ""), and prints for each
  *     <name> <dlsym> <glXGetProcAddressARB> <glXGetProcAddress> <softgl_get_proc_address>
- *            <glutGetProcAddress>
+ *            <glutGetProcAddress> <OSMesaGetProcAddress>
  * as hexadecimal addresses (0 for NULL), dlsym searching the whole program (which is linked
  * to libsoftgl only). Then the same five for a NULL name ("(null)": must not crash), and,
  * with a softgl context current, the lines "version <GL_VERSION>" and
@@ -13,6 +13,7 @@
 #include <softgl.h>
 #include <GL/gl.h>
 #include <GL/freeglut_ext.h>
+#include <GL/osmesa.h>
 #include <dlfcn.h>
 #include <stdio.h>
 #include <string.h>
@@ -33,13 +34,16 @@ static unsigned long addr_fn(void (*f)(void))
 static void show(const char *name)
 {
     GLUTproc glut = glutGetProcAddress(name);
+    OSMESAproc osmesa = OSMesaGetProcAddress(name);
     void (*g)(void);
+    void (*o)(void);
     memcpy(&g, &glut, sizeof g);
-    printf("%s %lx %lx %lx %lx %lx\n", name ? name : "(null)",
+    memcpy(&o, &osmesa, sizeof o);
+    printf("%s %lx %lx %lx %lx %lx %lx\n", name ? name : "(null)",
            name ? (unsigned long)dlsym(RTLD_DEFAULT, name) : 0UL,
            addr_fn(glXGetProcAddressARB((const GLubyte *)name)),
            addr_fn(glXGetProcAddress((const GLubyte *)name)),
-           addr_fn(softgl_get_proc_address(name)), addr_fn(g));
+           addr_fn(softgl_get_proc_address(name)), addr_fn(g), addr_fn(o));
 }
 
 int main(void)
