@@ -59,6 +59,9 @@ static void offscreen_red(void)
 }
 
 static int reshaped;
+#ifndef OFFSCREEN_DOUBLE
+static int flushed;
+#endif
 
 static void reshape(int w, int h)
 {
@@ -94,11 +97,16 @@ static void display(void)
     glutPostRedisplay();
     return;
 #else
+    if (flushed) {
+        /* the run ends when the callback that ended the captured frame returns */
+        printf("FAIL: the window's frame was not captured\n");
+        exit(1);
+    }
     CHECK(softgl_make_current(NULL) == 1);
-    glFlush(); /* the window's frame 1: captured, exits 0 */
+    glFlush(); /* the window's frame 1: captured; the run ends as display returns */
+    flushed = 1;
+    glutPostRedisplay();
 #endif
-    printf("FAIL: the window's frame was not captured\n");
-    exit(1);
 }
 
 int main(int argc, char **argv)
