@@ -22,20 +22,7 @@ fn header_path() -> std::path::PathBuf {
     common::repo().join("include/softgl.h")
 }
 
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn check(out: Output, what: &str) -> Output {
-    assert!(
-        out.status.success(),
-        "{what} failed ({}):\nstdout:\n{}\nstderr:\n{}",
-        out.status,
-        text(&out.stdout),
-        text(&out.stderr)
-    );
-    out
-}
+use common::{check, text};
 
 #[test]
 fn header_is_up_to_date() {

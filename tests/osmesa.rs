@@ -70,20 +70,7 @@ const PAD: usize = 7;
 /// What osmesa_render.c fills its buffers with before rendering.
 const FILL: u8 = 0xA5;
 
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn check(out: Output, what: &str) -> Output {
-    assert!(
-        out.status.success(),
-        "{what} failed ({}):\nstdout:\n{}\nstderr:\n{}",
-        out.status,
-        text(&out.stdout),
-        text(&out.stderr)
-    );
-    out
-}
+use common::{check, text};
 
 /// Compiles `tests/c/<name>.c` against Mesa's OSMesa, with the system headers.
 fn compile_mesa(src: &Path, exe: &Path) {

@@ -232,8 +232,14 @@ fn context(test: &str, args: &[&str]) -> Run {
     run(glut_context(), test, args, &[("SOFTGL_CAPTURE", "out.png")])
 }
 
-/// GL_VERSION's major and minor, as the program prints them once its window is made.
+/// GL_VERSION's major and minor, as the program prints them once its window is made
+/// (found once: the tests asking run in parallel, and each run empties its folder).
 fn implemented_version() -> (i32, i32) {
+    static VERSION: OnceLock<(i32, i32)> = OnceLock::new();
+    *VERSION.get_or_init(read_version)
+}
+
+fn read_version() -> (i32, i32) {
     let r = context("version", &["1", "0", "0", "0"]);
     let line = r
         .stdout()

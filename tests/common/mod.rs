@@ -35,6 +35,23 @@ pub fn lib_dir() -> &'static Path {
     })
 }
 
+/// Bytes as text (lossy), for messages.
+pub fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+/// Panics with the program's output unless it succeeded; returns the output.
+pub fn check(out: std::process::Output, what: &str) -> std::process::Output {
+    assert!(
+        out.status.success(),
+        "{what} failed ({}):\nstdout:\n{}\nstderr:\n{}",
+        out.status,
+        text(&out.stdout),
+        text(&out.stderr)
+    );
+    out
+}
+
 /// A scratch folder for one test's outputs, emptied first.
 pub fn scratch(name: &str) -> PathBuf {
     let dir = repo().join("target/test-scratch").join(name);
