@@ -10,6 +10,12 @@
 //! in, so the parts of a window that a frame leaves untouched cost no clear and no copy,
 //! and their depth no clear at all.
 //! Readback into GL pixel layouts and image files (PNG, PPM) live here too.
+//!
+//! A double-buffered framebuffer may hold a second color plane, the front buffer
+//! ([`Plane::Front`]), besides the main one ([`Plane::Main`]: the back buffer, which swaps
+//! show; the only color buffer of a single-buffered framebuffer). The front plane exists
+//! only while the context uses it (see `Context::swap_buffers`); one depth buffer serves
+//! both.
 
 use std::io::Write;
 use std::path::Path;
@@ -20,12 +26,37 @@ pub const DEPTH_MAX: u32 = 0x00FF_FFFF;
 /// Rows per band: the framebuffer is stored, and rasterized, in bands of this many rows.
 pub const BAND_ROWS: usize = 64;
 
+/// A color plane of a framebuffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Plane {
+    /// The color buffer swaps show: the back buffer of a double-buffered framebuffer, the
+    /// only color buffer of a single-buffered one.
+    Main,
+    /// The separate front buffer of a double-buffered framebuffer (when it has one).
+    Front,
+}
+
+/// The color planes drawing writes (what glDrawBuffer selects, mapped by the validate
+/// step; GL_NONE is a color mask that writes nothing).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum DrawPlanes {
+    /// The main plane.
+    #[default]
+    Main,
+    /// The front plane.
+    Front,
+    /// Both: each fragment is depth-tested once and written to both planes.
+    Both,
+}
+
 /// The color and depth of one band of rows, owned on its own so that a band can be moved
 /// to whichever thread draws it.
 #[derive(Clone, Debug, Default)]
 pub struct Band {
-    /// RGBA8, one `[r, g, b, a]` per pixel, the band's bottom row first.
+    /// RGBA8, one `[r, g, b, a]` per pixel, the band's bottom row first: the main plane.
     pub(crate) color: Vec<[u8; 4]>,
+    /// The front plane, as `color`; empty while the framebuffer has none.
+    pub(crate) front: Vec<[u8; 4]>,
     /// 24-bit depth in the low bits of a `u32`; empty when there is no depth buffer.
     pub(crate) depth: Vec<u32>,
     /// Clears not yet written.
@@ -36,6 +67,7 @@ pub struct Band {
 #[derive(Clone, Copy, Debug, Default)]
 struct DeferredClears {
     color: Deferred<[u8; 4]>,
+    front: Deferred<[u8; 4]>,
     depth: Deferred<u32>,
 }
 
@@ -109,6 +141,8 @@ pub struct Framebuffer {
     width: usize,
     height: usize,
     has_depth: bool,
+    /// Whether the bands hold a front plane.
+    has_front: bool,
     bands: Vec<Band>,
 }
 
@@ -121,6 +155,7 @@ impl Framebuffer {
                 let rows = BAND_ROWS.min(h - b * BAND_ROWS);
                 Band {
                     color: vec![[0, 0, 0, 0]; w * rows],
+                    front: Vec::new(),
                     depth: if has_depth {
                         vec![DEPTH_MAX; w * rows]
                     } else {
@@ -134,8 +169,72 @@ impl Framebuffer {
             width: w,
             height: h,
             has_depth,
+            has_front: false,
             bands,
         }
+    }
+
+    /// Whether there is a front plane.
+    pub fn has_front(&self) -> bool {
+        self.has_front
+    }
+
+    /// Makes the front plane a copy of the main plane (deferred clears included), making
+    /// one if there is none: what a swap does to a framebuffer that keeps its front.
+    pub fn copy_main_to_front(&mut self) {
+        for b in &mut self.bands {
+            if b.front.len() == b.color.len() {
+                b.front.copy_from_slice(&b.color);
+            } else {
+                b.front.clone_from(&b.color);
+            }
+            b.deferred.front = b.deferred.color;
+        }
+        self.has_front = true;
+    }
+
+    /// Makes a front plane from `xrgb` (`0x00RRGGBB` values, top row first, as
+    /// [`Framebuffer::to_xrgb_top_down`] gives; alpha 255), which must hold width x
+    /// height values (otherwise the main plane is copied).
+    pub fn set_front_from_xrgb(&mut self, xrgb: &[u32]) {
+        if xrgb.len() != self.width * self.height {
+            self.copy_main_to_front();
+            return;
+        }
+        let (w, h) = (self.width, self.height);
+        for (i, b) in self.bands.iter_mut().enumerate() {
+            b.front.clear();
+            let rows = b.color.len() / w;
+            for r in 0..rows {
+                let y = i * BAND_ROWS + r;
+                let src = &xrgb[(h - 1 - y) * w..(h - y) * w];
+                b.front.extend(
+                    src.iter()
+                        .map(|&p| [(p >> 16) as u8, (p >> 8) as u8, p as u8, 255]),
+                );
+            }
+            b.deferred.front = Deferred::default();
+        }
+        self.has_front = true;
+    }
+
+    /// Makes (or sets) the front plane all `rgba` (a deferred clear).
+    pub fn clear_front(&mut self, rgba: [u8; 4]) {
+        let w = self.width;
+        for b in &mut self.bands {
+            b.front.resize(b.color.len(), [0; 4]);
+            b.deferred.front = Deferred::whole(rgba, w);
+        }
+        self.has_front = true;
+    }
+
+    /// Gives up the front plane (its memory is kept for the next one).
+    pub fn drop_front(&mut self) {
+        for b in &mut self.bands {
+            b.front.clear();
+            b.deferred.front = Deferred::default();
+        }
+        self.has_front = false;
     }
 
     /// Width in pixels.
@@ -153,13 +252,18 @@ impl Framebuffer {
         self.has_depth
     }
 
-    /// Resizes, keeping nothing (the contents become black, depth 1.0). No-op if unchanged.
+    /// Resizes, keeping nothing (the contents become black, depth 1.0; a front plane stays,
+    /// black too). No-op if unchanged.
     pub fn resize(&mut self, width: u32, height: u32) {
         let (w, h) = (width.max(1) as usize, height.max(1) as usize);
         if (w, h) == (self.width, self.height) {
             return;
         }
+        let has_front = self.has_front;
         *self = Framebuffer::new(w as u32, h as u32, self.has_depth);
+        if has_front {
+            self.copy_main_to_front();
+        }
     }
 
     /// The number of bands.
@@ -220,9 +324,9 @@ impl Framebuffer {
 
     /// Whether no clear is deferred (the slices the accessors return are what was drawn).
     fn settled(&self) -> bool {
-        self.bands
-            .iter()
-            .all(|b| b.deferred.color.cols == 0 && b.deferred.depth.cols == 0)
+        self.bands.iter().all(|b| {
+            b.deferred.color.cols == 0 && b.deferred.front.cols == 0 && b.deferred.depth.cols == 0
+        })
     }
 
     /// The band holding row `y` and the row's pixel range in it.
@@ -232,13 +336,21 @@ impl Framebuffer {
         (&self.bands[y / BAND_ROWS], start..start + self.width)
     }
 
-    /// Calls `f` with the color of row `y` in pieces, left to right, as it is with the
-    /// deferred clears written: drawn pixels, or a clear value for so many pixels.
-    fn color_row_pieces(&self, y: usize, mut f: impl FnMut(Piece)) {
+    /// The plane actually read for `plane`: the main one when there is no front plane.
+    fn readable(&self, plane: Plane) -> Plane {
+        if self.has_front { plane } else { Plane::Main }
+    }
+
+    /// Calls `f` with the color of row `y` of `plane` in pieces, left to right, as it is
+    /// with the deferred clears written: drawn pixels, or a clear value for so many pixels.
+    fn color_row_pieces(&self, plane: Plane, y: usize, mut f: impl FnMut(Piece)) {
         let band = &self.bands[y / BAND_ROWS];
         let start = (y % BAND_ROWS) * self.width;
-        let row = &band.color[start..start + self.width];
-        let pending = band.deferred.color;
+        let (pixels, pending) = match self.readable(plane) {
+            Plane::Main => (&band.color, band.deferred.color),
+            Plane::Front => (&band.front, band.deferred.front),
+        };
+        let row = &pixels[start..start + self.width];
         if pending.cols == 0 {
             f(Piece::Pixels(row));
             return;
@@ -259,8 +371,17 @@ impl Framebuffer {
 
     /// Row `y` of the color buffer (bottom row 0). Panics if outside.
     pub fn color_row(&self, y: usize) -> &[[u8; 4]] {
+        self.plane_row(Plane::Main, y)
+    }
+
+    /// Row `y` of a color plane (the main one when there is no front plane). Panics if
+    /// outside.
+    pub fn plane_row(&self, plane: Plane, y: usize) -> &[[u8; 4]] {
         let (band, range) = self.row(y);
-        &band.color[range]
+        match self.readable(plane) {
+            Plane::Main => &band.color[range],
+            Plane::Front => &band.front[range],
+        }
     }
 
     /// Row `y` of the depth buffer (empty without one). Panics if outside.
@@ -274,10 +395,20 @@ impl Framebuffer {
 
     /// The whole color buffer, bottom row first (a copy).
     pub fn color_pixels(&self) -> Vec<[u8; 4]> {
+        self.plane_pixels(Plane::Main)
+    }
+
+    /// A whole color plane, bottom row first (a copy; the main plane when there is no
+    /// front plane).
+    pub fn plane_pixels(&self, plane: Plane) -> Vec<[u8; 4]> {
         debug_assert!(self.settled(), "pixels read with clears deferred");
+        let plane = self.readable(plane);
         self.bands
             .iter()
-            .flat_map(|b| b.color.iter().copied())
+            .flat_map(|b| match plane {
+                Plane::Main => b.color.iter().copied(),
+                Plane::Front => b.front.iter().copied(),
+            })
             .collect()
     }
 
@@ -304,9 +435,13 @@ impl Framebuffer {
 
     /// The whole color buffer as RGB8 rows, top row first (image-file order).
     pub fn to_rgb_top_down(&self) -> Vec<u8> {
+        self.plane_rgb_top_down(Plane::Main)
+    }
+
+    fn plane_rgb_top_down(&self, plane: Plane) -> Vec<u8> {
         let mut out = Vec::with_capacity(self.width * self.height * 3);
         for y in (0..self.height).rev() {
-            self.color_row_pieces(y, |piece| match piece {
+            self.color_row_pieces(plane, y, |piece| match piece {
                 Piece::Pixels(px) => {
                     for p in px {
                         out.extend_from_slice(&p[..3]);
@@ -325,11 +460,15 @@ impl Framebuffer {
     /// The whole color buffer as `0x00RRGGBB` values, top row first (what a window shows),
     /// into `out` (resized to fit).
     pub fn to_xrgb_top_down(&self, out: &mut Vec<u32>) {
+        self.plane_xrgb_top_down(Plane::Main, out)
+    }
+
+    fn plane_xrgb_top_down(&self, plane: Plane, out: &mut Vec<u32>) {
         out.clear();
         out.reserve(self.width * self.height);
         let xrgb = |p: &[u8; 4]| (u32::from(p[0]) << 16) | (u32::from(p[1]) << 8) | u32::from(p[2]);
         for y in (0..self.height).rev() {
-            self.color_row_pieces(y, |piece| match piece {
+            self.color_row_pieces(plane, y, |piece| match piece {
                 Piece::Pixels(px) => out.extend(px.iter().map(xrgb)),
                 Piece::Fill(p, n) => out.extend(std::iter::repeat_n(xrgb(&p), n)),
             });
@@ -338,10 +477,14 @@ impl Framebuffer {
 
     /// Writes the color buffer as a PNG (8-bit RGB) or, for a `.ppm` path, a binary PPM.
     pub fn write_image(&self, path: &Path) -> std::io::Result<()> {
+        self.write_plane_image(Plane::Main, path)
+    }
+
+    fn write_plane_image(&self, plane: Plane, path: &Path) -> std::io::Result<()> {
         let is_ppm = path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("ppm"));
-        let rgb = self.to_rgb_top_down();
+        let rgb = self.plane_rgb_top_down(plane);
         let file = std::fs::File::create(path)?;
         let mut w = std::io::BufWriter::new(file);
         if is_ppm {
@@ -367,11 +510,11 @@ enum Piece<'a> {
     Fill([u8; 4], usize),
 }
 
-/// A finished frame as it is shown or captured: the color buffer, deferred clears read as
+/// A finished frame as it is shown or captured: a color plane, deferred clears read as
 /// their value (nothing is written). Pixels for any other use come from a settled
 /// framebuffer.
 #[derive(Clone, Copy)]
-pub struct Frame<'a>(pub(crate) &'a Framebuffer);
+pub struct Frame<'a>(pub(crate) &'a Framebuffer, pub(crate) Plane);
 
 impl Frame<'_> {
     /// Width in pixels.
@@ -386,17 +529,17 @@ impl Frame<'_> {
 
     /// See [`Framebuffer::to_rgb_top_down`].
     pub fn to_rgb_top_down(&self) -> Vec<u8> {
-        self.0.to_rgb_top_down()
+        self.0.plane_rgb_top_down(self.1)
     }
 
     /// See [`Framebuffer::to_xrgb_top_down`].
     pub fn to_xrgb_top_down(&self, out: &mut Vec<u32>) {
-        self.0.to_xrgb_top_down(out)
+        self.0.plane_xrgb_top_down(self.1, out)
     }
 
     /// See [`Framebuffer::write_image`].
     pub fn write_image(&self, path: &Path) -> std::io::Result<()> {
-        self.0.write_image(path)
+        self.0.write_plane_image(self.1, path)
     }
 }
 
@@ -408,8 +551,10 @@ pub(crate) fn band_target(width: usize, height: usize, i: usize, b: &mut Band) -
         y0: y0 as i32,
         y1: (y0 + BAND_ROWS).min(height) as i32,
         color: &mut b.color,
+        other: &mut b.front,
         depth: &mut b.depth,
         deferred: &mut b.deferred,
+        front_selected: false,
     }
 }
 
@@ -422,13 +567,18 @@ pub struct Target<'a> {
     pub y0: i32,
     /// One past the last row.
     pub y1: i32,
-    /// Color of the rows.
+    /// Color of the rows in the plane drawn into (see [`Target::select`]).
     pub color: &'a mut [[u8; 4]],
+    /// Color of the rows in the other plane (empty without a front plane): drawing into
+    /// both planes ([`DrawPlanes::Both`]) writes `color` and this.
+    pub other: &'a mut [[u8; 4]],
     /// Depth of the rows (empty without a depth buffer).
     pub depth: &'a mut [u32],
     /// The band's clears not yet written: whatever draws must call
     /// [`Target::prepare`] for its pixels first.
     deferred: &'a mut DeferredClears,
+    /// Whether `color` is the front plane (and `other` the main one).
+    front_selected: bool,
 }
 
 impl Target<'_> {
@@ -438,11 +588,24 @@ impl Target<'_> {
         (y - self.y0) as usize * self.width + x as usize
     }
 
+    /// Makes `color` the plane `planes` draws into first (the main one for
+    /// [`DrawPlanes::Both`], `other` being the front). Without a front plane, the main
+    /// plane is drawn whatever `planes` says.
+    #[inline]
+    pub fn select(&mut self, planes: DrawPlanes) {
+        let front = planes == DrawPlanes::Front && !self.other.is_empty();
+        if front != self.front_selected {
+            std::mem::swap(&mut self.color, &mut self.other);
+            self.front_selected = front;
+        }
+    }
+
     /// Writes the deferred clears of the columns holding pixels `x0..=x1` (clamped to
     /// the row), so that those pixels can be drawn: the whole band's rows in them.
     #[inline]
     pub fn prepare(&mut self, x0: i32, x1: i32) {
-        let pending = self.deferred.color.cols | self.deferred.depth.cols;
+        let pending =
+            self.deferred.color.cols | self.deferred.front.cols | self.deferred.depth.cols;
         if pending == 0 {
             return;
         }
@@ -462,14 +625,29 @@ impl Target<'_> {
     /// Writes the deferred clears of the columns in `mask`.
     fn prepare_cols(&mut self, mask: u64) {
         let width = self.width;
-        self.deferred.color.write(self.color, mask, width);
+        let (main, front) = if self.front_selected {
+            (&mut *self.other, &mut *self.color)
+        } else {
+            (&mut *self.color, &mut *self.other)
+        };
+        self.deferred.color.write(main, mask, width);
+        if !front.is_empty() {
+            self.deferred.front.write(front, mask, width);
+        } else {
+            self.deferred.front.cols = 0;
+        }
         // (Without a depth buffer there is no depth clear to write.)
         self.deferred.depth.write(self.depth, mask, width);
     }
 
-    /// Clears the whole band's color to `rgba`, deferred.
+    /// Clears the whole band's color to `rgba` in the plane `color` is, deferred.
     pub fn defer_color_clear(&mut self, rgba: [u8; 4]) {
-        self.deferred.color = Deferred::whole(rgba, self.width);
+        let d = Deferred::whole(rgba, self.width);
+        if self.front_selected {
+            self.deferred.front = d;
+        } else {
+            self.deferred.color = d;
+        }
     }
 
     /// Clears the whole band's depth to `depth`, deferred (nothing without a depth buffer).

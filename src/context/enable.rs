@@ -2,6 +2,7 @@
 
 use super::Context;
 use crate::error::{GlError, GlResult};
+use crate::framebuffer::{DrawPlanes, Plane};
 use crate::gl_enums as gl;
 use crate::state::fragment::{CompareFunc, Rect};
 use crate::state::raster::{CullMode, PolygonMode};
@@ -253,36 +254,62 @@ impl Context {
         Ok(())
     }
 
-    fn color_buffer(&self, mode: u32) -> GlResult<u32> {
-        match mode {
-            gl::FRONT | gl::FRONT_LEFT | gl::LEFT | gl::FRONT_AND_BACK => Ok(mode),
-            gl::BACK | gl::BACK_LEFT if self.config.double_buffered => Ok(mode),
+    /// The planes a glDrawBuffer/glReadBuffer name selects in this context (GL 1.5 table
+    /// 4.4, with no right or aux buffers): None for GL_NONE. GL_FRONT, GL_FRONT_LEFT,
+    /// GL_BACK, GL_BACK_LEFT are one buffer; GL_LEFT and GL_FRONT_AND_BACK both (the one
+    /// front of a single-buffered context). GL_INVALID_OPERATION for a buffer the context
+    /// does not have, GL_INVALID_ENUM for a value that names none.
+    fn color_buffer(&self, mode: u32) -> GlResult<Option<DrawPlanes>> {
+        let double = self.config.double_buffered;
+        Ok(Some(match mode {
+            gl::FRONT | gl::FRONT_LEFT if double => DrawPlanes::Front,
+            gl::LEFT | gl::FRONT_AND_BACK if double => DrawPlanes::Both,
+            gl::FRONT | gl::FRONT_LEFT | gl::LEFT | gl::FRONT_AND_BACK => DrawPlanes::Main,
+            gl::BACK | gl::BACK_LEFT if double => DrawPlanes::Main,
             gl::BACK
             | gl::BACK_LEFT
             | gl::FRONT_RIGHT
             | gl::BACK_RIGHT
             | gl::RIGHT
-            | gl::AUX0..=gl::AUX3 => Err(GlError::InvalidOperation),
-            gl::NONE => Ok(mode),
-            _ => Err(GlError::InvalidEnum),
-        }
+            | gl::AUX0..=gl::AUX3 => return Err(GlError::InvalidOperation),
+            gl::NONE => return Ok(None),
+            _ => return Err(GlError::InvalidEnum),
+        }))
     }
 
-    /// `glDrawBuffer`: recorded. softgl keeps one color buffer per window: what is drawn
-    /// is what a swap shows.
+    /// `glDrawBuffer`: GL_BACK (the default when double-buffered) draws into the back
+    /// buffer, GL_FRONT into the front, GL_FRONT_AND_BACK (and GL_LEFT) into both (each
+    /// fragment depth-tested once), GL_NONE into no color buffer (depth is still
+    /// written). Errors as [`Context::read_buffer`]'s, and GL_BACK in a single-buffered
+    /// context is GL_INVALID_OPERATION.
     pub fn draw_buffer(&mut self, mode: u32) -> GlResult {
         self.outside_begin_end()?;
-        self.draw_buffer = self.color_buffer(mode)?;
+        let planes = self.color_buffer(mode)?;
+        self.draw_buffer = mode;
+        self.fragment.draw_planes = planes;
+        self.dirty();
+        if matches!(planes, Some(DrawPlanes::Front | DrawPlanes::Both)) {
+            self.need_front();
+        }
         Ok(())
     }
 
-    /// `glReadBuffer`: recorded, as glDrawBuffer.
+    /// `glReadBuffer`: the buffer glReadPixels reads. GL_FRONT (and GL_LEFT, the front
+    /// left buffer) or GL_BACK; GL_NONE and GL_FRONT_AND_BACK are GL_INVALID_ENUM.
     pub fn read_buffer(&mut self, mode: u32) -> GlResult {
         self.outside_begin_end()?;
         if mode == gl::NONE || mode == gl::FRONT_AND_BACK {
             return Err(GlError::InvalidEnum);
         }
-        self.read_buffer = self.color_buffer(mode)?;
+        let plane = match self.color_buffer(mode)? {
+            Some(DrawPlanes::Front | DrawPlanes::Both) => Plane::Front,
+            _ => Plane::Main,
+        };
+        self.read_buffer = mode;
+        self.read_plane = plane;
+        if plane == Plane::Front {
+            self.need_front();
+        }
         Ok(())
     }
 

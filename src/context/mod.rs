@@ -24,7 +24,7 @@ use std::collections::BTreeSet;
 use glam::{Vec3, Vec4};
 
 use crate::error::{GlError, GlResult};
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{DrawPlanes, Framebuffer, Plane};
 use crate::primitive::{Assembler, clip};
 use crate::raster::scene::Renderer;
 use crate::state::derived::Derived;
@@ -99,8 +99,30 @@ pub struct Context {
     pub(crate) unimplemented_caps: BTreeSet<u32>,
     warned: BTreeSet<u32>,
     pub(crate) hints: [u32; 5],
+    /// `GL_DRAW_BUFFER` as set (what it selects is `fragment.draw_planes`).
     pub(crate) draw_buffer: u32,
+    /// `GL_READ_BUFFER` as set.
     pub(crate) read_buffer: u32,
+    /// The plane glReadPixels reads.
+    pub(crate) read_plane: Plane,
+    /// Where a double-buffered context's front buffer is.
+    front: Front,
+}
+
+/// Where the front buffer of a double-buffered context is. A context that never selects
+/// the front keeps no copy of it: a swap costs nothing more than showing the back.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Front {
+    /// No front plane: the front is the back as it was at the last swap (`Some(n)`: the
+    /// renderer had then recorded n commands; the back is still exactly that while it has
+    /// recorded no more), or black before any swap (`None`: as made, or resized).
+    Shared { swapped_at: Option<u64> },
+    /// The framebuffer holds the front plane, kept up to date at each swap.
+    Separate {
+        /// Made from the back's content of the moment, which was not the front's (see
+        /// [`Context::front_is_approximate`]).
+        approximate: bool,
+    },
 }
 
 impl Context {
@@ -138,7 +160,115 @@ impl Context {
             hints: [crate::gl_enums::DONT_CARE; 5],
             draw_buffer: buffer,
             read_buffer: buffer,
+            read_plane: Plane::Main,
+            front: Front::Shared { swapped_at: None },
         }
+    }
+
+    /// Makes the front plane of a double-buffered context if it has none (glDrawBuffer
+    /// or glReadBuffer selected the front). It is exactly the front when nothing was
+    /// drawn since the last swap (a copy of the back) or before the first swap (black);
+    /// otherwise the back as it is now, and [`Context::front_is_approximate`] says so
+    /// (the window system may then supply the frame it shows, [`Context::set_front`]).
+    pub(crate) fn need_front(&mut self) {
+        if !self.config.double_buffered {
+            return;
+        }
+        let Front::Shared { swapped_at } = self.front else {
+            return;
+        };
+        let recorded = self.render.recorded();
+        let fb = self.render.sync();
+        let approximate = match swapped_at {
+            Some(n) => {
+                fb.copy_main_to_front();
+                n != recorded
+            }
+            None => {
+                fb.clear_front([0, 0, 0, 0]);
+                false
+            }
+        };
+        self.front = Front::Separate { approximate };
+    }
+
+    /// Whether the front plane was made from the back's content of the moment rather than
+    /// from what the front held (the front was selected after drawing into the back
+    /// since the last swap; until the next swap, its pixels not drawn since are the
+    /// back's of that moment).
+    pub fn front_is_approximate(&self) -> bool {
+        self.front == Front::Separate { approximate: true }
+    }
+
+    /// Sets the front plane, made approximately (see [`Context::front_is_approximate`]),
+    /// from the frame the window system shows: `xrgb` as
+    /// [`crate::framebuffer::Frame::to_xrgb_top_down`] gives, of the framebuffer's size
+    /// (otherwise nothing changes). Afterwards the front is exact.
+    pub fn set_front(&mut self, xrgb: &[u32]) {
+        if !self.front_is_approximate()
+            || xrgb.len() != (self.render.width() * self.render.height()) as usize
+        {
+            return;
+        }
+        self.render.sync().set_front_from_xrgb(xrgb);
+        self.front = Front::Separate { approximate: false };
+    }
+
+    /// The buffer swap of a double-buffered context (glutSwapBuffers), after everything
+    /// drawn is rasterized: the back becomes the front, and the back keeps its content
+    /// (as Mesa's llvmpipe does; GL leaves it undefined). Nothing is copied unless the
+    /// context keeps a front plane because its draw or read buffer selects the front;
+    /// otherwise the front is known to be the back as of this swap. Single-buffered: only
+    /// the rasterization.
+    pub fn swap_buffers(&mut self) {
+        self.render.finish();
+        if !self.config.double_buffered {
+            return;
+        }
+        let recorded = self.render.recorded();
+        let uses_front = matches!(
+            self.fragment.draw_planes,
+            Some(DrawPlanes::Front | DrawPlanes::Both)
+        ) || self.read_plane == Plane::Front;
+        let fb = self.render.drawn();
+        if uses_front {
+            fb.copy_main_to_front();
+            self.front = Front::Separate { approximate: false };
+        } else {
+            fb.drop_front();
+            self.front = Front::Shared {
+                swapped_at: Some(recorded),
+            };
+        }
+    }
+
+    /// The frame a window shows now: the front buffer (the back as of the last swap
+    /// while the context keeps no front plane) of a double-buffered context, the one
+    /// buffer of a single-buffered one.
+    pub fn shown_frame(&mut self) -> crate::framebuffer::Frame<'_> {
+        match self.front {
+            Front::Separate { .. } => self.render.plane_frame(Plane::Front),
+            Front::Shared { .. } => self.render.frame(),
+        }
+    }
+
+    /// The front buffer of a double-buffered context that keeps one (its draw or read
+    /// buffer selects the front), to show at glFlush/glFinish.
+    pub fn front_frame(&mut self) -> Option<crate::framebuffer::Frame<'_>> {
+        match self.front {
+            Front::Separate { .. } => Some(self.render.plane_frame(Plane::Front)),
+            Front::Shared { .. } => None,
+        }
+    }
+
+    /// Whether glDrawBuffer selects the front buffer of a double-buffered context (alone
+    /// or with the back): what is drawn then shows at glFlush/glFinish.
+    pub fn draws_to_front(&self) -> bool {
+        self.config.double_buffered
+            && matches!(
+                self.fragment.draw_planes,
+                Some(DrawPlanes::Front | DrawPlanes::Both)
+            )
     }
 
     /// The framebuffer, with everything drawn so far rasterized into it.
@@ -172,11 +302,15 @@ impl Context {
         self.config
     }
 
-    /// Resizes the framebuffer (a window resize). GL state, including the viewport, is kept.
+    /// Resizes the framebuffer (a window resize). GL state, including the viewport, is
+    /// kept; both color buffers become black.
     pub fn resize(&mut self, width: u32, height: u32) {
         self.config.width = width.max(1);
         self.config.height = height.max(1);
         self.render.resize(width, height);
+        if let Front::Shared { .. } = self.front {
+            self.front = Front::Shared { swapped_at: None };
+        }
         self.derived.dirty = true;
     }
 
@@ -262,5 +396,7 @@ impl Context {
     }
 }
 
+#[cfg(test)]
+mod buffer_tests;
 #[cfg(test)]
 mod tests;

@@ -143,6 +143,7 @@ impl Context {
         if out.len() < l.total {
             return Err(GlError::InvalidValue);
         }
+        let plane = self.read_plane;
         let fb = self.render.sync();
         let (fw, fh) = (fb.width() as i64, fb.height() as i64);
         let swap = self.pack.swap_bytes;
@@ -161,7 +162,7 @@ impl Context {
                 let mut values = [0f64; 4];
                 match src {
                     Source::Color(comps) => {
-                        let p = fb.pixel(sx as u32, sy as u32);
+                        let p = fb.plane_row(plane, sy as usize)[sx as usize];
                         for (i, &c) in comps.iter().enumerate() {
                             values[i] = if c == 4 {
                                 ((p[0] as f64 + p[1] as f64 + p[2] as f64) / 255.0).min(1.0)
@@ -234,7 +235,8 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         self.validate();
-        let color = (mask & gl::COLOR_BUFFER_BIT != 0)
+        // (glDrawBuffer(GL_NONE): no color buffer to clear.)
+        let color = (mask & gl::COLOR_BUFFER_BIT != 0 && self.fragment.draw_planes.is_some())
             .then(|| fragment::to_unorm8x4(glam::Vec4::from_array(self.fragment.clear_color)));
         let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.render.has_depth())
             .then(|| fragment::to_depth24(self.fragment.clear_depth));

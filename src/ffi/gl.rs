@@ -710,9 +710,11 @@ entry! {
     }
     fn glDrawBuffer(mode: u32) {
         call(|c| c.draw_buffer(mode));
+        super::glut::front_from_window();
     }
     fn glReadBuffer(mode: u32) {
         call(|c| c.read_buffer(mode));
+        super::glut::front_from_window();
     }
     fn glPolygonMode(face: u32, mode: u32) {
         call(|c| c.polygon_mode(face, mode));

@@ -296,10 +296,10 @@ fn set_callback(name: &str, f: impl FnOnce(&mut CCallbacks)) {
     }
 }
 
-/// Writes window `window`'s current frame to `path`.
+/// Writes window `window`'s current frame (what it shows: the front buffer) to `path`.
 fn write_frame(window: i32, path: &std::path::Path) -> Result<(), String> {
     set_current(window);
-    let result = with_ctx(|ctx| Some(ctx.frame().write_image(path)));
+    let result = with_ctx(|ctx| Some(ctx.shown_frame().write_image(path)));
     match result {
         Some(Ok(())) => Ok(()),
         Some(Err(e)) => Err(format!("cannot write {}: {e}", path.display())),
@@ -354,6 +354,18 @@ pub(crate) fn frame_end(kind: FrameEnd) {
     if super::softgl::is_current() {
         return; // a softgl offscreen context's glFlush: no window's frame
     }
+    if kind == FrameEnd::Flush && with_state(|s| s.glut.shows_at_flush()) {
+        // What a double-buffered window's program draws into the front shows at once:
+        // at its glFlush/glFinish (no frame is counted; frames end at swaps).
+        with_ctx(|c| {
+            if c.draws_to_front()
+                && let Some(front) = c.front_frame()
+            {
+                with_state(|s| s.glut.present(front));
+            }
+        });
+        return;
+    }
     // Without a window there is no context and no frame (GL calls made before
     // glutCreateWindow do nothing).
     if !with_state(|s| s.glut.ends_frame(kind)) {
@@ -367,6 +379,25 @@ pub(crate) fn frame_end(kind: FrameEnd) {
         write_capture(&c);
         CAPTURED.set(true);
     }
+}
+
+/// After glDrawBuffer/glReadBuffer first selected the front buffer of a double-buffered
+/// window that had drawn into its back since the last swap: the front is made from the
+/// frame the window shows, where the window system keeps one (a real window), instead of
+/// the back's content of the moment.
+pub(crate) fn front_from_window() {
+    if super::softgl::is_current() {
+        return;
+    }
+    with_ctx(|c| {
+        if c.front_is_approximate() {
+            with_state(|s| {
+                if let Some(shown) = s.glut.shown_pixels() {
+                    c.set_front(shown);
+                }
+            });
+        }
+    });
 }
 
 /// Removes GLUT's own command-line options from argv (as GLUT does), applying -geometry.
@@ -780,7 +811,11 @@ entry! {
     }
     fn glutSwapBuffers() {
         resume_current_window(); // swaps the window's buffers, not a softgl context's
-        call(|c| c.finish());
+        call(|c| {
+            let r = c.finish();
+            c.swap_buffers();
+            r
+        });
         frame_end(FrameEnd::Swap);
     }
     fn glutGet(what: u32) -> c_int {

@@ -1,7 +1,7 @@
 //! Per-fragment operations (GL 1.5 chapter 4, in order): scissor (folded into the raster
 //! bounds), depth test, then the masked write of the color, after the color sum's clamp.
 
-use crate::framebuffer::{DEPTH_MAX, Target};
+use crate::framebuffer::{DEPTH_MAX, DrawPlanes, Target};
 use crate::raster::RasterOps;
 
 /// Converts a color channel in [0, 1] (clamped here) to 8 bits, rounding to nearest with
@@ -69,15 +69,25 @@ pub fn depth_test(fb: &mut Target, ops: &RasterOps, idx: usize, z: u32) -> bool 
     true
 }
 
-/// Writes a color to pixel `idx` through the color mask.
+/// Writes a color to pixel `idx` through the color mask, in the plane drawn into, and in
+/// the other one too when drawing into both.
 #[inline(always)]
 pub fn write_color(fb: &mut Target, ops: &RasterOps, idx: usize, rgba: [u8; 4]) {
-    let dst = &mut fb.color[idx];
-    if ops.color_mask == [true; 4] {
+    masked_write(&mut fb.color[idx], ops.color_mask, rgba);
+    if ops.planes == DrawPlanes::Both
+        && let Some(dst) = fb.other.get_mut(idx)
+    {
+        masked_write(dst, ops.color_mask, rgba);
+    }
+}
+
+#[inline(always)]
+fn masked_write(dst: &mut [u8; 4], mask: [bool; 4], rgba: [u8; 4]) {
+    if mask == [true; 4] {
         *dst = rgba;
     } else {
         for c in 0..4 {
-            if ops.color_mask[c] {
+            if mask[c] {
                 dst[c] = rgba[c];
             }
         }

@@ -985,6 +985,24 @@ impl<W: WindowCallbacks> Glut<W> {
         }
     }
 
+    /// Whether a glFlush/glFinish may show the current window's front buffer: a
+    /// double-buffered window in a window system (headless, frames are only captured, at
+    /// swaps).
+    pub fn shows_at_flush(&self) -> bool {
+        self.backend.is_some()
+            && self
+                .current_window()
+                .is_some_and(|w| w.mode & GLUT_DOUBLE != 0)
+    }
+
+    /// The frame the current window shows, as `0x00RRGGBB` values top row first, if it
+    /// shows one (a real window that has shown a frame).
+    pub fn shown_pixels(&self) -> Option<&[u32]> {
+        self.backend.as_ref()?;
+        let w = self.current_window()?;
+        (!w.frame.is_empty()).then_some(&w.frame[..])
+    }
+
     /// Shows a finished frame of the current window (headless: nothing to show).
     pub fn present(&mut self, fb: crate::framebuffer::Frame) {
         let id = self.current;

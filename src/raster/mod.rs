@@ -9,6 +9,7 @@ pub mod point;
 pub mod scene;
 pub mod triangle;
 
+use crate::framebuffer::DrawPlanes;
 use crate::state::fragment::CompareFunc;
 
 /// A vertex in window coordinates (y up, pixel centers at .5).
@@ -35,8 +36,10 @@ pub struct RasterOps {
     pub depth_func: CompareFunc,
     /// Whether depth is written (only when the test runs).
     pub depth_write: bool,
-    /// Color channel write mask.
+    /// Color channel write mask (all false for glDrawBuffer(GL_NONE)).
     pub color_mask: [bool; 4],
+    /// The color planes written.
+    pub planes: DrawPlanes,
     /// Pixels that may be touched: [x0, y0, x1, y1), the framebuffer and the scissor box.
     pub bounds: [i32; 4],
     /// Smooth shading (otherwise colors are already the provoking vertex's).
@@ -63,6 +66,7 @@ impl Default for RasterOps {
             depth_func: CompareFunc::Always,
             depth_write: false,
             color_mask: [true; 4],
+            planes: DrawPlanes::Main,
             bounds: [0, 0, 0, 0],
             smooth: true,
             point_size: 1.0,

@@ -19,7 +19,7 @@ use std::time::{Duration, Instant};
 
 use super::{RasterOps, RasterVertex, line, point, triangle};
 use crate::fragment;
-use crate::framebuffer::{Band, Frame, Framebuffer, Target, band_target};
+use crate::framebuffer::{Band, DrawPlanes, Frame, Framebuffer, Plane, Target, band_target};
 
 pub use crate::framebuffer::BAND_ROWS;
 
@@ -230,6 +230,8 @@ pub struct Renderer {
     /// doubling with each scene sent, up to [`MAX_COMMANDS`]. The worker, idle after a
     /// sync, starts drawing soon, and then has the next scene before it is done.
     limit: usize,
+    /// Commands recorded so far (see [`Renderer::recorded`]).
+    recorded: u64,
 }
 
 /// The commands of the first scene sent after a sync (see `Renderer::limit`).
@@ -413,6 +415,7 @@ impl Renderer {
             worker: (threads > 1).then(|| Worker::spawn(threads)),
             threads,
             limit: first_scene(threads),
+            recorded: 0,
         }
     }
 
@@ -451,6 +454,7 @@ impl Renderer {
 
     /// Records a command (see [`Scene::push`]); a full scene goes to the worker first.
     pub fn record(&mut self, command: Command, ops: &RasterOps, y_min: f32, y_max: f32) {
+        self.recorded += 1;
         // Full, or the worker has run out of scenes (checked every 128 commands).
         let n = self.scene.entries.len();
         if n >= self.limit || (n >= FIRST_SCENE && n.is_multiple_of(128) && self.worker_idle()) {
@@ -562,9 +566,20 @@ impl Renderer {
     }
 
     /// Rasterizes everything recorded and returns the frame to show (cheaper than
-    /// [`Renderer::sync`]: clears still deferred stay so).
+    /// [`Renderer::sync`]: clears still deferred stay so): the main plane.
     pub fn frame(&mut self) -> Frame<'_> {
-        Frame(self.drawn())
+        self.plane_frame(Plane::Main)
+    }
+
+    /// [`Renderer::frame`] of a color plane (the main one when there is no front plane).
+    pub fn plane_frame(&mut self, plane: Plane) -> Frame<'_> {
+        Frame(self.drawn(), plane)
+    }
+
+    /// How many commands have been recorded since the renderer was made (to tell whether
+    /// anything was drawn between two moments).
+    pub fn recorded(&self) -> u64 {
+        self.recorded
     }
 
     /// Rasterizes everything recorded (glFinish: clears may stay deferred, which no one
@@ -573,8 +588,9 @@ impl Renderer {
         self.drawn();
     }
 
-    /// Rasterizes everything recorded (clears may stay deferred).
-    fn drawn(&mut self) -> &mut Framebuffer {
+    /// Rasterizes everything recorded (clears may stay deferred) and returns the
+    /// framebuffer.
+    pub(crate) fn drawn(&mut self) -> &mut Framebuffer {
         self.wait();
         self.limit = first_scene(self.threads);
         let fb = self
@@ -805,6 +821,7 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
     for &i in bin {
         let e = &entries[i as usize];
         let o = &ops[e.ops as usize];
+        t.select(o.planes);
         if let Some((x0, x1)) = x_extent(&e.command, o) {
             t.prepare(x0, x1);
         }
@@ -812,6 +829,18 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
             Command::Triangle(v) => triangle::draw(t, o, [&v[0], &v[1], &v[2]]),
             Command::Line(v) => line::draw(t, o, &v[0], &v[1]),
             Command::Point(v) => point::draw(t, o, v),
+            Command::Clear { color, depth } if o.planes == DrawPlanes::Both => {
+                // Each plane's color (the depth is cleared once).
+                let one = RasterOps {
+                    planes: DrawPlanes::Main,
+                    ..*o
+                };
+                fragment::clear(t, &one, *color, *depth);
+                if color.is_some() && !t.other.is_empty() {
+                    t.select(DrawPlanes::Front);
+                    fragment::clear(t, &one, *color, None);
+                }
+            }
             Command::Clear { color, depth } => fragment::clear(t, o, *color, *depth),
         }
     }

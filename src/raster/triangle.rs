@@ -379,10 +379,10 @@ const NO_DEPTH: u8 = 8;
 
 /// Picks the span routine for the state, once per triangle: straight-line code for every
 /// depth function with and without depth writes, with and without perspective
-/// correction; the general routine (any color mask) otherwise. Each is tested against the
+/// correction; the general routine (any color mask, both color planes) otherwise. Each is tested against the
 /// general one.
 fn choose_span(ops: &RasterOps, perspective: bool) -> SpanFn {
-    if ops.color_mask != [true; 4] {
+    if ops.color_mask != [true; 4] || ops.planes == crate::framebuffer::DrawPlanes::Both {
         return if perspective {
             span_general::<true>
         } else {

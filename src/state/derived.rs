@@ -177,7 +177,12 @@ impl Derived {
             },
             depth_write: depth_on && fragment.depth_mask,
             depth_test: depth_on,
-            color_mask: fragment.color_mask,
+            color_mask: if fragment.draw_planes.is_some() {
+                fragment.color_mask
+            } else {
+                [false; 4]
+            },
+            planes: fragment.draw_planes.unwrap_or_default(),
             bounds,
             smooth: raster.smooth,
             point_size: raster.point_size,

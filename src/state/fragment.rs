@@ -1,5 +1,7 @@
 //! Per-fragment operation state and clear values (GL 1.5 spec, sections 4.1-4.2).
 
+use crate::framebuffer::DrawPlanes;
+
 /// A depth (or any) comparison function, without GL enums.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CompareFunc {
@@ -72,6 +74,8 @@ pub struct FragmentState {
     pub clear_color: [f32; 4],
     /// `GL_DEPTH_CLEAR_VALUE`
     pub clear_depth: f64,
+    /// The color planes `GL_DRAW_BUFFER` selects (None: `GL_NONE`, no color is written).
+    pub draw_planes: Option<DrawPlanes>,
 }
 
 impl FragmentState {
@@ -92,6 +96,7 @@ impl FragmentState {
             dither: true,
             clear_color: [0.0; 4],
             clear_depth: 1.0,
+            draw_planes: Some(DrawPlanes::Main),
         }
     }
 }
