@@ -38,6 +38,7 @@ const EXAMPLES: &[&str] = &[
     "depth_funcs",
     "flat_provoking",
     "four_spheres",
+    "front_back",
     "glut_shapes",
     "light_sphere",
     "local_viewer_separate_specular",
@@ -53,6 +54,17 @@ const EXAMPLES: &[&str] = &[
 
 fn source(name: &str) -> PathBuf {
     common::repo().join("c_examples").join(format!("{name}.c"))
+}
+
+/// The frame a program's picture is captured at: the N of a `CAPTURE_FRAME=N` in its
+/// source (as `scripts/mesa-reference/render.sh` reads it), else 1.
+fn capture_frame(name: &str) -> String {
+    let text = std::fs::read_to_string(source(name)).expect("reading the example");
+    text.split("CAPTURE_FRAME=")
+        .nth(1)
+        .map(|rest| rest.chars().take_while(char::is_ascii_digit).collect())
+        .filter(|n: &String| !n.is_empty())
+        .unwrap_or_else(|| "1".to_string())
 }
 
 fn reference(name: &str) -> PathBuf {
@@ -92,7 +104,15 @@ fn check_example(name: &str, headers: Headers) {
         Headers::System => compile_with_system_headers(&source(name), &exe),
     }
     let out = dir.join("out.png");
-    let run = common::run_headless(&exe, &dir, &[("SOFTGL_CAPTURE", out.to_str().unwrap())]);
+    let frame = capture_frame(name);
+    let run = common::run_headless(
+        &exe,
+        &dir,
+        &[
+            ("SOFTGL_CAPTURE", out.to_str().unwrap()),
+            ("SOFTGL_CAPTURE_FRAME", &frame),
+        ],
+    );
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert!(
         run.status.success(),
@@ -164,9 +184,9 @@ macro_rules! example_tests {
 mod ours {
     example_tests!(super::Headers::Ours;
         aligned, attribute_forms, clipping, color_material, culling, depth_funcs, flat_provoking,
-        four_spheres, glut_shapes, light_sphere, local_viewer_separate_specular, matrix_stack,
-        normalize, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
-        wire_shapes,
+        four_spheres, front_back, glut_shapes, light_sphere, local_viewer_separate_specular,
+        matrix_stack, normalize, primitives, scissor_colormask, single_buffer, spot_attenuation,
+        two_sided, wire_shapes,
     );
 }
 
@@ -174,9 +194,9 @@ mod ours {
 mod system_headers {
     example_tests!(super::Headers::System;
         aligned, attribute_forms, clipping, color_material, culling, depth_funcs, flat_provoking,
-        four_spheres, glut_shapes, light_sphere, local_viewer_separate_specular, matrix_stack,
-        normalize, primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided,
-        wire_shapes,
+        four_spheres, front_back, glut_shapes, light_sphere, local_viewer_separate_specular,
+        matrix_stack, normalize, primitives, scissor_colormask, single_buffer, spot_attenuation,
+        two_sided, wire_shapes,
     );
 }
 

@@ -9,7 +9,8 @@
 #   --driver NAME     Gallium driver: llvmpipe (default) or softpipe
 #   --out DIR         where the PNGs go; default tests/ref for llvmpipe and
 #                     target/mesa-reference/<driver> for any other driver
-#   --frame N         capture the N-th frame (SOFTGL_CAPTURE_FRAME, default 1)
+#   --frame N         capture the N-th frame (SOFTGL_CAPTURE_FRAME); default: the N of a
+#                     `CAPTURE_FRAME=N` in the program's source, else 1
 #   --keep            keep the build folder (target/mesa-reference/build)
 #
 #   scripts/mesa-reference/render.sh --driver softpipe
@@ -29,7 +30,7 @@ repo="$(cd "$here/../.." && pwd)"
 
 driver=llvmpipe
 out=""
-frame=1
+frame=""
 keep=0
 names=()
 while [ $# -gt 0 ]; do
@@ -41,7 +42,7 @@ while [ $# -gt 0 ]; do
         --frame) frame="$2"; shift 2 ;;
         --frame=*) frame="${1#*=}"; shift ;;
         --keep) keep=1; shift ;;
-        -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
         -*) echo "render.sh: unknown option $1" >&2; exit 2 ;;
         *) names+=("$1"); shift ;;
     esac
@@ -58,7 +59,8 @@ if [ -z "${SOFTGL_REF_IN_XVFB:-}" ]; then
     for tool in xvfb-run Xvfb cc; do
         command -v "$tool" >/dev/null || { echo "render.sh: $tool is missing (apt-get install xvfb xauth build-essential)" >&2; exit 2; }
     done
-    args=(--driver "$driver" --out "$out" --frame "$frame")
+    args=(--driver "$driver" --out "$out")
+    [ -n "$frame" ] && args+=(--frame "$frame")
     [ "$keep" = 1 ] && args+=(--keep)
     SOFTGL_REF_IN_XVFB=1 exec xvfb-run -a -s "-screen 0 1280x1024x24 -nolisten tcp" \
         bash "$0" "${args[@]}" ${names[@]+"${names[@]}"}
@@ -82,7 +84,6 @@ fi
 
 export LIBGL_ALWAYS_SOFTWARE=1
 export GALLIUM_DRIVER="$driver"
-export SOFTGL_CAPTURE_FRAME="$frame"
 unset MESA_GL_VERSION_OVERRIDE || true
 
 fail=0
@@ -99,7 +100,12 @@ for n in "${names[@]}"; do
     rm -f "$png"
     log="$build/$name.log"
     status=0
-    ( cd "$build" && SOFTGL_REF_OUT="$png" LD_PRELOAD="$shim_so" timeout 30 "$exe" ) >"$log" 2>&1 || status=$?
+    n_frame="$frame"
+    if [ -z "$n_frame" ]; then
+        n_frame="$(grep -m1 -oE 'CAPTURE_FRAME=[0-9]+' "$src" | cut -d= -f2 || true)"
+        n_frame="${n_frame:-1}"
+    fi
+    ( cd "$build" && SOFTGL_CAPTURE_FRAME="$n_frame" SOFTGL_REF_OUT="$png" LD_PRELOAD="$shim_so" timeout 30 "$exe" ) >"$log" 2>&1 || status=$?
     if [ "$status" -ne 0 ] || [ ! -s "$png" ]; then
         echo "render.sh: $name: FAILED (exit $status)" >&2
         sed 's/^/    /' "$log" >&2
