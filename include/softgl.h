@@ -57,8 +57,9 @@
 
 /**
  * Flag: double-buffered, for code written for double-buffered windows (GL_DOUBLEBUFFER is
- * true, GL_DRAW_BUFFER and GL_READ_BUFFER start as GL_BACK). There is one color buffer,
- * which softgl_read_rgba reads either way.
+ * true, GL_DRAW_BUFFER and GL_READ_BUFFER start as GL_BACK). The back and the front are
+ * separate color buffers (glDrawBuffer and glReadBuffer select them; there is no swap),
+ * and softgl_read_rgba and softgl_write_image read the back.
  */
 #define SOFTGL_DOUBLE 2
 
@@ -119,17 +120,18 @@ void softgl_context_destroy(SoftglContext *ctx);
 int softgl_context_resize(SoftglContext *ctx, int width, int height);
 
 /**
- * Copies the color buffer into `dst` as RGBA8, 4 bytes a pixel, top row first (the
- * order of image files; glReadPixels gives the bottom row first), rows not padded.
+ * Copies the color buffer (the back of a SOFTGL_DOUBLE context) into `dst` as RGBA8,
+ * 4 bytes a pixel, top row first (the order of image files; glReadPixels gives the
+ * bottom row first), rows not padded.
  * `len` is the size of `dst`, at least width * height * 4. The context need not be
  * current. Returns the bytes written, or -1 (writing nothing) on failure.
  */
 int softgl_read_rgba(SoftglContext *ctx, unsigned char *dst, size_t len);
 
 /**
- * Writes the color buffer to `path` as a binary PPM if the name ends in ".ppm" (any
- * case), else as a PNG (8-bit RGB). The context need not be current. Returns 1 on
- * success, 0 on failure.
+ * Writes the color buffer (the back of a SOFTGL_DOUBLE context) to `path` as a binary
+ * PPM if the name ends in ".ppm" (any case), else as a PNG (8-bit RGB). The context
+ * need not be current. Returns 1 on success, 0 on failure.
  */
 int softgl_write_image(SoftglContext *ctx, const char *path);
 

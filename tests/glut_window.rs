@@ -17,6 +17,9 @@
 //! * `timers_animate_a_real_window_on_the_wall_clock`: a timer animation keeps drawing in a
 //!   real window.
 //! * `a_window_after_glut_exit_and_glut_init_is_real`: the window system survives glutExit.
+//! * `drawing_into_the_front_shows_at_glflush`: a double-buffered window shows what is
+//!   drawn into its front buffer at glFlush, never the back without a swap; a front
+//!   selected after drawing into the back is the frame the window shows.
 mod common;
 #[path = "common/compare.rs"]
 mod compare;
@@ -570,4 +573,55 @@ fn a_window_after_glut_exit_and_glut_init_is_real() {
     let win = Running::launch(&exe, &["reinit"], &dir, x.display(), "again", Stdio::null());
     let shot = win.settled();
     assert_eq!((shot.width, shot.height), (50, 40));
+}
+
+/// `tests/c/front_window.c`: what is drawn into the front of a double-buffered window shows
+/// at glFlush; the back shows only at a swap; a front selected after drawing into the back
+/// (since the swap) is made from the frame the window shows.
+#[test]
+fn drawing_into_the_front_shows_at_glflush() {
+    let x = common::Xvfb::start();
+    let (dir, exe) = build(
+        "front_window",
+        &common::repo().join("tests/c/front_window.c"),
+    );
+    let win = Running::start(&exe, &dir, x.display(), "front_window");
+    let px = |shot: &xwd::Image, x: usize, y: usize| shot.pixels[y * shot.width + x] & 0xFF_FFFF;
+    let wait_for = |what: &str, ok: &dyn Fn(&xwd::Image) -> bool| {
+        let deadline = Instant::now() + Duration::from_secs(30);
+        loop {
+            let shot = win.shot();
+            if (shot.width, shot.height) == (60, 40) && ok(&shot) {
+                return shot;
+            }
+            assert!(
+                Instant::now() < deadline,
+                "the window never showed {what}: (5, 20) {:06x}, (45, 20) {:06x}, (5, 5) {:06x}",
+                px(&shot, 5, 20),
+                px(&shot, 45, 20),
+                px(&shot, 5, 5)
+            );
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    };
+    // The front's green left half at glFlush; the blue back (flushed, not swapped) never.
+    wait_for("green | red", &|s| {
+        px(s, 5, 20) == 0x00FF00 && px(s, 45, 20) == 0xFF0000
+    });
+    std::thread::sleep(Duration::from_millis(500));
+    let shot = win.shot();
+    assert_eq!((px(&shot, 5, 20), px(&shot, 45, 20)), (0x00FF00, 0xFF0000));
+    win.xdo(&["key", "--window", &win.window, "s"]);
+    wait_for("cyan", &|s| {
+        px(s, 5, 20) == 0x00FFFF && px(s, 45, 20) == 0x00FFFF
+    });
+    win.xdo(&["key", "--window", &win.window, "f"]);
+    // (5, 5) is in the top-left 10x10 corner (window rows top first).
+    let shot = wait_for("the white corner", &|s| px(s, 5, 5) == 0xFFFFFF);
+    assert_eq!(
+        px(&shot, 45, 20),
+        0x00FFFF,
+        "the front is the shown frame, not the back"
+    );
+    assert_eq!(px(&shot, 15, 5), 0x00FFFF);
 }

@@ -253,22 +253,12 @@ impl Context {
     }
 
     /// The front buffer of a double-buffered context that keeps one (its draw or read
-    /// buffer selects the front), to show at glFlush/glFinish.
+    /// buffer has selected the front since the last swap), to show at glFlush/glFinish.
     pub fn front_frame(&mut self) -> Option<crate::framebuffer::Frame<'_>> {
         match self.front {
             Front::Separate { .. } => Some(self.render.plane_frame(Plane::Front)),
             Front::Shared { .. } => None,
         }
-    }
-
-    /// Whether glDrawBuffer selects the front buffer of a double-buffered context (alone
-    /// or with the back): what is drawn then shows at glFlush/glFinish.
-    pub fn draws_to_front(&self) -> bool {
-        self.config.double_buffered
-            && matches!(
-                self.fragment.draw_planes,
-                Some(DrawPlanes::Front | DrawPlanes::Both)
-            )
     }
 
     /// The framebuffer, with everything drawn so far rasterized into it.

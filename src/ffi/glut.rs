@@ -355,12 +355,11 @@ pub(crate) fn frame_end(kind: FrameEnd) {
         return; // a softgl offscreen context's glFlush: no window's frame
     }
     if kind == FrameEnd::Flush && with_state(|s| s.glut.shows_at_flush()) {
-        // What a double-buffered window's program draws into the front shows at once:
-        // at its glFlush/glFinish (no frame is counted; frames end at swaps).
+        // What a double-buffered window's program draws into the front shows at once: at
+        // its glFlush/glFinish, when the context keeps a front buffer (no frame is
+        // counted; frames end at swaps).
         with_ctx(|c| {
-            if c.draws_to_front()
-                && let Some(front) = c.front_frame()
-            {
+            if let Some(front) = c.front_frame() {
                 with_state(|s| s.glut.present(front));
             }
         });

@@ -72,8 +72,9 @@ pub struct SoftglContext {
 /// Flag: a 24-bit depth buffer.
 pub const SOFTGL_DEPTH: c_uint = 0x1;
 /// Flag: double-buffered, for code written for double-buffered windows (GL_DOUBLEBUFFER is
-/// true, GL_DRAW_BUFFER and GL_READ_BUFFER start as GL_BACK). There is one color buffer,
-/// which softgl_read_rgba reads either way.
+/// true, GL_DRAW_BUFFER and GL_READ_BUFFER start as GL_BACK). The back and the front are
+/// separate color buffers (glDrawBuffer and glReadBuffer select them; there is no swap),
+/// and softgl_read_rgba and softgl_write_image read the back.
 pub const SOFTGL_DOUBLE: c_uint = 0x2;
 /// Flag: destination alpha (GL_ALPHA_BITS is 8; otherwise 0 and alpha reads as 255).
 pub const SOFTGL_ALPHA: c_uint = 0x4;
@@ -394,8 +395,9 @@ entry! {
         done("softgl_context_resize", r)
     }
 
-    /// Copies the color buffer into `dst` as RGBA8, 4 bytes a pixel, top row first (the
-    /// order of image files; glReadPixels gives the bottom row first), rows not padded.
+    /// Copies the color buffer (the back of a SOFTGL_DOUBLE context) into `dst` as RGBA8,
+    /// 4 bytes a pixel, top row first (the order of image files; glReadPixels gives the
+    /// bottom row first), rows not padded.
     /// `len` is the size of `dst`, at least width * height * 4. The context need not be
     /// current. Returns the bytes written, or -1 (writing nothing) on failure.
     fn softgl_read_rgba(ctx: *mut SoftglContext, dst: *mut c_uchar, len: usize) -> c_int {
@@ -408,9 +410,9 @@ entry! {
         }
     }
 
-    /// Writes the color buffer to `path` as a binary PPM if the name ends in ".ppm" (any
-    /// case), else as a PNG (8-bit RGB). The context need not be current. Returns 1 on
-    /// success, 0 on failure.
+    /// Writes the color buffer (the back of a SOFTGL_DOUBLE context) to `path` as a binary
+    /// PPM if the name ends in ".ppm" (any case), else as a PNG (8-bit RGB). The context
+    /// need not be current. Returns 1 on success, 0 on failure.
     fn softgl_write_image(ctx: *mut SoftglContext, path: *const c_char) -> c_int {
         let r = path_from(path).and_then(|p| {
             with_context(id_of(ctx), |c| c.framebuffer().write_image(&p))?

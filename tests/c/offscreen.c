@@ -341,6 +341,22 @@ int main(void)
     draw_b(1);
     CHECK(softgl_read_rgba(b, img_b, sizeof img_b) == (int)sizeof img_b);
     check_b(1);
+    {
+        /* SOFTGL_DOUBLE: a separate front buffer; softgl_read_rgba reads the back. */
+        unsigned char px[4] = {0, 0, 0, 0};
+        glDrawBuffer(GL_FRONT);
+        glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glReadBuffer(GL_FRONT);
+        glReadPixels(7, 7, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        CHECK(px[0] == 0 && px[1] == 255 && px[2] == 0);
+        CHECK(softgl_read_rgba(b, img_b, sizeof img_b) == (int)sizeof img_b);
+        check_b(1);
+        glDrawBuffer(GL_BACK);
+        glReadBuffer(GL_BACK);
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        CHECK(glGetError() == GL_NO_ERROR);
+    }
 
     /* resize (A, not current): black, the viewport kept until glViewport */
     CHECK(softgl_context_resize(a, 0, 5) == 0);
