@@ -298,9 +298,12 @@ impl Context {
         self.config.width = width.max(1);
         self.config.height = height.max(1);
         self.render.resize(width, height);
-        if let Front::Shared { .. } = self.front {
-            self.front = Front::Shared { swapped_at: None };
-        }
+        // Both buffers are black now: a front plane kept stays (exact), or the front is
+        // as before any swap.
+        self.front = match self.front {
+            Front::Shared { .. } => Front::Shared { swapped_at: None },
+            Front::Separate { .. } => Front::Separate { approximate: false },
+        };
         self.derived.dirty = true;
     }
 

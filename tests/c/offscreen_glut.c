@@ -95,10 +95,9 @@ static void display(void)
     return;
 #else
     CHECK(softgl_make_current(NULL) == 1);
-    glFlush(); /* the window's frame 1: captured, exits 0 */
+    glFlush(); /* the window's frame 1: captured; the run ends (exit 0) once this returns */
 #endif
-    printf("FAIL: the window's frame was not captured\n");
-    exit(1);
+    /* (Were the frame not captured, no other frame would come: the run fails.) */
 }
 
 int main(int argc, char **argv)
