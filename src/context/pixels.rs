@@ -120,10 +120,11 @@ impl Context {
         Ok(self.pack_layout(width, height, format, ty)?.1.total)
     }
 
-    /// `glReadPixels` into `out`, which must hold [`Context::read_pixels_size`] bytes
-    /// (GL_INVALID_VALUE otherwise). Rows go bottom first, as GL; pixels outside the
-    /// framebuffer are left untouched. Values are in native byte order (swapped with
-    /// GL_PACK_SWAP_BYTES).
+    /// `glReadPixels` from the read buffer (glReadBuffer: the back or the front of a
+    /// double-buffered context) into `out`, which must hold
+    /// [`Context::read_pixels_size`] bytes (GL_INVALID_VALUE otherwise). Rows go bottom
+    /// first, as GL; pixels outside the framebuffer are left untouched. Values are in
+    /// native byte order (swapped with GL_PACK_SWAP_BYTES).
     #[allow(clippy::too_many_arguments)]
     pub fn read_pixels(
         &mut self,
@@ -223,8 +224,9 @@ impl Context {
         Ok(())
     }
 
-    /// `glClear`: GL_INVALID_VALUE for bits other than the four buffer bits. Honors the
-    /// scissor box and the color and depth write masks.
+    /// `glClear`: GL_INVALID_VALUE for bits other than the four buffer bits. Clears the
+    /// color buffers glDrawBuffer selects (none for GL_NONE) and the depth buffer, within
+    /// the scissor box, through the color and depth write masks.
     pub fn clear(&mut self, mask: u32) -> GlResult {
         self.outside_begin_end()?;
         let all = gl::COLOR_BUFFER_BIT
