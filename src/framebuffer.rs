@@ -182,11 +182,22 @@ impl Framebuffer {
     /// Makes the front plane a copy of the main plane (deferred clears included), making
     /// one if there is none: what a swap does to a framebuffer that keeps its front.
     pub fn copy_main_to_front(&mut self) {
+        let (w, cw) = (self.width, col_width(self.width));
+        let all = all_cols(w.div_ceil(cw));
         for b in &mut self.bands {
-            if b.front.len() == b.color.len() {
+            // Columns still to be cleared are cleared in the copy too: their pixels need
+            // no copy (a frame cleared whole and drawn in part copies only that part).
+            let drawn = all & !b.deferred.color.cols;
+            if b.front.len() != b.color.len() {
+                b.front.clone_from(&b.color);
+            } else if drawn == all {
                 b.front.copy_from_slice(&b.color);
             } else {
-                b.front.clone_from(&b.color);
+                for (x0, x1) in col_runs(drawn, cw, w) {
+                    for (dst, src) in b.front.chunks_exact_mut(w).zip(b.color.chunks_exact(w)) {
+                        dst[x0..x1].copy_from_slice(&src[x0..x1]);
+                    }
+                }
             }
             b.deferred.front = b.deferred.color;
         }

@@ -321,3 +321,38 @@ fn resize_keeps_the_front_in_use() {
     assert_eq!(read(&mut c, gl::FRONT, 150, 80), GREEN);
     assert_eq!(read(&mut c, gl::BACK, 150, 80), BLACK);
 }
+
+/// The front copied at a swap, with whole-band clears still deferred in some columns,
+/// equals the back, settled and as shown.
+#[test]
+fn front_kept_at_swaps_equals_the_back() {
+    let mut c = Context::new(ContextConfig::new(300, 150));
+    c.set_threads(1);
+    c.matrix_mode(gl::PROJECTION).unwrap();
+    c.ortho(0.0, 300.0, 0.0, 150.0, 1.0, -1.0).unwrap();
+    c.matrix_mode(gl::MODELVIEW).unwrap();
+    c.read_buffer(gl::FRONT).unwrap();
+    for (i, rgb) in [[0.2, 0.4, 0.6], [0.9, 0.1, 0.3], [0.0, 0.0, 0.0]]
+        .iter()
+        .enumerate()
+    {
+        clear(&mut c, [rgb[0], rgb[1], rgb[2], 1.0]);
+        let x = 20.0 + 40.0 * i as f32;
+        quad(&mut c, [x, 10.0, x + 50.0, 100.0], 0.0, [1.0, 1.0, 0.0]);
+        c.swap_buffers();
+        let mut front = Vec::new();
+        let mut back = Vec::new();
+        c.shown_frame().to_xrgb_top_down(&mut front);
+        c.frame().to_xrgb_top_down(&mut back);
+        assert!(front == back, "swap {i}: shown");
+        let fb = c.framebuffer();
+        assert!(
+            fb.plane_pixels(Plane::Front) == fb.plane_pixels(Plane::Main),
+            "swap {i}"
+        );
+        assert_eq!(
+            read(&mut c, gl::FRONT, x as i32 + 5, 50),
+            [255, 255, 0, 255]
+        );
+    }
+}
