@@ -120,10 +120,11 @@ impl Context {
         Ok(self.pack_layout(width, height, format, ty)?.1.total)
     }
 
-    /// `glReadPixels` into `out`, which must hold [`Context::read_pixels_size`] bytes
-    /// (GL_INVALID_VALUE otherwise). Rows go bottom first, as GL; pixels outside the
-    /// framebuffer are left untouched. Values are in native byte order (swapped with
-    /// GL_PACK_SWAP_BYTES).
+    /// `glReadPixels` from the read buffer (glReadBuffer: the back or the front of a
+    /// double-buffered context) into `out`, which must hold
+    /// [`Context::read_pixels_size`] bytes (GL_INVALID_VALUE otherwise). Rows go bottom
+    /// first, as GL; pixels outside the framebuffer are left untouched. Values are in
+    /// native byte order (swapped with GL_PACK_SWAP_BYTES).
     #[allow(clippy::too_many_arguments)]
     pub fn read_pixels(
         &mut self,
@@ -143,6 +144,7 @@ impl Context {
         if out.len() < l.total {
             return Err(GlError::InvalidValue);
         }
+        let plane = self.read_plane;
         let fb = self.render.sync();
         let (fw, fh) = (fb.width() as i64, fb.height() as i64);
         let swap = self.pack.swap_bytes;
@@ -161,7 +163,7 @@ impl Context {
                 let mut values = [0f64; 4];
                 match src {
                     Source::Color(comps) => {
-                        let p = fb.pixel(sx as u32, sy as u32);
+                        let p = fb.plane_row(plane, sy as usize)[sx as usize];
                         for (i, &c) in comps.iter().enumerate() {
                             values[i] = if c == 4 {
                                 ((p[0] as f64 + p[1] as f64 + p[2] as f64) / 255.0).min(1.0)
@@ -222,8 +224,9 @@ impl Context {
         Ok(())
     }
 
-    /// `glClear`: GL_INVALID_VALUE for bits other than the four buffer bits. Honors the
-    /// scissor box and the color and depth write masks.
+    /// `glClear`: GL_INVALID_VALUE for bits other than the four buffer bits. Clears the
+    /// color buffers glDrawBuffer selects (none for GL_NONE) and the depth buffer, within
+    /// the scissor box, through the color and depth write masks.
     pub fn clear(&mut self, mask: u32) -> GlResult {
         self.outside_begin_end()?;
         let all = gl::COLOR_BUFFER_BIT
@@ -234,7 +237,8 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         self.validate();
-        let color = (mask & gl::COLOR_BUFFER_BIT != 0)
+        // (glDrawBuffer(GL_NONE): no color buffer to clear.)
+        let color = (mask & gl::COLOR_BUFFER_BIT != 0 && self.fragment.draw_planes.is_some())
             .then(|| fragment::to_unorm8x4(glam::Vec4::from_array(self.fragment.clear_color)));
         let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.render.has_depth())
             .then(|| fragment::to_depth24(self.fragment.clear_depth));

@@ -5,7 +5,7 @@
 
 use glam::Vec4;
 
-use crate::framebuffer::{DEPTH_MAX, Target};
+use crate::framebuffer::{DEPTH_MAX, DrawPlanes, Target};
 use crate::raster::{Blend, RasterOps};
 use crate::state::fragment::{BlendEquation, BlendFactor};
 
@@ -74,15 +74,25 @@ pub fn depth_test(fb: &mut Target, ops: &RasterOps, idx: usize, z: u32) -> bool 
     true
 }
 
-/// Writes a color to pixel `idx` through the color mask.
+/// Writes a color to pixel `idx` through the color mask, in the plane drawn into, and in
+/// the other one too when drawing into both.
 #[inline(always)]
 pub fn write_color(fb: &mut Target, ops: &RasterOps, idx: usize, rgba: [u8; 4]) {
-    let dst = &mut fb.color[idx];
-    if ops.color_mask == [true; 4] {
+    masked_write(&mut fb.color[idx], ops.color_mask, rgba);
+    if ops.planes == DrawPlanes::Both
+        && let Some(dst) = fb.other.get_mut(idx)
+    {
+        masked_write(dst, ops.color_mask, rgba);
+    }
+}
+
+#[inline(always)]
+fn masked_write(dst: &mut [u8; 4], mask: [bool; 4], rgba: [u8; 4]) {
+    if mask == [true; 4] {
         *dst = rgba;
     } else {
         for c in 0..4 {
-            if ops.color_mask[c] {
+            if mask[c] {
                 dst[c] = rgba[c];
             }
         }
@@ -117,16 +127,29 @@ pub fn alpha_passes(ops: &RasterOps, alpha: f32) -> bool {
 /// when those are on, then written through the color mask.
 #[inline(always)]
 pub fn write_fragment(fb: &mut Target, ops: &RasterOps, idx: usize, color: Vec4) {
-    let rgba = if let Some(op) = ops.logic_op {
-        let s = to_unorm8x4(color);
-        let d = fb.color[idx];
-        std::array::from_fn(|i| op.apply(s[i], d[i]))
-    } else if let Some(b) = &ops.blend {
-        to_unorm8x4(blend(b, color, fb.color[idx]))
-    } else {
-        to_unorm8x4(color)
+    let combine = |d: [u8; 4]| -> [u8; 4] {
+        if let Some(op) = ops.logic_op {
+            let s = to_unorm8x4(color);
+            std::array::from_fn(|i| op.apply(s[i], d[i]))
+        } else if let Some(b) = &ops.blend {
+            to_unorm8x4(blend(b, color, d))
+        } else {
+            to_unorm8x4(color)
+        }
     };
-    write_color(fb, ops, idx, rgba);
+    let rgba = combine(fb.color[idx]);
+    masked_write(&mut fb.color[idx], ops.color_mask, rgba);
+    if ops.planes == DrawPlanes::Both
+        && let Some(dst) = fb.other.get_mut(idx)
+    {
+        // Each buffer blends with (or logic-ops onto) its own stored color.
+        let rgba = if ops.blend.is_some() || ops.logic_op.is_some() {
+            combine(*dst)
+        } else {
+            rgba
+        };
+        masked_write(dst, ops.color_mask, rgba);
+    }
 }
 
 /// Blending (GL 1.5 section 4.1.8) in floats: the source color (clamped to [0, 1]) and

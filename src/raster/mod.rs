@@ -9,6 +9,7 @@ pub mod point;
 pub mod scene;
 pub mod triangle;
 
+use crate::framebuffer::DrawPlanes;
 use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, LogicOp};
 
 /// A vertex in window coordinates (y up, pixel centers at .5).
@@ -35,8 +36,10 @@ pub struct RasterOps {
     pub depth_func: CompareFunc,
     /// Whether depth is written (only when the test runs).
     pub depth_write: bool,
-    /// Color channel write mask.
+    /// Color channel write mask (all false for glDrawBuffer(GL_NONE)).
     pub color_mask: [bool; 4],
+    /// The color planes written.
+    pub planes: DrawPlanes,
     /// Pixels that may be touched: [x0, y0, x1, y1), the framebuffer and the scissor box.
     pub bounds: [i32; 4],
     /// Smooth shading (otherwise colors are already the provoking vertex's).
@@ -69,11 +72,12 @@ pub struct Blend {
 }
 
 impl RasterOps {
-    /// Whether fragments need the general per-fragment path: a color mask, the alpha
-    /// test, blending or a logic op.
+    /// Whether fragments need the general per-fragment path: a color mask, both color
+    /// planes, the alpha test, blending or a logic op.
     #[inline]
     pub fn needs_general_fragments(&self) -> bool {
         self.color_mask != [true; 4]
+            || self.planes == DrawPlanes::Both
             || self.alpha_test.is_some()
             || self.blend.is_some()
             || self.logic_op.is_some()
@@ -96,6 +100,7 @@ impl Default for RasterOps {
             depth_func: CompareFunc::Always,
             depth_write: false,
             color_mask: [true; 4],
+            planes: DrawPlanes::Main,
             bounds: [0, 0, 0, 0],
             smooth: true,
             point_size: 1.0,

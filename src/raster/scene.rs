@@ -19,7 +19,7 @@ use std::time::{Duration, Instant};
 
 use super::{RasterOps, RasterVertex, line, point, triangle};
 use crate::fragment;
-use crate::framebuffer::{Band, Frame, Framebuffer, Target, band_target};
+use crate::framebuffer::{Band, DrawPlanes, Frame, Framebuffer, Plane, Target, band_target};
 
 pub use crate::framebuffer::BAND_ROWS;
 
@@ -453,7 +453,8 @@ impl Renderer {
     }
 
     /// How many commands (primitives and clears) were ever recorded: whether anything was
-    /// drawn between two moments (OSMesa copies a frame out only then, as Mesa does).
+    /// drawn between two moments (OSMesa copies a frame out only then, as Mesa does; a
+    /// context makes its front buffer exactly from the back only then).
     pub fn recorded(&self) -> u64 {
         self.recorded
     }
@@ -572,9 +573,14 @@ impl Renderer {
     }
 
     /// Rasterizes everything recorded and returns the frame to show (cheaper than
-    /// [`Renderer::sync`]: clears still deferred stay so).
+    /// [`Renderer::sync`]: clears still deferred stay so): the main plane.
     pub fn frame(&mut self) -> Frame<'_> {
-        Frame(self.drawn())
+        self.plane_frame(Plane::Main)
+    }
+
+    /// [`Renderer::frame`] of a color plane (the main one when there is no front plane).
+    pub fn plane_frame(&mut self, plane: Plane) -> Frame<'_> {
+        Frame(self.drawn(), plane)
     }
 
     /// Rasterizes everything recorded (glFinish: clears may stay deferred, which no one
@@ -583,8 +589,9 @@ impl Renderer {
         self.drawn();
     }
 
-    /// Rasterizes everything recorded (clears may stay deferred).
-    fn drawn(&mut self) -> &mut Framebuffer {
+    /// Rasterizes everything recorded (clears may stay deferred) and returns the
+    /// framebuffer.
+    pub(crate) fn drawn(&mut self) -> &mut Framebuffer {
         self.wait();
         self.limit = first_scene(self.threads);
         let fb = self
@@ -815,6 +822,7 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
     for &i in bin {
         let e = &entries[i as usize];
         let o = &ops[e.ops as usize];
+        t.select(o.planes);
         if let Some((x0, x1)) = x_extent(&e.command, o) {
             t.prepare(x0, x1);
         }
@@ -822,6 +830,18 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
             Command::Triangle(v) => triangle::draw(t, o, [&v[0], &v[1], &v[2]]),
             Command::Line(v) => line::draw(t, o, &v[0], &v[1]),
             Command::Point(v) => point::draw(t, o, v),
+            Command::Clear { color, depth } if o.planes == DrawPlanes::Both => {
+                // Each plane's color (the depth is cleared once).
+                let one = RasterOps {
+                    planes: DrawPlanes::Main,
+                    ..*o
+                };
+                fragment::clear(t, &one, *color, *depth);
+                if color.is_some() && !t.other.is_empty() {
+                    t.select(DrawPlanes::Front);
+                    fragment::clear(t, &one, *color, None);
+                }
+            }
             Command::Clear { color, depth } => fragment::clear(t, o, *color, *depth),
         }
     }

@@ -379,8 +379,8 @@ const NO_DEPTH: u8 = 8;
 
 /// Picks the span routine for the state, once per triangle: straight-line code for every
 /// depth function with and without depth writes, with and without perspective
-/// correction; the general routine (color masks, the alpha test, blending, logic ops)
-/// otherwise. Each is tested against the general one.
+/// correction; the general routine (color masks, both color planes, the alpha test,
+/// blending, logic ops) otherwise. Each is tested against the general one.
 fn choose_span(ops: &RasterOps, perspective: bool) -> SpanFn {
     if ops.needs_general_fragments() {
         return if perspective {
