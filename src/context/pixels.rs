@@ -249,6 +249,7 @@ impl Context {
         let ops = RasterOps {
             bounds: self.derived.clear_bounds,
             depth_write: self.fragment.depth_mask,
+            generation: 0,
             ..self.derived.ops
         };
         let h = self.render.height() as f32;

@@ -42,7 +42,7 @@ impl ClipVolume {
     /// Whether `p` is on the inside of every user plane.
     #[inline(always)]
     pub fn inside_user_planes(&self, p: Vec4) -> bool {
-        self.user_planes().iter().all(|pl| pl.dot(p) >= 0.0)
+        self.user_count == 0 || self.user_planes().iter().all(|pl| pl.dot(p) >= 0.0)
     }
 }
 

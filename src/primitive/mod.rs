@@ -136,7 +136,10 @@ impl<'a> Pipeline<'a> {
 
 impl Pipeline<'_> {
     /// The depth offset of the triangle `cv`, from its window coordinates (after clipping
-    /// when a vertex is behind the eye; a triangle clipped away has none).
+    /// when a vertex is behind the eye; a triangle clipped away has none). Out of line:
+    /// the common triangle has no offset, and its path stays short.
+    #[cold]
+    #[inline(never)]
     fn offset_of(&mut self, cv: &[ClipVertex; 3]) -> f32 {
         let d = self.derived;
         let win = |c: &ClipVertex| crate::vertex::window(d, c.pos);

@@ -54,6 +54,10 @@ pub struct RasterOps {
     pub blend: Option<Blend>,
     /// The color logic op, when on (it replaces blending).
     pub logic_op: Option<LogicOp>,
+    /// Which validate step made these ops (0: made elsewhere). Two ops of the same
+    /// non-zero generation are equal, which saves the scene comparing them field by field
+    /// for every primitive ([`RasterOps::same_as`]); a changed copy must set it to 0.
+    pub generation: u32,
 }
 
 /// Blending state for the fragment stage (GL 1.5 section 4.1.8).
@@ -72,6 +76,17 @@ pub struct Blend {
 }
 
 impl RasterOps {
+    /// Whether `other` is the same state: by generation when both have one (the common
+    /// case: the ops of one validate step, recorded primitive after primitive), else
+    /// field by field.
+    #[inline]
+    pub fn same_as(&self, other: &RasterOps) -> bool {
+        if self.generation != 0 && self.generation == other.generation {
+            return true;
+        }
+        self == other
+    }
+
     /// Whether fragments need the general per-fragment path: a color mask, both color
     /// planes, the alpha test, blending or a logic op.
     #[inline]
@@ -108,6 +123,7 @@ impl Default for RasterOps {
             alpha_test: None,
             blend: None,
             logic_op: None,
+            generation: 0,
         }
     }
 }

@@ -123,7 +123,7 @@ impl Scene {
             (lo / BAND_ROWS as i64).min(last),
             (hi / BAND_ROWS as i64).min(last),
         );
-        if self.ops.last() != Some(ops) {
+        if !self.ops.last().is_some_and(|last| last.same_as(ops)) {
             self.ops.push(*ops);
         }
         let index = self.entries.len() as u32;

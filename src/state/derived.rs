@@ -221,7 +221,21 @@ impl Derived {
             }),
             logic_op: (fragment.color_logic_op && fragment.logic_op != LogicOp::Copy)
                 .then_some(fragment.logic_op),
+            generation: next_generation(),
         };
+    }
+}
+
+/// A new non-zero [`RasterOps::generation`], unique in the process (contexts may share
+/// nothing, but a number never seen before cannot be mistaken for another's).
+fn next_generation() -> u32 {
+    use std::sync::atomic::{AtomicU32, Ordering};
+    static NEXT: AtomicU32 = AtomicU32::new(1);
+    loop {
+        let g = NEXT.fetch_add(1, Ordering::Relaxed);
+        if g != 0 {
+            return g;
+        }
     }
 }
 
