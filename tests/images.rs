@@ -39,6 +39,7 @@ const EXAMPLES: &[&str] = &[
     "culling",
     "depth_funcs",
     "flat_provoking",
+    "fog",
     "four_spheres",
     "front_back",
     "glut_shapes",
@@ -187,7 +188,7 @@ macro_rules! example_tests {
 mod ours {
     example_tests!(super::Headers::Ours;
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
-        depth_funcs, flat_provoking, four_spheres, front_back, glut_shapes, light_sphere,
+        depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
         scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
     );
@@ -197,7 +198,7 @@ mod ours {
 mod system_headers {
     example_tests!(super::Headers::System;
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
-        depth_funcs, flat_provoking, four_spheres, front_back, glut_shapes, light_sphere,
+        depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
         scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
     );

@@ -80,6 +80,7 @@ impl Context {
             color: self.current.color,
             tex: self.current.tex,
             edge: self.current.edge,
+            fog_coord: self.current.fog_coord,
         });
         if self.pending.len() >= VERTEX_BATCH {
             self.flush_vertices();

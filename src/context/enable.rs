@@ -15,7 +15,6 @@ pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
         gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {
             "texture coordinate generation"
         }
-        gl::FOG => "fog",
         gl::STENCIL_TEST => "the stencil test",
         gl::INDEX_LOGIC_OP => "color-index logic ops",
         gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => "antialiasing",
@@ -154,6 +153,7 @@ impl Context {
             gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => {
                 self.transform.clip_enabled[(cap - gl::CLIP_PLANE0) as usize] = on
             }
+            gl::FOG => self.fog.enabled = on,
             gl::ALPHA_TEST => self.fragment.alpha_test = on,
             gl::BLEND => self.fragment.blend = on,
             gl::COLOR_LOGIC_OP => self.fragment.color_logic_op = on,
@@ -203,6 +203,7 @@ impl Context {
             gl::CLIP_PLANE0..=gl::CLIP_PLANE5 => {
                 self.transform.clip_enabled[(cap - gl::CLIP_PLANE0) as usize]
             }
+            gl::FOG => self.fog.enabled,
             gl::ALPHA_TEST => self.fragment.alpha_test,
             gl::BLEND => self.fragment.blend,
             gl::COLOR_LOGIC_OP => self.fragment.color_logic_op,

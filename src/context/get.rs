@@ -215,6 +215,23 @@ impl Context {
             | gl::ALIASED_LINE_WIDTH_RANGE => f(&[1.0, 64.0]),
             gl::POINT_SIZE_GRANULARITY | gl::LINE_WIDTH_GRANULARITY => f(&[1.0]),
             gl::DEPTH_TEST => b(fr.depth_test),
+            gl::FOG => b(self.fog.enabled),
+            gl::FOG_MODE => e(match self.fog.mode {
+                crate::state::fog::FogMode::Linear => gl::LINEAR,
+                crate::state::fog::FogMode::Exp => gl::EXP,
+                crate::state::fog::FogMode::Exp2 => gl::EXP2,
+            }),
+            gl::FOG_DENSITY => f(&[self.fog.density]),
+            gl::FOG_START => f(&[self.fog.start]),
+            gl::FOG_END => f(&[self.fog.end]),
+            gl::FOG_INDEX => f(&[self.fog.index]),
+            gl::FOG_COLOR => GetValue::Normalized(self.fog.color.map(f64::from).to_vec()),
+            gl::FOG_COORD_SRC => e(if self.fog.from_coord {
+                gl::FOG_COORD
+            } else {
+                gl::FRAGMENT_DEPTH
+            }),
+            gl::CURRENT_FOG_COORD => f(&[self.current.fog_coord]),
             gl::ALPHA_TEST => b(fr.alpha_test),
             gl::ALPHA_TEST_FUNC => e(compare_enum(fr.alpha_func)),
             gl::ALPHA_TEST_REF => GetValue::Normalized(vec![fr.alpha_ref as f64]),

@@ -11,11 +11,13 @@
 
 mod begin_end;
 mod enable;
+mod fog;
 mod get;
 mod lighting;
 mod matrix;
 mod pixels;
 
+pub use fog::fog_param_count;
 pub use get::GetValue;
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
 
@@ -70,6 +72,8 @@ pub struct CurrentAttribs {
     pub tex: Vec4,
     /// Current edge flag.
     pub edge: bool,
+    /// Current fog coordinate (`glFogCoord`, GL 1.4).
+    pub fog_coord: f32,
 }
 
 /// Vertices gathered between glBegin and glEnd before they are processed as a batch.
@@ -80,6 +84,7 @@ pub struct Context {
     pub(crate) config: ContextConfig,
     pub(crate) transform: TransformState,
     pub(crate) lighting: LightingState,
+    pub(crate) fog: crate::state::FogState,
     pub(crate) raster: RasterState,
     pub(crate) fragment: FragmentState,
     pub(crate) pack: PixelStore,
@@ -138,6 +143,7 @@ impl Context {
             config,
             transform: TransformState::new(w, h),
             lighting: LightingState::default(),
+            fog: crate::state::FogState::default(),
             raster: RasterState::default(),
             fragment: FragmentState::new(w, h),
             pack: PixelStore::default(),
@@ -148,6 +154,7 @@ impl Context {
                 normal: Vec3::Z,
                 tex: Vec4::new(0.0, 0.0, 0.0, 1.0),
                 edge: true,
+                fog_coord: 0.0,
             },
             render: Renderer::new(w, h, config.depth, crate::raster::scene::default_threads()),
             assembler: None,
@@ -370,6 +377,7 @@ impl Context {
             &self.lighting,
             &self.raster,
             &self.fragment,
+            &self.fog,
             size,
             has_depth,
             self.config.alpha,

@@ -324,10 +324,10 @@ fn color_material_tracks_the_current_color() {
 #[test]
 fn unimplemented_capabilities_are_recorded_not_rejected() {
     let mut c = ctx();
-    c.enable(gl::FOG).unwrap();
-    assert!(c.is_enabled(gl::FOG).unwrap());
-    c.disable(gl::FOG).unwrap();
-    assert!(!c.is_enabled(gl::FOG).unwrap());
+    c.enable(gl::STENCIL_TEST).unwrap();
+    assert!(c.is_enabled(gl::STENCIL_TEST).unwrap());
+    c.disable(gl::STENCIL_TEST).unwrap();
+    assert!(!c.is_enabled(gl::STENCIL_TEST).unwrap());
 }
 
 #[test]
@@ -587,4 +587,60 @@ fn fragments_failing_the_alpha_test_write_no_depth() {
         let d = fb.depth_at(x, 3).unwrap();
         assert_eq!(d < 0.9, kept, "depth at x {x}: {d}");
     }
+}
+
+#[test]
+fn fog_state_queries_and_errors() {
+    let mut c = ctx();
+    assert_eq!(c.get(gl::FOG_MODE).unwrap().to_ints(), vec![gl::EXP as i32]);
+    assert_eq!(c.get(gl::FOG_DENSITY).unwrap(), GetValue::Float(vec![1.0]));
+    assert_eq!(c.get(gl::FOG_END).unwrap(), GetValue::Float(vec![1.0]));
+    assert_eq!(
+        c.get(gl::FOG_COORD_SRC).unwrap().to_ints(),
+        vec![gl::FRAGMENT_DEPTH as i32]
+    );
+    c.fog(gl::FOG_MODE, &[gl::LINEAR as f32]).unwrap();
+    c.fog(gl::FOG_START, &[-2.0]).unwrap();
+    c.fog(gl::FOG_COLOR, &[0.5, 2.0, -1.0, 0.25]).unwrap();
+    c.fog(gl::FOG_COORD_SRC, &[gl::FOG_COORD as f32]).unwrap();
+    assert_eq!(
+        c.get(gl::FOG_MODE).unwrap().to_ints(),
+        vec![gl::LINEAR as i32]
+    );
+    assert_eq!(c.get(gl::FOG_START).unwrap(), GetValue::Float(vec![-2.0]));
+    assert_eq!(
+        c.get(gl::FOG_COLOR).unwrap(),
+        GetValue::Normalized(vec![0.5, 1.0, 0.0, 0.25])
+    );
+    assert_eq!(
+        c.get(gl::FOG_COORD_SRC).unwrap().to_ints(),
+        vec![gl::FOG_COORD as i32]
+    );
+    // Errors change nothing.
+    assert_eq!(c.fog(gl::FOG_DENSITY, &[-1.0]), Err(GlError::InvalidValue));
+    assert_eq!(
+        c.fog(gl::FOG_MODE, &[gl::LINEAR as f32 + 0.5]),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        c.fog(gl::FOG_MODE, &[gl::FOG as f32]),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(c.fog(gl::LIGHTING, &[1.0]), Err(GlError::InvalidEnum));
+    assert_eq!(c.fog(gl::FOG_COORD_SRC, &[0.0]), Err(GlError::InvalidEnum));
+    assert_eq!(c.get(gl::FOG_DENSITY).unwrap(), GetValue::Float(vec![1.0]));
+    assert_eq!(
+        c.get(gl::FOG_MODE).unwrap().to_ints(),
+        vec![gl::LINEAR as i32]
+    );
+    c.enable(gl::FOG).unwrap();
+    assert_eq!(c.is_enabled(gl::FOG), Ok(true));
+    c.fog_coord(3.5);
+    assert_eq!(
+        c.get(gl::CURRENT_FOG_COORD).unwrap(),
+        GetValue::Float(vec![3.5])
+    );
+    c.begin(gl::POINTS).unwrap();
+    assert_eq!(c.fog(gl::FOG_START, &[0.0]), Err(GlError::InvalidOperation));
+    c.end().unwrap();
 }

@@ -12,7 +12,9 @@ use std::ffi::c_void;
 
 use super::{call, entry, read_array, slice, slice_mut, with_ctx};
 use crate::context::Context;
-use crate::context::{light_model_param_count, light_param_count, material_param_count};
+use crate::context::{
+    fog_param_count, light_model_param_count, light_param_count, material_param_count,
+};
 use crate::gl_enums as gl;
 use crate::glut::FrameEnd;
 
@@ -734,6 +736,48 @@ entry! {
                 write_out(equation, &v);
             }
         });
+    }
+    fn glFogf(pname: u32, param: f32) {
+        call(|c| c.fog(pname, &[param]));
+    }
+    fn glFogi(pname: u32, param: i32) {
+        call(|c| c.fog(pname, &[param as f32]));
+    }
+    fn glFogfv(pname: u32, params: *const f32) {
+        let n = fog_param_count(pname).unwrap_or(0);
+        // SAFETY: GL requires params to hold as many values as pname takes.
+        let p = unsafe { slice(params, n) };
+        call(|c| c.fog(pname, p));
+    }
+    fn glFogiv(pname: u32, params: *const i32) {
+        let n = fog_param_count(pname).unwrap_or(0);
+        // SAFETY: GL requires params to hold as many values as pname takes.
+        let v = unsafe { slice(params, n) };
+        // The fog color maps integers onto [-1, 1] (table 2.9); the rest convert.
+        let p: Vec<f32> = if pname == gl::FOG_COLOR {
+            v.iter().map(|&x| i2f(x)).collect()
+        } else {
+            v.iter().map(|&x| x as f32).collect()
+        };
+        call(|c| c.fog(pname, &p));
+    }
+    fn glFogCoordf(coord: f32) {
+        with_ctx(|c| c.fog_coord(coord));
+    }
+    fn glFogCoordfv(coord: *const f32) {
+        // SAFETY: GL requires coord to point at one float (NULL: nothing to read).
+        if let Some([v]) = unsafe { read_array::<f32, 1>(coord) } {
+            with_ctx(|c| c.fog_coord(v));
+        }
+    }
+    fn glFogCoordd(coord: f64) {
+        with_ctx(|c| c.fog_coord(coord as f32));
+    }
+    fn glFogCoorddv(coord: *const f64) {
+        // SAFETY: GL requires coord to point at one double (NULL: nothing to read).
+        if let Some([v]) = unsafe { read_array::<f64, 1>(coord) } {
+            with_ctx(|c| c.fog_coord(v as f32));
+        }
     }
     fn glAlphaFunc(func: u32, reference: f32) {
         call(|c| c.alpha_func(func, reference));

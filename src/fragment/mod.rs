@@ -102,8 +102,17 @@ fn masked_write(dst: &mut [u8; 4], mask: [bool; 4], rgba: [u8; 4]) {
 /// One fragment at window pixel (x, y), already inside the bounds: alpha test, depth
 /// test, then blending or the logic op and the write.
 #[inline(always)]
-pub fn fragment(fb: &mut Target, ops: &RasterOps, x: i32, y: i32, z: f64, color: [f32; 4]) {
+pub fn fragment(
+    fb: &mut Target,
+    ops: &RasterOps,
+    x: i32,
+    y: i32,
+    z: f64,
+    color: [f32; 4],
+    fog: f32,
+) {
     let idx = fb.index(x, y);
+    let color = apply_fog(ops, Vec4::from_array(color), fog).to_array();
     if !alpha_passes(ops, color[3]) {
         return;
     }
@@ -111,6 +120,26 @@ pub fn fragment(fb: &mut Target, ops: &RasterOps, x: i32, y: i32, z: f64, color:
         return;
     }
     write_fragment(fb, ops, idx, Vec4::from_array(color));
+}
+
+/// Fog (GL 1.5 section 3.10): the color's RGB blended towards the fog color by the fog
+/// factor of fog coordinate `c` (alpha unchanged). Before the per-fragment operations.
+#[inline(always)]
+pub fn apply_fog(ops: &RasterOps, color: Vec4, c: f32) -> Vec4 {
+    match &ops.fog {
+        None => color,
+        Some(fog) => {
+            let f = fog.mode.factor(fog.density, fog.start, fog.end, c);
+            let cf = Vec4::new(fog.color[0], fog.color[1], fog.color[2], color.w);
+            let c = color.clamp(Vec4::ZERO, Vec4::ONE);
+            Vec4::new(
+                f * c.x + (1.0 - f) * cf.x,
+                f * c.y + (1.0 - f) * cf.y,
+                f * c.z + (1.0 - f) * cf.z,
+                color.w,
+            )
+        }
+    }
 }
 
 /// The alpha test (GL 1.5 section 4.1.4) on the fragment's alpha, clamped to [0, 1] as

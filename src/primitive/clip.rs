@@ -53,6 +53,8 @@ pub struct ClipVertex {
     pub pos: Vec4,
     /// Color (already chosen for the face).
     pub color: Vec4,
+    /// Fog coordinate.
+    pub fog: f32,
 }
 
 impl ClipVertex {
@@ -60,6 +62,7 @@ impl ClipVertex {
         ClipVertex {
             pos: self.pos.lerp(other.pos, t),
             color: self.color.lerp(other.color, t),
+            fog: self.fog + (other.fog - self.fog) * t,
         }
     }
 }
@@ -236,6 +239,7 @@ mod tests {
         ClipVertex {
             pos: Vec4::new(x, y, z, w),
             color: Vec4::splat(c),
+            fog: 0.0,
         }
     }
 

@@ -45,7 +45,7 @@ pub struct Pipeline<'a> {
 
 /// Perspective division and the viewport transform (see [`crate::vertex::window`]).
 fn to_window(d: &Derived, v: &ClipVertex) -> RasterVertex {
-    raster_vertex(crate::vertex::window(d, v.pos), v.color)
+    raster_vertex(crate::vertex::window(d, v.pos), v.color, v.fog)
 }
 
 /// One unit of the 24-bit depth buffer in window depth: polygon offset's r.
@@ -74,13 +74,14 @@ fn polygon_offset(raster: &RasterState, p: [Vec4; 3]) -> f32 {
     if o.is_finite() { o } else { 0.0 }
 }
 
-fn raster_vertex(win: Vec4, color: Vec4) -> RasterVertex {
+fn raster_vertex(win: Vec4, color: Vec4, fog: f32) -> RasterVertex {
     RasterVertex {
         x: win.x,
         y: win.y,
         z: win.z,
         inv_w: win.w,
         color: color.to_array(),
+        fog,
     }
 }
 
@@ -169,6 +170,7 @@ impl PrimitiveSink for Pipeline<'_> {
             &ClipVertex {
                 pos: v.clip,
                 color: v.colors[0],
+                fog: v.fog,
             },
         );
         self.record_point(rv);
@@ -184,10 +186,12 @@ impl PrimitiveSink for Pipeline<'_> {
             ClipVertex {
                 pos: a.clip,
                 color: ca,
+                fog: a.fog,
             },
             ClipVertex {
                 pos: b.clip,
                 color: cb,
+                fog: b.fog,
             },
         );
     }
@@ -225,14 +229,17 @@ impl PrimitiveSink for Pipeline<'_> {
             ClipVertex {
                 pos: p0,
                 color: color(0),
+                fog: v[0].fog,
             },
             ClipVertex {
                 pos: p1,
                 color: color(1),
+                fog: v[1].fog,
             },
             ClipVertex {
                 pos: p2,
                 color: color(2),
+                fog: v[2].fog,
             },
         ];
         let mode = self.raster.polygon_mode[usize::from(!front)];
@@ -265,9 +272,9 @@ impl PrimitiveSink for Pipeline<'_> {
             // Nothing to clip (the common case): straight to window coordinates.
             // Window coordinates were computed once per vertex.
             let mut t = [
-                raster_vertex(v[0].win, cv[0].color),
-                raster_vertex(v[1].win, cv[1].color),
-                raster_vertex(v[2].win, cv[2].color),
+                raster_vertex(v[0].win, cv[0].color, cv[0].fog),
+                raster_vertex(v[1].win, cv[1].color, cv[1].fog),
+                raster_vertex(v[2].win, cv[2].color, cv[2].fog),
             ];
             if offset != 0.0 {
                 for r in &mut t {

@@ -76,6 +76,7 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
         let qb = t * b.inv_w;
         let tp = if qa + qb != 0.0 { qb / (qa + qb) } else { t };
         let color: [f32; 4] = std::array::from_fn(|i| a.color[i] + (b.color[i] - a.color[i]) * tp);
+        let fog = a.fog + (b.fog - a.fog) * tp;
         let z = a.z as f64 + (b.z as f64 - a.z as f64) * t as f64;
         for k in 0..width as i64 {
             let mn = minor_px + k;
@@ -83,7 +84,7 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
             if x < bx0 as i64 || x >= bx1 as i64 || y < by0 as i64 || y >= by1 as i64 {
                 continue;
             }
-            fragment::fragment(fb, ops, x as i32, y as i32, z, color);
+            fragment::fragment(fb, ops, x as i32, y as i32, z, color, fog);
         }
     }
 }
@@ -100,6 +101,7 @@ mod tests {
             z: 0.5,
             inv_w: 1.0,
             color: [1.0; 4],
+            fog: 0.0,
         }
     }
 

@@ -10,6 +10,7 @@ pub mod scene;
 pub mod triangle;
 
 use crate::framebuffer::DrawPlanes;
+use crate::state::fog::FogMode;
 use crate::state::fragment::{BlendEquation, BlendFactor, CompareFunc, LogicOp};
 
 /// A vertex in window coordinates (y up, pixel centers at .5).
@@ -25,6 +26,8 @@ pub struct RasterVertex {
     pub inv_w: f32,
     /// RGBA, unclamped (clamped per fragment).
     pub color: [f32; 4],
+    /// The fog coordinate (eye distance or glFogCoord), when fog is on; 0 otherwise.
+    pub fog: f32,
 }
 
 /// Everything the rasterizer and fragment stage need to know about GL state.
@@ -54,10 +57,27 @@ pub struct RasterOps {
     pub blend: Option<Blend>,
     /// The color logic op, when on (it replaces blending).
     pub logic_op: Option<LogicOp>,
+    /// Fog, when on: applied to each fragment's color from its fog coordinate.
+    pub fog: Option<Fog>,
     /// Which validate step made these ops (0: made elsewhere). Two ops of the same
     /// non-zero generation are equal, which saves the scene comparing them field by field
     /// for every primitive ([`RasterOps::same_as`]); a changed copy must set it to 0.
     pub generation: u32,
+}
+
+/// Fog for the fragment stage (GL 1.5 section 3.10).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fog {
+    /// The equation.
+    pub mode: FogMode,
+    /// `GL_FOG_DENSITY`
+    pub density: f32,
+    /// `GL_FOG_START`
+    pub start: f32,
+    /// `GL_FOG_END`
+    pub end: f32,
+    /// The fog color's RGB (alpha is left alone).
+    pub color: [f32; 3],
 }
 
 /// Blending state for the fragment stage (GL 1.5 section 4.1.8).
@@ -93,6 +113,7 @@ impl RasterOps {
     pub fn needs_general_fragments(&self) -> bool {
         self.color_mask != [true; 4]
             || self.planes == DrawPlanes::Both
+            || self.fog.is_some()
             || self.alpha_test.is_some()
             || self.blend.is_some()
             || self.logic_op.is_some()
@@ -123,6 +144,7 @@ impl Default for RasterOps {
             alpha_test: None,
             blend: None,
             logic_op: None,
+            fog: None,
             generation: 0,
         }
     }

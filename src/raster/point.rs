@@ -30,7 +30,7 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, v: &RasterVertex) {
     let y1 = (fy + size).min(b[3] as i64);
     for y in y0..y1 {
         for x in x0..x1 {
-            fragment::fragment(fb, ops, x as i32, y as i32, v.z as f64, v.color);
+            fragment::fragment(fb, ops, x as i32, y as i32, v.z as f64, v.color, v.fog);
         }
     }
 }
@@ -54,6 +54,7 @@ mod tests {
             z: 0.5,
             inv_w: 1.0,
             color: [1.0; 4],
+            fog: 0.0,
         };
         fb.draw_each(|tg| draw(tg, &ops, &v));
         let lit = |x: u32, y: u32| fb.pixel(x, y)[0] != 0;

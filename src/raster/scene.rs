@@ -909,6 +909,7 @@ mod tests {
                 z: rnd(),
                 inv_w: 0.5 + rnd(),
                 color: [rnd(), rnd(), rnd(), 1.0],
+                fog: 0.0,
             });
             let (y0, y1) = (
                 v.iter().map(|p| p.y).fold(f32::MAX, f32::min),
@@ -968,6 +969,7 @@ mod tests {
                         z: c,
                         inv_w: 1.0,
                         color: [c, 0.5, 1.0 - c, 1.0],
+                        fog: 0.0,
                     },
                     RasterVertex {
                         x: x + 9.0,
@@ -975,6 +977,7 @@ mod tests {
                         z: 0.5,
                         inv_w: 1.0,
                         color: [0.0, c, 0.0, 1.0],
+                        fog: 0.0,
                     },
                     RasterVertex {
                         x,
@@ -982,6 +985,7 @@ mod tests {
                         z: 1.0 - c,
                         inv_w: 1.0,
                         color: [1.0, 1.0, c, 1.0],
+                        fog: 0.0,
                     },
                 ];
                 r.record(Command::Triangle(v), &ops, y, y + 9.0);
@@ -1091,6 +1095,7 @@ mod tests {
                     z,
                     inv_w: 1.0,
                     color: rgba.map(|c| c as f32 / 255.0),
+                    fog: 0.0,
                 };
                 r.record(Command::Point(v), &base, v.y, v.y);
             }
@@ -1114,6 +1119,7 @@ mod tests {
                 z: 0.5,
                 inv_w: 1.0,
                 color: [1.0, 0.0, 0.0, 1.0],
+                fog: 0.0,
             },
             RasterVertex {
                 x: 60.0,
@@ -1121,6 +1127,7 @@ mod tests {
                 z: 0.5,
                 inv_w: 0.5,
                 color: [0.0, 1.0, 0.0, 1.0],
+                fog: 0.0,
             },
             RasterVertex {
                 x: 20.0,
@@ -1128,6 +1135,7 @@ mod tests {
                 z: 0.5,
                 inv_w: 0.25,
                 color: [0.0, 0.0, 1.0, 1.0],
+                fog: 0.0,
             },
         ];
         let mut direct = Framebuffer::new(w, h, false);

@@ -198,6 +198,30 @@ fn draw_with(
     } else {
         (Plane::default(), vec_plane(c(0), c(1), c(2)))
     };
+    let scalar_plane = |a0: f32, a1: f32, a2: f32| -> Plane {
+        let (d1, d2) = (a1 - a0, a2 - a0);
+        Plane {
+            base: a0,
+            dx: (d1 * fy20 - d2 * fy10) * finv,
+            dy: (d2 * fx10 - d1 * fx20) * finv,
+        }
+    };
+    let fog = ops.fog.map(|_| {
+        if same_w {
+            let one = Plane {
+                base: 1.0,
+                dx: 0.0,
+                dy: 0.0,
+            };
+            (scalar_plane(v[0].fog, v[1].fog, v[2].fog), one)
+        } else {
+            let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
+            (
+                scalar_plane(v[0].fog * w[0], v[1].fog * w[1], v[2].fog * w[2]),
+                scalar_plane(w[0], w[1], w[2]),
+            )
+        }
+    });
     let setup = Setup {
         x0,
         y0,
@@ -205,6 +229,7 @@ fn draw_with(
         dz_fixed: round_i64(z.1 * Z_SCALE),
         q,
         color,
+        fog,
     };
 
     let width = fb.width;
@@ -369,6 +394,9 @@ struct Setup {
     dz_fixed: i64,
     q: Plane,
     color: ColorPlane,
+    /// With fog: the fog coordinate over w and 1/w (perspective-correct), or the fog
+    /// coordinate itself and a constant 1 when w is the same at every vertex.
+    fog: Option<(Plane, Plane)>,
 }
 
 /// A span routine: fills pixels `lo..=hi` of the row starting at index `row`.
@@ -516,11 +544,27 @@ fn span_general<const PERSP: bool>(
     hi: i64,
 ) {
     let (mut zf, q_row, c_row) = span_start(s, py, lo);
+    // The fog planes at the span's first pixel.
+    let fog_row = s.fog.map(|(f, w)| {
+        let fy = (py as f64 + 0.5 - s.y0) as f32;
+        let fx = (lo as f64 + 0.5 - s.x0) as f32;
+        (
+            f.base + f.dy * fy + f.dx * fx,
+            w.base + w.dy * fy + w.dx * fx,
+            f.dx,
+            w.dx,
+        )
+    });
     let (lo, hi) = (lo as usize, hi as usize);
     for (k, idx) in (row + lo..=row + hi).enumerate() {
         let z = depth24(zf);
         zf += s.dz_fixed;
-        let color = shade_color::<PERSP>(s, q_row, c_row, k);
+        let mut color = shade_color::<PERSP>(s, q_row, c_row, k);
+        if let Some((f0, w0, fdx, wdx)) = fog_row {
+            let kf = k as f32;
+            let c = (f0 + fdx * kf) / (w0 + wdx * kf);
+            color = fragment::apply_fog(ops, color, c);
+        }
         if !fragment::alpha_passes(ops, color.w) {
             continue;
         }
@@ -550,6 +594,7 @@ mod tests {
             z: 0.5,
             inv_w: 1.0,
             color: [1.0, 1.0, 1.0, 1.0],
+            fog: 0.0,
         }
     }
 
@@ -676,6 +721,7 @@ mod tests {
             z: 0.5,
             inv_w,
             color: [c, 0.0, 0.0, 1.0],
+            fog: 0.0,
         };
         let (a, b, c) = (
             mk(0.0, -10.0, 1.0, 0.0),
@@ -712,6 +758,7 @@ mod tests {
             z,
             inv_w,
             color: c,
+            fog: 0.0,
         };
         let tris = [
             [
@@ -818,6 +865,7 @@ mod tests {
                     z: rnd(1000) as f32 / 1000.0,
                     inv_w: 1.0,
                     color: [rnd(256) as f32 / 255.0, 0.5, 0.5, 1.0],
+                    fog: 0.0,
                 }
             };
             tris.push([p(0), p(1), p(2)]);

@@ -4,11 +4,12 @@
 use crate::primitive::clip::ClipVolume;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
+use super::fog::FogState;
 use super::fragment::{CompareFunc, FragmentState, LogicOp};
 use super::lighting::LightingState;
 use super::raster::RasterState;
 use super::transform::TransformState;
-use crate::raster::{Blend, RasterOps};
+use crate::raster::{Blend, Fog, RasterOps};
 
 /// One enabled light, with the parts that do not depend on the vertex precomputed.
 #[derive(Clone, Copy, Debug)]
@@ -79,6 +80,17 @@ pub struct Derived {
     pub clip: ClipVolume,
     /// What glClear touches: the framebuffer within the scissor box (not the viewport).
     pub clear_bounds: [i32; 4],
+    /// Where vertices take their fog coordinate from, when fog is on.
+    pub fog_source: Option<FogSource>,
+}
+
+/// Where a vertex's fog coordinate comes from (`GL_FOG_COORD_SRC`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FogSource {
+    /// `GL_FRAGMENT_DEPTH`: the eye distance, |z| in eye coordinates.
+    EyeDepth,
+    /// `GL_FOG_COORD`: the current fog coordinate.
+    Coord,
 }
 
 impl Default for Derived {
@@ -96,6 +108,7 @@ impl Default for Derived {
             ops: RasterOps::default(),
             clip: ClipVolume::new((1.0, 1.0)),
             clear_bounds: [0; 4],
+            fog_source: None,
         }
     }
 }
@@ -108,6 +121,7 @@ impl Derived {
         lighting: &LightingState,
         raster: &RasterState,
         fragment: &FragmentState,
+        fog: &FogState,
         fb_size: (u32, u32),
         has_depth: bool,
         has_alpha: bool,
@@ -137,6 +151,11 @@ impl Derived {
             1.0
         };
         self.lighting = lighting.enabled.then(|| prepare_lights(lighting));
+        self.fog_source = fog.enabled.then_some(if fog.from_coord {
+            FogSource::Coord
+        } else {
+            FogSource::EyeDepth
+        });
 
         let vp = transform.viewport;
         let [n, f] = transform.depth_range;
@@ -221,6 +240,13 @@ impl Derived {
             }),
             logic_op: (fragment.color_logic_op && fragment.logic_op != LogicOp::Copy)
                 .then_some(fragment.logic_op),
+            fog: fog.enabled.then_some(Fog {
+                mode: fog.mode,
+                density: fog.density,
+                start: fog.start,
+                end: fog.end,
+                color: [fog.color[0], fog.color[1], fog.color[2]],
+            }),
             generation: next_generation(),
         };
     }

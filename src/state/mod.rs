@@ -5,12 +5,14 @@
 //! Nothing but [`derived::Derived::validate`] writes derived state.
 
 pub mod derived;
+pub mod fog;
 pub mod fragment;
 pub mod lighting;
 pub mod pixel;
 pub mod raster;
 pub mod transform;
 
+pub use fog::FogState;
 pub use fragment::FragmentState;
 pub use lighting::{Light, LightingState, Material};
 pub use pixel::PixelStore;

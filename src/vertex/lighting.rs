@@ -418,6 +418,7 @@ mod tests {
             state,
             &crate::state::RasterState::default(),
             &crate::state::FragmentState::new(1, 1),
+            &crate::state::FogState::default(),
             (1, 1),
             true,
             false,

@@ -10,7 +10,7 @@ pub mod lighting;
 
 use glam::{Vec3, Vec4};
 
-use crate::state::derived::Derived;
+use crate::state::derived::{Derived, FogSource};
 use crate::state::lighting::LightingState;
 
 /// A vertex as specified: object coordinates and the current attributes at `glVertex`.
@@ -26,6 +26,8 @@ pub struct VertexIn {
     pub tex: Vec4,
     /// Current edge flag.
     pub edge: bool,
+    /// Current fog coordinate (`glFogCoord`).
+    pub fog_coord: f32,
 }
 
 /// A vertex after transformation and lighting.
@@ -44,6 +46,9 @@ pub struct VertexOut {
     pub win: Vec4,
     /// Edge flag.
     pub edge: bool,
+    /// The fog coordinate when fog is on (|z| in eye coordinates, or the vertex's
+    /// `glFogCoord`); 0 otherwise.
+    pub fog: f32,
 }
 
 impl VertexOut {
@@ -54,6 +59,7 @@ impl VertexOut {
         tex: Vec4::ZERO,
         win: Vec4::ZERO,
         edge: false,
+        fog: 0.0,
     };
 }
 
@@ -64,6 +70,19 @@ pub fn window(d: &Derived, clip: Vec4) -> Vec4 {
     let inv_w = 1.0 / clip.w;
     let win = clip.truncate() * inv_w * d.vp_scale + d.vp_offset;
     Vec4::new(win.x, win.y, win.z.clamp(0.0, 1.0), inv_w)
+}
+
+/// The fog coordinate of a vertex (GL 1.5 section 3.10, GL 1.4's fog coordinate): with
+/// `GL_FOG_COORD_SRC` `GL_FOG_COORD` the current fog coordinate, otherwise the eye
+/// distance approximated as the spec allows, |z| in eye coordinates (as Mesa's); 0 when
+/// fog is off.
+#[inline(always)]
+fn fog_coord(d: &Derived, v: &VertexIn) -> f32 {
+    match d.fog_source {
+        None => 0.0,
+        Some(FogSource::Coord) => v.fog_coord,
+        Some(FogSource::EyeDepth) => d.modelview.row(2).dot(v.obj).abs(),
+    }
 }
 
 /// Transforms and lights `input`, appending to `out`.
@@ -86,6 +105,7 @@ pub fn process(
                     colors: [c, c],
                     tex: v.tex,
                     edge: v.edge,
+                    fog: fog_coord(derived, v),
                 });
             }
         }
@@ -151,6 +171,7 @@ pub fn process(
                         colors: [f, b],
                         tex: v.tex,
                         edge: v.edge,
+                        fog: fog_coord(derived, v),
                     });
                 }
             }
