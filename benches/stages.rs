@@ -39,6 +39,7 @@ fn vertices(n: usize) -> Vec<VertexIn> {
                 color: Vec4::ONE,
                 tex: Vec4::W,
                 edge: true,
+                fog_coord: 0.0,
             }
         })
         .collect()
@@ -75,6 +76,7 @@ fn rv(x: f32, y: f32, c: f32) -> RasterVertex {
         z: 0.5,
         inv_w: 1.0,
         color: [c, 1.0 - c, 0.5, 1.0],
+        fog: 0.0,
     }
 }
 
@@ -94,6 +96,7 @@ fn sphere_mesh(cx: f32, cy: f32, r: f32, n: usize) -> Vec<[RasterVertex; 3]> {
             z: 0.5 + 0.01 * z,
             inv_w: 1.0 / (15.0 + z),
             color: [0.2 + 0.3 * x.abs(), 0.4 + 0.2 * y, 0.6 + 0.3 * z, 1.0],
+            fog: 0.0,
         }
     };
     let mut tris = Vec::new();

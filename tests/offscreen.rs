@@ -13,7 +13,7 @@ mod compare;
 use std::collections::BTreeSet;
 use std::fs;
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Command;
 
 /// What build.rs generated from `src/ffi/softgl.rs` for this build.
 const GENERATED: &str = include_str!(concat!(env!("OUT_DIR"), "/softgl.h"));

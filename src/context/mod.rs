@@ -370,17 +370,18 @@ impl Context {
     }
 
     pub(crate) fn validate(&mut self) {
-        let size = (self.render.width(), self.render.height());
-        let has_depth = self.render.has_depth();
+        let surface = crate::state::derived::Surface {
+            size: (self.render.width(), self.render.height()),
+            depth: self.render.has_depth(),
+            alpha: self.config.alpha,
+        };
         self.derived.validate(
             &self.transform,
             &self.lighting,
             &self.raster,
             &self.fragment,
             &self.fog,
-            size,
-            has_depth,
-            self.config.alpha,
+            surface,
         );
     }
 

@@ -113,6 +113,17 @@ impl Default for Derived {
     }
 }
 
+/// What the framebuffer drawn into has, for [`Derived::validate`].
+#[derive(Clone, Copy, Debug)]
+pub struct Surface {
+    /// Width and height in pixels.
+    pub size: (u32, u32),
+    /// A depth buffer.
+    pub depth: bool,
+    /// Destination alpha.
+    pub alpha: bool,
+}
+
 impl Derived {
     /// Recomputes everything from the state, if dirty.
     pub fn validate(
@@ -122,10 +133,13 @@ impl Derived {
         raster: &RasterState,
         fragment: &FragmentState,
         fog: &FogState,
-        fb_size: (u32, u32),
-        has_depth: bool,
-        has_alpha: bool,
+        surface: Surface,
     ) {
+        let Surface {
+            size: fb_size,
+            depth: has_depth,
+            alpha: has_alpha,
+        } = surface;
         if !self.dirty {
             return;
         }

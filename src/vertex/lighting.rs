@@ -419,9 +419,11 @@ mod tests {
             &crate::state::RasterState::default(),
             &crate::state::FragmentState::new(1, 1),
             &crate::state::FogState::default(),
-            (1, 1),
-            true,
-            false,
+            crate::state::derived::Surface {
+                size: (1, 1),
+                depth: true,
+                alpha: false,
+            },
         );
         derived.lighting.expect("lighting on")
     }
@@ -555,7 +557,6 @@ mod tests {
             "{got}, expected {expected}"
         );
         // Outside the cone (cutoff 45, cos 0.707 > the 0.5 here): no light at all.
-        let mut state = state;
         state.lights[0].spot_cutoff = 45.0;
         let got = shade(
             &prepared(&state),
