@@ -354,6 +354,12 @@ mod procs {
             .is_some_and(|r| r.starts_with(|c: char| c.is_ascii_uppercase()))
     }
 
+    /// `OSMesa` then an upper-case letter.
+    pub fn is_osmesa(name: &str) -> bool {
+        name.strip_prefix("OSMesa")
+            .is_some_and(|r| r.starts_with(|c: char| c.is_ascii_uppercase()))
+    }
+
     /// One item of an extension record.
     pub enum Item {
         /// The extension's name for the core function (second).
@@ -614,6 +620,12 @@ mod procs {
             "The entry point of an exported `glut*` function; null for any other name.",
             "glut_export",
             is_glut,
+        );
+        lookup(
+            &mut s,
+            "The entry point of an exported `OSMesa*` function; null for any other name.",
+            "osmesa_export",
+            is_osmesa,
         );
         s.push_str("/// The core function's entry point for an alias in [`ALIASES`]; null otherwise.\n// (A match with no alias but `_` while no extension with aliases is listed.)\n#[allow(clippy::match_single_binding)]\npub(crate) fn alias_export(name: &[u8]) -> *const () {\n    match name {\n");
         for (a, c) in &f.aliases {

@@ -538,57 +538,14 @@ fn destroy(id: usize) -> Result<(), String> {
     Ok(())
 }
 
-/// The OSMesa functions by name, for OSMesaGetProcAddress.
-fn own_functions() -> [(&'static CStr, *const ()); 13] {
-    [
-        (c"OSMesaCreateContext", OSMesaCreateContext as *const ()),
-        (
-            c"OSMesaCreateContextExt",
-            OSMesaCreateContextExt as *const (),
-        ),
-        (
-            c"OSMesaCreateContextAttribs",
-            OSMesaCreateContextAttribs as *const (),
-        ),
-        (c"OSMesaDestroyContext", OSMesaDestroyContext as *const ()),
-        (c"OSMesaMakeCurrent", OSMesaMakeCurrent as *const ()),
-        (
-            c"OSMesaGetCurrentContext",
-            OSMesaGetCurrentContext as *const (),
-        ),
-        (c"OSMesaPixelStore", OSMesaPixelStore as *const ()),
-        (c"OSMesaGetIntegerv", OSMesaGetIntegerv as *const ()),
-        (c"OSMesaGetDepthBuffer", OSMesaGetDepthBuffer as *const ()),
-        (c"OSMesaGetColorBuffer", OSMesaGetColorBuffer as *const ()),
-        (c"OSMesaGetProcAddress", OSMesaGetProcAddress as *const ()),
-        (c"OSMesaColorClamp", OSMesaColorClamp as *const ()),
-        (c"OSMesaPostprocess", OSMesaPostprocess as *const ()),
-    ]
-}
-
-/// The address of a GL function by name (null if there is none): the table
-/// glXGetProcAddress uses (`procs.rs`, generated from the exports).
-fn gl_lookup(name: &CStr) -> *const c_void {
-    super::procs::gl_proc_address(name)
-}
-
+/// The OSMesa functions and the GL ones (the table glXGetProcAddress uses, generated from
+/// the exports by build.rs), by name.
 fn proc_address(name: *const c_char) -> OSMESAproc {
-    if name.is_null() {
+    let Some(name) = super::procs::c_name(name) else {
         report("OSMesaGetProcAddress", "the name is NULL");
         return None;
-    }
-    // SAFETY: the caller passes a NUL-terminated string, unchanged during the call.
-    let name = unsafe { CStr::from_ptr(name) };
-    let p = own_functions()
-        .iter()
-        .find(|(n, _)| *n == name)
-        .map_or_else(|| gl_lookup(name).cast::<()>(), |&(_, p)| p);
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: p is the address of an exported extern "C" function; the caller casts it to
-    // that function's type before calling it, as OSMESAproc requires.
-    Some(unsafe { std::mem::transmute::<*const (), unsafe extern "C" fn()>(p) })
+    };
+    super::procs::as_proc(super::procs::osmesa_proc_address(name))
 }
 
 fn get_depth_buffer(id: usize) -> Result<Option<(u32, u32, *mut c_void)>, String> {

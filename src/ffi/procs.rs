@@ -39,8 +39,18 @@ fn glut_proc_address(name: &CStr) -> *const c_void {
     }
 }
 
+/// The OSMesa functions, then [`gl_proc_address`]: `OSMesaGetProcAddress`.
+pub(crate) fn osmesa_proc_address(name: &CStr) -> *const c_void {
+    let p = osmesa_export(name.to_bytes());
+    if p.is_null() {
+        gl_proc_address(name)
+    } else {
+        p.cast()
+    }
+}
+
 /// The C string at `name`, or None for NULL.
-fn c_name<'a>(name: *const c_char) -> Option<&'a CStr> {
+pub(crate) fn c_name<'a>(name: *const c_char) -> Option<&'a CStr> {
     if name.is_null() {
         return None;
     }
