@@ -42,58 +42,63 @@ fn compare_func(func: u32) -> GlResult<CompareFunc> {
     })
 }
 
-/// A blend factor enum (GL 1.5 table 4.1). `GL_SRC_ALPHA_SATURATE` is a source factor only.
+/// The blend factors and their enums (GL 1.5 table 4.1), for glBlendFunc and glGet.
+const BLEND_FACTORS: [(u32, BlendFactor); 15] = [
+    (gl::ZERO, BlendFactor::Zero),
+    (gl::ONE, BlendFactor::One),
+    (gl::SRC_COLOR, BlendFactor::SrcColor),
+    (gl::ONE_MINUS_SRC_COLOR, BlendFactor::OneMinusSrcColor),
+    (gl::DST_COLOR, BlendFactor::DstColor),
+    (gl::ONE_MINUS_DST_COLOR, BlendFactor::OneMinusDstColor),
+    (gl::SRC_ALPHA, BlendFactor::SrcAlpha),
+    (gl::ONE_MINUS_SRC_ALPHA, BlendFactor::OneMinusSrcAlpha),
+    (gl::DST_ALPHA, BlendFactor::DstAlpha),
+    (gl::ONE_MINUS_DST_ALPHA, BlendFactor::OneMinusDstAlpha),
+    (gl::CONSTANT_COLOR, BlendFactor::ConstantColor),
+    (
+        gl::ONE_MINUS_CONSTANT_COLOR,
+        BlendFactor::OneMinusConstantColor,
+    ),
+    (gl::CONSTANT_ALPHA, BlendFactor::ConstantAlpha),
+    (
+        gl::ONE_MINUS_CONSTANT_ALPHA,
+        BlendFactor::OneMinusConstantAlpha,
+    ),
+    (gl::SRC_ALPHA_SATURATE, BlendFactor::SrcAlphaSaturate),
+];
+
+/// A blend factor enum. `GL_SRC_ALPHA_SATURATE` is a source factor only.
 fn blend_factor(f: u32, source: bool) -> GlResult<BlendFactor> {
-    Ok(match f {
-        gl::ZERO => BlendFactor::Zero,
-        gl::ONE => BlendFactor::One,
-        gl::SRC_COLOR => BlendFactor::SrcColor,
-        gl::ONE_MINUS_SRC_COLOR => BlendFactor::OneMinusSrcColor,
-        gl::DST_COLOR => BlendFactor::DstColor,
-        gl::ONE_MINUS_DST_COLOR => BlendFactor::OneMinusDstColor,
-        gl::SRC_ALPHA => BlendFactor::SrcAlpha,
-        gl::ONE_MINUS_SRC_ALPHA => BlendFactor::OneMinusSrcAlpha,
-        gl::DST_ALPHA => BlendFactor::DstAlpha,
-        gl::ONE_MINUS_DST_ALPHA => BlendFactor::OneMinusDstAlpha,
-        gl::CONSTANT_COLOR => BlendFactor::ConstantColor,
-        gl::ONE_MINUS_CONSTANT_COLOR => BlendFactor::OneMinusConstantColor,
-        gl::CONSTANT_ALPHA => BlendFactor::ConstantAlpha,
-        gl::ONE_MINUS_CONSTANT_ALPHA => BlendFactor::OneMinusConstantAlpha,
-        gl::SRC_ALPHA_SATURATE if source => BlendFactor::SrcAlphaSaturate,
-        _ => return Err(GlError::InvalidEnum),
-    })
+    match BLEND_FACTORS.iter().find(|(e, _)| *e == f) {
+        Some(&(_, BlendFactor::SrcAlphaSaturate)) if !source => Err(GlError::InvalidEnum),
+        Some(&(_, factor)) => Ok(factor),
+        None => Err(GlError::InvalidEnum),
+    }
 }
 
 /// The enum of a blend factor (for glGet).
 pub(crate) fn blend_factor_enum(f: BlendFactor) -> u32 {
-    match f {
-        BlendFactor::Zero => gl::ZERO,
-        BlendFactor::One => gl::ONE,
-        BlendFactor::SrcColor => gl::SRC_COLOR,
-        BlendFactor::OneMinusSrcColor => gl::ONE_MINUS_SRC_COLOR,
-        BlendFactor::DstColor => gl::DST_COLOR,
-        BlendFactor::OneMinusDstColor => gl::ONE_MINUS_DST_COLOR,
-        BlendFactor::SrcAlpha => gl::SRC_ALPHA,
-        BlendFactor::OneMinusSrcAlpha => gl::ONE_MINUS_SRC_ALPHA,
-        BlendFactor::DstAlpha => gl::DST_ALPHA,
-        BlendFactor::OneMinusDstAlpha => gl::ONE_MINUS_DST_ALPHA,
-        BlendFactor::ConstantColor => gl::CONSTANT_COLOR,
-        BlendFactor::OneMinusConstantColor => gl::ONE_MINUS_CONSTANT_COLOR,
-        BlendFactor::ConstantAlpha => gl::CONSTANT_ALPHA,
-        BlendFactor::OneMinusConstantAlpha => gl::ONE_MINUS_CONSTANT_ALPHA,
-        BlendFactor::SrcAlphaSaturate => gl::SRC_ALPHA_SATURATE,
-    }
+    BLEND_FACTORS
+        .iter()
+        .find(|(_, x)| *x == f)
+        .map_or(gl::ZERO, |&(e, _)| e)
 }
+
+/// The blend equations and their enums (`glBlendEquation`, glGet).
+const BLEND_EQUATIONS: [(u32, BlendEquation); 5] = [
+    (gl::FUNC_ADD, BlendEquation::Add),
+    (gl::FUNC_SUBTRACT, BlendEquation::Subtract),
+    (gl::FUNC_REVERSE_SUBTRACT, BlendEquation::ReverseSubtract),
+    (gl::MIN, BlendEquation::Min),
+    (gl::MAX, BlendEquation::Max),
+];
 
 /// The enum of a blend equation (for glGet).
 pub(crate) fn blend_equation_enum(e: BlendEquation) -> u32 {
-    match e {
-        BlendEquation::Add => gl::FUNC_ADD,
-        BlendEquation::Subtract => gl::FUNC_SUBTRACT,
-        BlendEquation::ReverseSubtract => gl::FUNC_REVERSE_SUBTRACT,
-        BlendEquation::Min => gl::MIN,
-        BlendEquation::Max => gl::MAX,
-    }
+    BLEND_EQUATIONS
+        .iter()
+        .find(|(_, x)| *x == e)
+        .map_or(gl::FUNC_ADD, |&(m, _)| m)
 }
 
 /// Logic ops in enum order: `GL_CLEAR` (0x1500) to `GL_SET` (0x150F).
@@ -118,7 +123,10 @@ const LOGIC_OPS: [LogicOp; 16] = [
 
 /// The enum of a logic op (for glGet).
 pub(crate) fn logic_op_enum(op: LogicOp) -> u32 {
-    gl::CLEAR + LOGIC_OPS.iter().position(|&o| o == op).unwrap_or(3) as u32
+    LOGIC_OPS
+        .iter()
+        .position(|&o| o == op)
+        .map_or(gl::COPY, |i| gl::CLEAR + i as u32)
 }
 
 /// Hint targets in the order of `Context::hints`.
@@ -456,14 +464,10 @@ impl Context {
     /// `glBlendEquation` (GL 1.4; the imaging subset's in 1.2): for RGB and alpha.
     pub fn blend_equation(&mut self, mode: u32) -> GlResult {
         self.outside_begin_end()?;
-        let e = match mode {
-            gl::FUNC_ADD => BlendEquation::Add,
-            gl::FUNC_SUBTRACT => BlendEquation::Subtract,
-            gl::FUNC_REVERSE_SUBTRACT => BlendEquation::ReverseSubtract,
-            gl::MIN => BlendEquation::Min,
-            gl::MAX => BlendEquation::Max,
-            _ => return Err(GlError::InvalidEnum),
-        };
+        let &(_, e) = BLEND_EQUATIONS
+            .iter()
+            .find(|(m, _)| *m == mode)
+            .ok_or(GlError::InvalidEnum)?;
         self.fragment.blend_equation = [e, e];
         self.dirty();
         Ok(())

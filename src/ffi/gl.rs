@@ -48,7 +48,7 @@ fn f2i_color(c: f32) -> i32 {
     (c.clamp(-1.0, 1.0) as f64 * 2147483647.0) as i32
 }
 
-/// Whether an integer light/material parameter is a color (mapped, not converted).
+/// Whether an integer light, material or fog parameter is a color (mapped, not converted).
 fn is_color_param(pname: u32) -> bool {
     matches!(
         pname,
@@ -58,6 +58,7 @@ fn is_color_param(pname: u32) -> bool {
             | gl::EMISSION
             | gl::AMBIENT_AND_DIFFUSE
             | gl::LIGHT_MODEL_AMBIENT
+            | gl::FOG_COLOR
     )
 }
 
@@ -751,14 +752,9 @@ entry! {
     }
     fn glFogiv(pname: u32, params: *const i32) {
         let n = fog_param_count(pname).unwrap_or(0);
-        // SAFETY: GL requires params to hold as many values as pname takes.
-        let v = unsafe { slice(params, n) };
         // The fog color maps integers onto [-1, 1] (table 2.9); the rest convert.
-        let p: Vec<f32> = if pname == gl::FOG_COLOR {
-            v.iter().map(|&x| i2f(x)).collect()
-        } else {
-            v.iter().map(|&x| x as f32).collect()
-        };
+        // SAFETY: GL requires params to hold as many values as pname takes.
+        let p = int_params(pname, unsafe { slice(params, n) });
         call(|c| c.fog(pname, &p));
     }
     fn glFogCoordf(coord: f32) {

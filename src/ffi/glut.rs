@@ -81,24 +81,23 @@ fn with_state<R>(f: impl FnOnce(&mut State) -> R) -> R {
 /// program still ends with status 1 (freeglut would go on without a window or context
 /// there, and crash later).
 fn fatal(msg: &str) -> ! {
-    match with_state(|s| s.error_fn) {
-        Some(f) => call_message_fn(f, msg),
-        None => {
-            let program = with_state(|s| s.glut.program.clone());
-            eprintln!("softgl ({program}): ERROR: {msg}");
-        }
-    }
+    message("ERROR", with_state(|s| s.error_fn), msg);
     std::process::exit(1);
 }
 
 /// Prints a GLUT warning the way freeglut does, or gives it to the `glutInitWarningFunc`
 /// handler.
 fn warn(msg: &str) {
-    match with_state(|s| s.warning_fn) {
+    message("WARNING", with_state(|s| s.warning_fn), msg);
+}
+
+/// A GLUT message: to the program's handler if it set one, else on stderr with `label`.
+fn message(label: &str, handler: Option<MessageFn>, msg: &str) {
+    match handler {
         Some(f) => call_message_fn(f, msg),
         None => {
             let program = with_state(|s| s.glut.program.clone());
-            eprintln!("softgl ({program}): WARNING: {msg}");
+            eprintln!("softgl ({program}): {label}: {msg}");
         }
     }
 }

@@ -112,14 +112,14 @@ pub fn fragment(
     fog: f32,
 ) {
     let idx = fb.index(x, y);
-    let color = apply_fog(ops, Vec4::from_array(color), fog).to_array();
-    if !alpha_passes(ops, color[3]) {
+    let color = apply_fog(ops, Vec4::from_array(color), fog);
+    if !alpha_passes(ops, color.w) {
         return;
     }
     if ops.depth_test && !depth_test(fb, ops, idx, to_depth24(z)) {
         return;
     }
-    write_fragment(fb, ops, idx, Vec4::from_array(color));
+    write_fragment(fb, ops, idx, color);
 }
 
 /// Fog (GL 1.5 section 3.10): the color's RGB blended towards the fog color by the fog
@@ -156,28 +156,27 @@ pub fn alpha_passes(ops: &RasterOps, alpha: f32) -> bool {
 /// when those are on, then written through the color mask.
 #[inline(always)]
 pub fn write_fragment(fb: &mut Target, ops: &RasterOps, idx: usize, color: Vec4) {
+    // Each buffer drawn into blends with (or logic-ops onto) its own stored color.
     let combine = |d: [u8; 4]| -> [u8; 4] {
-        if let Some(op) = ops.logic_op {
-            let s = to_unorm8x4(color);
-            std::array::from_fn(|i| op.apply(s[i], d[i]))
-        } else if let Some(b) = &ops.blend {
-            to_unorm8x4(blend(b, color, d))
-        } else {
-            to_unorm8x4(color)
+        match (ops.logic_op, &ops.blend) {
+            (Some(op), _) => {
+                let s = to_unorm8x4(color);
+                std::array::from_fn(|i| op.apply(s[i], d[i]))
+            }
+            (None, Some(b)) => to_unorm8x4(blend(b, color, d)),
+            (None, None) => to_unorm8x4(color),
         }
     };
+    if ops.logic_op.is_none() && ops.blend.is_none() {
+        write_color(fb, ops, idx, to_unorm8x4(color));
+        return;
+    }
     let rgba = combine(fb.color[idx]);
     masked_write(&mut fb.color[idx], ops.color_mask, rgba);
     if ops.planes == DrawPlanes::Both
         && let Some(dst) = fb.other.get_mut(idx)
     {
-        // Each buffer blends with (or logic-ops onto) its own stored color.
-        let rgba = if ops.blend.is_some() || ops.logic_op.is_some() {
-            combine(*dst)
-        } else {
-            rgba
-        };
-        masked_write(dst, ops.color_mask, rgba);
+        masked_write(dst, ops.color_mask, combine(*dst));
     }
 }
 
@@ -192,7 +191,7 @@ pub fn blend(b: &Blend, src: Vec4, dst: [u8; 4]) -> Vec4 {
     }
     let c = Vec4::from_array(b.color);
     let factor = |f: BlendFactor, alpha: bool| -> Vec4 {
-        let v = match f {
+        match f {
             BlendFactor::Zero => Vec4::ZERO,
             BlendFactor::One => Vec4::ONE,
             BlendFactor::SrcColor => s,
@@ -214,8 +213,7 @@ pub fn blend(b: &Blend, src: Vec4, dst: [u8; 4]) -> Vec4 {
                     Vec4::splat(s.w.min(1.0 - d.w))
                 }
             }
-        };
-        v
+        }
     };
     let combine = |eq: BlendEquation, sf: Vec4, df: Vec4| -> Vec4 {
         match eq {

@@ -10,6 +10,8 @@
 
 use glam::Vec4;
 
+use crate::state::transform::MAX_CLIP_PLANES;
+
 /// How far beyond the viewport, in pixels, geometry may reach before x/y clipping.
 pub const GUARD_BAND_PIXELS: f32 = 8192.0;
 
@@ -20,7 +22,7 @@ pub struct ClipVolume {
     /// The guard band as multiples of w in x and y.
     pub gb: (f32, f32),
     /// The enabled user planes as (a, b, c, d): inside where a x + b y + c z + d w >= 0.
-    pub user: [Vec4; 6],
+    pub user: [Vec4; MAX_CLIP_PLANES],
     /// How many of `user` are in use.
     pub user_count: usize,
 }
@@ -30,7 +32,7 @@ impl ClipVolume {
     pub fn new(gb: (f32, f32)) -> ClipVolume {
         ClipVolume {
             gb,
-            user: [Vec4::ZERO; 6],
+            user: [Vec4::ZERO; MAX_CLIP_PLANES],
             user_count: 0,
         }
     }
@@ -80,7 +82,7 @@ pub struct Scratch {
 const W_EPSILON: f32 = 1e-30;
 
 /// Fixed planes, then user planes.
-const MAX_PLANES: usize = 7 + 6;
+const MAX_PLANES: usize = 7 + MAX_CLIP_PLANES;
 
 /// The clip planes as (a, b, c, d) with inside meaning a x + b y + c z + d w >= 0, and how
 /// many there are: the view volume's seven, then the user planes.

@@ -51,11 +51,13 @@ fn to_window(d: &Derived, v: &ClipVertex) -> RasterVertex {
 /// One unit of the 24-bit depth buffer in window depth: polygon offset's r.
 const DEPTH_UNIT: f32 = 1.0 / 16_777_215.0;
 
-/// `z` moved by a polygon offset. Not clamped here: the rasterizer clamps each
-/// fragment's depth to [0, 1], as the spec says of the offset depth (clamping the vertices
-/// would tilt the polygon's depth plane).
-fn offset_depth(z: f32, offset: f32) -> f32 {
-    z + offset
+/// Moves a vertex's window depth by a polygon offset. Not clamped here: the rasterizer
+/// clamps each fragment's depth to [0, 1], as the spec says of the offset depth (clamping
+/// the vertices would tilt the polygon's depth plane).
+fn offset_depth(v: &mut RasterVertex, offset: f32) {
+    if offset != 0.0 {
+        v.z += offset;
+    }
 }
 
 /// The depth offset of a polygon through window points `p` (x, y, depth) (GL 1.5 section
@@ -121,10 +123,8 @@ impl<'a> Pipeline<'a> {
     fn emit_offset_line(&mut self, a: ClipVertex, b: ClipVertex, offset: f32) {
         if let Some((a, b)) = clip::clip_line(a, b, &self.derived.clip) {
             let (mut ra, mut rb) = (to_window(self.derived, &a), to_window(self.derived, &b));
-            if offset != 0.0 {
-                ra.z = offset_depth(ra.z, offset);
-                rb.z = offset_depth(rb.z, offset);
-            }
+            offset_depth(&mut ra, offset);
+            offset_depth(&mut rb, offset);
             let half = self.derived.ops.line_width * 0.5 + 1.0;
             self.record(
                 Command::Line([ra, rb]),
@@ -258,9 +258,7 @@ impl PrimitiveSink for Pipeline<'_> {
                     self.emit_offset_line(cv[i], cv[(i + 1) % 3], offset);
                 } else if clip::point_kept(cv[i].pos, &self.derived.clip) {
                     let mut rv = to_window(self.derived, &cv[i]);
-                    if offset != 0.0 {
-                        rv.z = offset_depth(rv.z, offset);
-                    }
+                    offset_depth(&mut rv, offset);
                     self.record_point(rv);
                 }
             }
@@ -276,10 +274,8 @@ impl PrimitiveSink for Pipeline<'_> {
                 raster_vertex(v[1].win, cv[1].color, cv[1].fog),
                 raster_vertex(v[2].win, cv[2].color, cv[2].fog),
             ];
-            if offset != 0.0 {
-                for r in &mut t {
-                    r.z = offset_depth(r.z, offset);
-                }
+            for r in &mut t {
+                offset_depth(r, offset);
             }
             let y_min = t[0].y.min(t[1].y).min(t[2].y);
             let y_max = t[0].y.max(t[1].y).max(t[2].y);
@@ -290,9 +286,7 @@ impl PrimitiveSink for Pipeline<'_> {
         win.clear();
         for c in clip::clip_triangle(cv, vol, self.scratch) {
             let mut r = to_window(d, c);
-            if offset != 0.0 {
-                r.z = offset_depth(r.z, offset);
-            }
+            offset_depth(&mut r, offset);
             win.push(r);
         }
         for i in 2..win.len() {

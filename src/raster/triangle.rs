@@ -90,6 +90,14 @@ struct Plane {
     dy: f32,
 }
 
+impl Plane {
+    /// The value at (x - x0, y - y0) = (fx, fy).
+    #[inline(always)]
+    fn at(&self, fx: f32, fy: f32) -> f32 {
+        self.base + self.dy * fy + self.dx * fx
+    }
+}
+
 /// Draws one triangle (either winding; culling happened before).
 pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
     draw_with(fb, ops, v, None, true);
@@ -176,15 +184,18 @@ fn draw_with(
             dy: (d2 * fx10 - d1 * fx20) * finv,
         }
     };
+    let scalar_plane = |a0: f32, a1: f32, a2: f32| -> Plane {
+        let (d1, d2) = (a1 - a0, a2 - a0);
+        Plane {
+            base: a0,
+            dx: (d1 * fy20 - d2 * fy10) * finv,
+            dy: (d2 * fx10 - d1 * fx20) * finv,
+        }
+    };
     let c = |k: usize| Vec4::from_array(v[k].color);
     let (q, color) = if perspective {
         let w = Vec4::new(v[0].inv_w, v[1].inv_w, v[2].inv_w, 0.0);
-        let qp = vec_plane(Vec4::splat(w.x), Vec4::splat(w.y), Vec4::splat(w.z));
-        let q = Plane {
-            base: qp.base.x,
-            dx: qp.dx.x,
-            dy: qp.dy.x,
-        };
+        let q = scalar_plane(w.x, w.y, w.z);
         (q, vec_plane(c(0) * w.x, c(1) * w.y, c(2) * w.z))
     } else if flat_color {
         (
@@ -197,14 +208,6 @@ fn draw_with(
         )
     } else {
         (Plane::default(), vec_plane(c(0), c(1), c(2)))
-    };
-    let scalar_plane = |a0: f32, a1: f32, a2: f32| -> Plane {
-        let (d1, d2) = (a1 - a0, a2 - a0);
-        Plane {
-            base: a0,
-            dx: (d1 * fy20 - d2 * fy10) * finv,
-            dy: (d2 * fx10 - d1 * fx20) * finv,
-        }
     };
     let fog = ops.fog.map(|_| {
         if same_w {
@@ -470,7 +473,7 @@ fn span_start(s: &Setup, py: i64, lo: i64) -> (i64, f32, Vec4) {
     let fx0 = lo as f64 + 0.5 - s.x0;
     let zf = round_i64((s.z.0 + s.z.2 * fy + s.z.1 * fx0) * Z_SCALE);
     let (fyf, fx0f) = (fy as f32, fx0 as f32);
-    let q_row = s.q.base + s.q.dy * fyf + s.q.dx * fx0f;
+    let q_row = s.q.at(fx0f, fyf);
     let c_row = s.color.base + s.color.dy * fyf + s.color.dx * fx0f;
     (zf, q_row, c_row)
 }
@@ -548,12 +551,7 @@ fn span_general<const PERSP: bool>(
     let fog_row = s.fog.map(|(f, w)| {
         let fy = (py as f64 + 0.5 - s.y0) as f32;
         let fx = (lo as f64 + 0.5 - s.x0) as f32;
-        (
-            f.base + f.dy * fy + f.dx * fx,
-            w.base + w.dy * fy + w.dx * fx,
-            f.dx,
-            w.dx,
-        )
+        (f.at(fx, fy), w.at(fx, fy), f.dx, w.dx)
     });
     let (lo, hi) = (lo as usize, hi as usize);
     for (k, idx) in (row + lo..=row + hi).enumerate() {
