@@ -46,6 +46,7 @@ pub mod glut;
 pub mod primitive;
 pub mod raster;
 pub mod state;
+pub mod texture;
 pub mod vertex;
 
 #[allow(unsafe_code)]
