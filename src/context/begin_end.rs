@@ -79,6 +79,7 @@ impl Context {
             normal: self.current.normal,
             color: self.current.color,
             tex: self.current.tex,
+            secondary: self.current.secondary,
             edge: self.current.edge,
             fog_coord: self.current.fog_coord,
         });
@@ -116,9 +117,14 @@ impl Context {
         self.current.normal = Vec3::new(x, y, z);
     }
 
+    /// `glSecondaryColor3f` (GL 1.4).
+    pub fn secondary_color3f(&mut self, r: f32, g: f32, b: f32) {
+        self.current.secondary = glam::Vec4::new(r, g, b, self.current.secondary.w);
+    }
+
     /// `glTexCoord4f`.
     pub fn tex_coord4f(&mut self, s: f32, t: f32, r: f32, q: f32) {
-        self.current.tex = Vec4::new(s, t, r, q);
+        self.current.tex[0] = Vec4::new(s, t, r, q);
     }
 
     /// `glEdgeFlag`.

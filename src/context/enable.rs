@@ -11,10 +11,6 @@ use crate::state::raster::{CullMode, PolygonMode};
 /// they would do (for the one-time warning).
 pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
     Some(match cap {
-        gl::TEXTURE_1D | gl::TEXTURE_2D | gl::TEXTURE_3D | gl::TEXTURE_CUBE_MAP => "texturing",
-        gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {
-            "texture coordinate generation"
-        }
         gl::STENCIL_TEST => "the stencil test",
         gl::INDEX_LOGIC_OP => "color-index logic ops",
         gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => "antialiasing",
@@ -168,6 +164,7 @@ impl Context {
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0] = on,
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1] = on,
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2] = on,
+            _ if self.set_texture_cap(cap, on).is_some() => {}
             _ => {
                 let what = unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
                 if on {
@@ -218,6 +215,7 @@ impl Context {
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0],
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1],
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2],
+            _ if self.texture_cap(cap).is_some() => self.texture_cap(cap) == Some(true),
             _ => {
                 unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
                 self.unimplemented_caps.contains(&cap)

@@ -137,7 +137,6 @@ impl Context {
             gl::CURRENT_NORMAL => {
                 GetValue::Normalized(self.current.normal.to_array().map(f64::from).to_vec())
             }
-            gl::CURRENT_TEXTURE_COORDS => f(&self.current.tex.to_array()),
             gl::EDGE_FLAG => b(self.current.edge),
             gl::MATRIX_MODE => e(match t.mode {
                 MatrixMode::Modelview => gl::MODELVIEW,
@@ -149,7 +148,7 @@ impl Context {
             gl::TEXTURE_MATRIX => mat(self.matrix(MatrixMode::Texture)),
             gl::MODELVIEW_STACK_DEPTH => i(t.modelview.depth() as i64),
             gl::PROJECTION_STACK_DEPTH => i(t.projection.depth() as i64),
-            gl::TEXTURE_STACK_DEPTH => i(t.texture.depth() as i64),
+            gl::TEXTURE_STACK_DEPTH => i(t.texture[t.texture_unit].depth() as i64),
             gl::MAX_MODELVIEW_STACK_DEPTH => i(MAX_MODELVIEW_DEPTH as i64),
             gl::MAX_PROJECTION_STACK_DEPTH => i(MAX_PROJECTION_DEPTH as i64),
             gl::MAX_TEXTURE_STACK_DEPTH => i(MAX_TEXTURE_DEPTH as i64),
@@ -295,6 +294,9 @@ impl Context {
             _ => {
                 if let Some(k) = HINT_TARGETS.iter().position(|&h| h == pname) {
                     return Ok(e(self.hints[k]));
+                }
+                if let Some(v) = self.query_texture(pname) {
+                    return Ok(v);
                 }
                 if self.unimplemented_caps_known(pname) {
                     return Ok(b(self.unimplemented_caps.contains(&pname)));

@@ -176,7 +176,7 @@ impl Context {
         match mode {
             MatrixMode::Modelview => *self.transform.modelview.top(),
             MatrixMode::Projection => *self.transform.projection.top(),
-            MatrixMode::Texture => *self.transform.texture.top(),
+            MatrixMode::Texture => *self.transform.texture[self.transform.texture_unit].top(),
         }
     }
 

@@ -16,9 +16,12 @@ mod get;
 mod lighting;
 mod matrix;
 mod pixels;
+mod texture;
 
 pub use fog::fog_param_count;
 pub use get::GetValue;
+pub(crate) use texture::units as texture_units;
+pub use texture::{is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
 
 use std::collections::BTreeSet;
@@ -68,8 +71,10 @@ pub struct CurrentAttribs {
     pub color: Vec4,
     /// Current normal.
     pub normal: Vec3,
-    /// Current texture coordinates.
-    pub tex: Vec4,
+    /// Current texture coordinates, per texture unit.
+    pub tex: [Vec4; crate::texture::MAX_UNITS],
+    /// Current secondary color (`glSecondaryColor`, GL 1.4).
+    pub secondary: Vec4,
     /// Current edge flag.
     pub edge: bool,
     /// Current fog coordinate (`glFogCoord`, GL 1.4).
@@ -85,6 +90,7 @@ pub struct Context {
     pub(crate) transform: TransformState,
     pub(crate) lighting: LightingState,
     pub(crate) fog: crate::state::FogState,
+    pub(crate) texture: crate::state::texture::TextureState,
     pub(crate) raster: RasterState,
     pub(crate) fragment: FragmentState,
     pub(crate) pack: PixelStore,
@@ -144,6 +150,7 @@ impl Context {
             transform: TransformState::new(w, h),
             lighting: LightingState::default(),
             fog: crate::state::FogState::default(),
+            texture: Default::default(),
             raster: RasterState::default(),
             fragment: FragmentState::new(w, h),
             pack: PixelStore::default(),
@@ -152,7 +159,8 @@ impl Context {
             current: CurrentAttribs {
                 color: Vec4::ONE,
                 normal: Vec3::Z,
-                tex: Vec4::new(0.0, 0.0, 0.0, 1.0),
+                tex: [Vec4::new(0.0, 0.0, 0.0, 1.0); crate::texture::MAX_UNITS],
+                secondary: Vec4::new(0.0, 0.0, 0.0, 1.0),
                 edge: true,
                 fog_coord: 0.0,
             },
@@ -381,6 +389,7 @@ impl Context {
             &self.raster,
             &self.fragment,
             &self.fog,
+            &self.texture,
             surface,
         );
     }

@@ -250,7 +250,8 @@ impl Context {
             bounds: self.derived.clear_bounds,
             depth_write: self.fragment.depth_mask,
             generation: 0,
-            ..self.derived.ops
+            texture: None,
+            ..self.derived.ops.clone()
         };
         let h = self.render.height() as f32;
         self.render

@@ -18,22 +18,22 @@ use crate::context::{
 use crate::gl_enums as gl;
 use crate::glut::FrameEnd;
 
-fn b2f(c: i8) -> f32 {
+pub(super) fn b2f(c: i8) -> f32 {
     (2.0 * c as f32 + 1.0) / 255.0
 }
-fn s2f(c: i16) -> f32 {
+pub(super) fn s2f(c: i16) -> f32 {
     (2.0 * c as f32 + 1.0) / 65535.0
 }
-fn i2f(c: i32) -> f32 {
+pub(super) fn i2f(c: i32) -> f32 {
     ((2.0 * c as f64 + 1.0) / 4294967295.0) as f32
 }
-fn ub2f(c: u8) -> f32 {
+pub(super) fn ub2f(c: u8) -> f32 {
     c as f32 / 255.0
 }
-fn us2f(c: u16) -> f32 {
+pub(super) fn us2f(c: u16) -> f32 {
     c as f32 / 65535.0
 }
-fn ui2f(c: u32) -> f32 {
+pub(super) fn ui2f(c: u32) -> f32 {
     (c as f64 / 4294967295.0) as f32
 }
 fn f2f(c: f32) -> f32 {
@@ -44,7 +44,7 @@ fn d2f(c: f64) -> f32 {
 }
 
 /// Float to the signed integer range, for colors queried as integers (table 4.7).
-fn f2i_color(c: f32) -> i32 {
+pub(super) fn f2i_color(c: f32) -> i32 {
     (c.clamp(-1.0, 1.0) as f64 * 2147483647.0) as i32
 }
 
@@ -84,7 +84,7 @@ fn params_to_ints(pname: u32, v: &[f32]) -> Vec<i32> {
 }
 
 /// Copies query results to a C array of `T`.
-fn write_out<T: Copy>(dst: *mut T, values: &[T]) {
+pub(super) fn write_out<T: Copy>(dst: *mut T, values: &[T]) {
     // SAFETY: GL requires dst to have room for every value the query returns.
     if let Some(out) = unsafe { slice_mut(dst, values.len()) } {
         out.copy_from_slice(values);

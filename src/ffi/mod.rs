@@ -17,6 +17,7 @@ pub mod glut;
 pub mod osmesa;
 pub mod procs;
 pub mod softgl;
+pub mod texture;
 
 use std::cell::RefCell;
 use std::panic::{AssertUnwindSafe, catch_unwind};

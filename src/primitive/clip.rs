@@ -57,6 +57,8 @@ pub struct ClipVertex {
     pub color: Vec4,
     /// Fog coordinate.
     pub fog: f32,
+    /// Texture coordinates and secondary color (zero when not textured).
+    pub var: crate::raster::RasterVarying,
 }
 
 impl ClipVertex {
@@ -65,6 +67,7 @@ impl ClipVertex {
             pos: self.pos.lerp(other.pos, t),
             color: self.color.lerp(other.color, t),
             fog: self.fog + (other.fog - self.fog) * t,
+            var: self.var.lerp(&other.var, t),
         }
     }
 }
@@ -76,6 +79,8 @@ pub struct Scratch {
     b: Vec<ClipVertex>,
     /// Window-coordinate vertices of the last clipped polygon (used by the pipeline).
     pub window: Vec<crate::raster::RasterVertex>,
+    /// Their varyings.
+    pub varyings: Vec<crate::raster::RasterVarying>,
 }
 
 /// Smallest w kept, so the perspective division is finite.
@@ -242,6 +247,7 @@ mod tests {
             pos: Vec4::new(x, y, z, w),
             color: Vec4::splat(c),
             fog: 0.0,
+            var: Default::default(),
         }
     }
 

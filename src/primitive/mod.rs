@@ -8,7 +8,7 @@ pub mod clip;
 
 use glam::Vec4;
 
-use crate::raster::RasterVertex;
+use crate::raster::{RasterVarying, RasterVertex};
 use crate::raster::scene::{Command, Renderer};
 use crate::state::derived::Derived;
 use crate::state::raster::{CullMode, PolygonMode, RasterState};
@@ -110,9 +110,49 @@ impl<'a> Pipeline<'a> {
         self.render.record(command, &self.derived.ops, y_min, y_max);
     }
 
-    fn record_point(&mut self, v: RasterVertex) {
+    fn record_point(&mut self, v: RasterVertex, var: RasterVarying) {
         let half = self.derived.ops.point_size * 0.5 + 1.0;
-        self.record(Command::Point(v), v.y - half, v.y + half);
+        if self.derived.ops.texture.is_some() {
+            self.render.record_varying(
+                |at| Command::TexPoint(v, at),
+                &[var],
+                &self.derived.ops,
+                v.y - half,
+                v.y + half,
+            );
+        } else {
+            self.record(Command::Point(v), v.y - half, v.y + half);
+        }
+    }
+
+    /// Records a triangle, with its varyings when textured.
+    fn record_triangle(&mut self, t: [RasterVertex; 3], var: [RasterVarying; 3]) {
+        let y_min = t[0].y.min(t[1].y).min(t[2].y);
+        let y_max = t[0].y.max(t[1].y).max(t[2].y);
+        if self.derived.ops.texture.is_some() {
+            self.render.record_varying(
+                |at| Command::TexTriangle(t, at),
+                &var,
+                &self.derived.ops,
+                y_min,
+                y_max,
+            );
+        } else {
+            self.record(Command::Triangle(t), y_min, y_max);
+        }
+    }
+
+    /// The varyings of a vertex for the face `side` (0 front, 1 back), when textured.
+    #[inline(always)]
+    fn varying(&self, v: &VertexOut, side: usize) -> RasterVarying {
+        if self.derived.ops.texture.is_some() {
+            RasterVarying {
+                tex: v.var.tex,
+                secondary: v.var.secondary[side],
+            }
+        } else {
+            RasterVarying::default()
+        }
     }
 
     fn emit_line(&mut self, a: ClipVertex, b: ClipVertex) {
@@ -126,11 +166,18 @@ impl<'a> Pipeline<'a> {
             offset_depth(&mut ra, offset);
             offset_depth(&mut rb, offset);
             let half = self.derived.ops.line_width * 0.5 + 1.0;
-            self.record(
-                Command::Line([ra, rb]),
-                ra.y.min(rb.y) - half,
-                ra.y.max(rb.y) + half,
-            );
+            let (y_min, y_max) = (ra.y.min(rb.y) - half, ra.y.max(rb.y) + half);
+            if self.derived.ops.texture.is_some() {
+                self.render.record_varying(
+                    |at| Command::TexLine([ra, rb], at),
+                    &[a.var, b.var],
+                    &self.derived.ops,
+                    y_min,
+                    y_max,
+                );
+            } else {
+                self.record(Command::Line([ra, rb]), y_min, y_max);
+            }
         }
     }
 }
@@ -171,9 +218,10 @@ impl PrimitiveSink for Pipeline<'_> {
                 pos: v.clip,
                 color: v.colors[0],
                 fog: v.fog,
+                var: self.varying(v, 0),
             },
         );
-        self.record_point(rv);
+        self.record_point(rv, self.varying(v, 0));
     }
 
     fn line(&mut self, a: &VertexOut, b: &VertexOut, pv: &VertexOut) {
@@ -187,11 +235,13 @@ impl PrimitiveSink for Pipeline<'_> {
                 pos: a.clip,
                 color: ca,
                 fog: a.fog,
+                var: self.varying(a, 0),
             },
             ClipVertex {
                 pos: b.clip,
                 color: cb,
                 fog: b.fog,
+                var: self.varying(b, 0),
             },
         );
     }
@@ -230,16 +280,19 @@ impl PrimitiveSink for Pipeline<'_> {
                 pos: p0,
                 color: color(0),
                 fog: v[0].fog,
+                var: self.varying(v[0], side),
             },
             ClipVertex {
                 pos: p1,
                 color: color(1),
                 fog: v[1].fog,
+                var: self.varying(v[1], side),
             },
             ClipVertex {
                 pos: p2,
                 color: color(2),
                 fog: v[2].fog,
+                var: self.varying(v[2], side),
             },
         ];
         let mode = self.raster.polygon_mode[usize::from(!front)];
@@ -259,7 +312,7 @@ impl PrimitiveSink for Pipeline<'_> {
                 } else if clip::point_kept(cv[i].pos, &self.derived.clip) {
                     let mut rv = to_window(self.derived, &cv[i]);
                     offset_depth(&mut rv, offset);
-                    self.record_point(rv);
+                    self.record_point(rv, cv[i].var);
                 }
             }
             return;
@@ -277,24 +330,23 @@ impl PrimitiveSink for Pipeline<'_> {
             for r in &mut t {
                 offset_depth(r, offset);
             }
-            let y_min = t[0].y.min(t[1].y).min(t[2].y);
-            let y_max = t[0].y.max(t[1].y).max(t[2].y);
-            self.record(Command::Triangle(t), y_min, y_max);
+            self.record_triangle(t, [cv[0].var, cv[1].var, cv[2].var]);
             return;
         }
         let mut win = std::mem::take(&mut self.scratch.window);
+        let mut var = std::mem::take(&mut self.scratch.varyings);
         win.clear();
+        var.clear();
         for c in clip::clip_triangle(cv, vol, self.scratch) {
             let mut r = to_window(d, c);
             offset_depth(&mut r, offset);
             win.push(r);
+            var.push(c.var);
         }
         for i in 2..win.len() {
-            let t = [win[0], win[i - 1], win[i]];
-            let y_min = t[0].y.min(t[1].y).min(t[2].y);
-            let y_max = t[0].y.max(t[1].y).max(t[2].y);
-            self.record(Command::Triangle(t), y_min, y_max);
+            self.record_triangle([win[0], win[i - 1], win[i]], [var[0], var[i - 1], var[i]]);
         }
         self.scratch.window = win;
+        self.scratch.varyings = var;
     }
 }

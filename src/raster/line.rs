@@ -12,7 +12,7 @@
 //! width-1 segment, each fragment the lowest of a column (row) of w. Color is interpolated
 //! perspective-correctly, depth linearly.
 
-use super::{RasterOps, RasterVertex};
+use super::{RasterOps, RasterVarying, RasterVertex};
 use crate::fragment;
 use crate::framebuffer::Target;
 
@@ -20,6 +20,17 @@ const MAX_COORD: f32 = 1.0e6;
 
 /// Draws a segment from `a` to `b`.
 pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex) {
+    draw_textured(fb, ops, a, b, None);
+}
+
+/// [`draw`], textured when `var` holds the ends' varyings (and the ops texture).
+pub fn draw_textured(
+    fb: &mut Target,
+    ops: &RasterOps,
+    a: &RasterVertex,
+    b: &RasterVertex,
+    var: Option<[&RasterVarying; 2]>,
+) {
     for p in [a, b] {
         if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
             return;
@@ -72,10 +83,18 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
             minor.ceil() as i64 - 1
         };
         // Perspective-correct weights.
-        let qa = (1.0 - t) * a.inv_w;
-        let qb = t * b.inv_w;
-        let tp = if qa + qb != 0.0 { qb / (qa + qb) } else { t };
-        let color: [f32; 4] = std::array::from_fn(|i| a.color[i] + (b.color[i] - a.color[i]) * tp);
+        let persp = |t: f32| {
+            let qa = (1.0 - t) * a.inv_w;
+            let qb = t * b.inv_w;
+            if qa + qb != 0.0 { qb / (qa + qb) } else { t }
+        };
+        let tp = persp(t);
+        let mut color: [f32; 4] =
+            std::array::from_fn(|i| a.color[i] + (b.color[i] - a.color[i]) * tp);
+        if let (Some([va, vb]), Some(tx)) = (var, &ops.texture) {
+            let next = va.lerp(vb, persp((center + 1.0 - a_major) / d_major));
+            color = super::texture_color(&tx.0, color, &va.lerp(vb, tp), Some((&next, x_major)));
+        }
         let fog = a.fog + (b.fog - a.fog) * tp;
         let z = a.z as f64 + (b.z as f64 - a.z as f64) * t as f64;
         for k in 0..width as i64 {

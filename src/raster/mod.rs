@@ -30,8 +30,29 @@ pub struct RasterVertex {
     pub fog: f32,
 }
 
+/// What a textured primitive's vertex carries besides a [`RasterVertex`]: texture
+/// coordinates per unit and the secondary color (added after texturing), kept beside the
+/// command so that untextured commands stay small.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct RasterVarying {
+    /// Texture coordinates (s, t, r, q) per unit.
+    pub tex: [glam::Vec4; crate::texture::MAX_UNITS],
+    /// The secondary color (RGB).
+    pub secondary: glam::Vec4,
+}
+
+impl RasterVarying {
+    /// The values a fraction `t` of the way from `self` to `other`.
+    pub fn lerp(&self, other: &RasterVarying, t: f32) -> RasterVarying {
+        RasterVarying {
+            tex: std::array::from_fn(|i| self.tex[i].lerp(other.tex[i], t)),
+            secondary: self.secondary.lerp(other.secondary, t),
+        }
+    }
+}
+
 /// Everything the rasterizer and fragment stage need to know about GL state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct RasterOps {
     /// Whether the depth test runs (enabled and a depth buffer exists).
     pub depth_test: bool,
@@ -59,6 +80,8 @@ pub struct RasterOps {
     pub logic_op: Option<LogicOp>,
     /// Fog, when on: applied to each fragment's color from its fog coordinate.
     pub fog: Option<Fog>,
+    /// Texturing, when some unit has an enabled, complete texture (GL 1.5 section 3.8).
+    pub texture: Option<crate::texture::Texturing>,
     /// Which validate step made these ops (0: made elsewhere). Two ops of the same
     /// non-zero generation are equal, which saves the scene comparing them field by field
     /// for every primitive ([`RasterOps::same_as`]); a changed copy must set it to 0.
@@ -117,7 +140,41 @@ impl RasterOps {
             || self.alpha_test.is_some()
             || self.blend.is_some()
             || self.logic_op.is_some()
+            || self.texture.is_some()
     }
+}
+
+/// Texturing and the color sum of a line's or point's fragment (the triangles' are in
+/// their span): `v` its interpolated varyings, `next` those one pixel further along the
+/// major axis (x when `x_major`), which give the level of detail; points have none and
+/// take lambda 0.
+pub(crate) fn texture_color(
+    t: &crate::texture::TextureOps,
+    color: [f32; 4],
+    v: &RasterVarying,
+    next: Option<(&RasterVarying, bool)>,
+) -> [f32; 4] {
+    use crate::texture::{self, MAX_UNITS};
+    let div = |c: glam::Vec4| {
+        let q = if c.w != 0.0 { c.w } else { 1.0 };
+        [c.x / q, c.y / q, c.z / q]
+    };
+    let mut coords = [[0.0f32; 3]; MAX_UNITS];
+    let mut lambda = [0.0f32; MAX_UNITS];
+    for u in &t.units {
+        let c = div(v.tex[u.index]);
+        coords[u.index] = c;
+        if let Some((n, x_major)) = next
+            && texture::needs_lambda(&u.texture)
+        {
+            let c1 = div(n.tex[u.index]);
+            let d: [f32; 3] = std::array::from_fn(|i| c1[i] - c[i]);
+            let (dx, dy) = if x_major { (d, [0.0; 3]) } else { ([0.0; 3], d) };
+            lambda[u.index] = texture::sample::lambda(&u.texture, dx, dy);
+        }
+    }
+    texture::shade_fragment(t, glam::Vec4::from_array(color), &coords, &lambda, v.secondary)
+        .to_array()
 }
 
 impl RasterOps {
@@ -145,6 +202,7 @@ impl Default for RasterOps {
             blend: None,
             logic_op: None,
             fog: None,
+            texture: None,
             generation: 0,
         }
     }

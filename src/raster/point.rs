@@ -4,12 +4,21 @@
 //! the pixel corner nearest the point, (floor(x + 1/2), floor(y + 1/2)). (So a point
 //! exactly on a pixel corner goes to the pixel above and right of it, as in Mesa.)
 
-use super::{RasterOps, RasterVertex};
+use super::{RasterOps, RasterVarying, RasterVertex};
 use crate::fragment;
 use crate::framebuffer::Target;
 
 /// Draws a point.
 pub fn draw(fb: &mut Target, ops: &RasterOps, v: &RasterVertex) {
+    draw_textured(fb, ops, v, None);
+}
+
+/// [`draw`], textured when `var` holds the point's varyings (and the ops texture).
+pub fn draw_textured(fb: &mut Target, ops: &RasterOps, v: &RasterVertex, var: Option<&RasterVarying>) {
+    let color = match (var, &ops.texture) {
+        (Some(var), Some(t)) => super::texture_color(&t.0, v.color, var, None),
+        _ => v.color,
+    };
     if !(v.x.is_finite() && v.y.is_finite()) {
         return;
     }
@@ -30,7 +39,7 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, v: &RasterVertex) {
     let y1 = (fy + size).min(b[3] as i64);
     for y in y0..y1 {
         for x in x0..x1 {
-            fragment::fragment(fb, ops, x as i32, y as i32, v.z as f64, v.color, v.fog);
+            fragment::fragment(fb, ops, x as i32, y as i32, v.z as f64, color, v.fog);
         }
     }
 }

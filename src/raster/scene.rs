@@ -17,7 +17,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use super::{RasterOps, RasterVertex, line, point, triangle};
+use super::{RasterOps, RasterVarying, RasterVertex, line, point, triangle};
 use crate::fragment;
 use crate::framebuffer::{Band, DrawPlanes, Frame, Framebuffer, Plane, Target, band_target};
 
@@ -36,6 +36,12 @@ pub enum Command {
     Line([RasterVertex; 2]),
     /// A point.
     Point(RasterVertex),
+    /// A textured triangle: its vertices' varyings are the scene's from the index on.
+    TexTriangle([RasterVertex; 3], u32),
+    /// A textured line segment (varyings as for [`Command::TexTriangle`]).
+    TexLine([RasterVertex; 2], u32),
+    /// A textured point (varyings as for [`Command::TexTriangle`]).
+    TexPoint(RasterVertex, u32),
     /// A clear of the bounds in its ops: color (through the color mask) and/or depth
     /// (when the ops write depth).
     Clear {
@@ -71,6 +77,8 @@ pub fn default_threads() -> usize {
 pub struct Scene {
     entries: Vec<Entry>,
     ops: Vec<RasterOps>,
+    /// The varyings of textured commands' vertices.
+    varyings: Vec<RasterVarying>,
     bins: Vec<Vec<u32>>,
     threads: usize,
 }
@@ -84,6 +92,7 @@ impl Scene {
             // commands and touch twice the memory (every page touched first costs a fault).
             entries: Vec::with_capacity(MAX_COMMANDS),
             ops: Vec::new(),
+            varyings: Vec::new(),
             bins: vec![Vec::new(); bands],
             threads: threads.max(1),
         }
@@ -124,7 +133,7 @@ impl Scene {
             (hi / BAND_ROWS as i64).min(last),
         );
         if !self.ops.last().is_some_and(|last| last.same_as(ops)) {
-            self.ops.push(*ops);
+            self.ops.push(ops.clone());
         }
         let index = self.entries.len() as u32;
         self.entries.push(Entry {
@@ -134,6 +143,14 @@ impl Scene {
         for bin in &mut self.bins[b0 as usize..=b1 as usize] {
             bin.push(index);
         }
+    }
+
+    /// Keeps a textured command's varyings: the index [`Command::TexTriangle`] and its
+    /// kin refer to.
+    pub fn push_varyings(&mut self, var: &[RasterVarying]) -> u32 {
+        let at = self.varyings.len() as u32;
+        self.varyings.extend_from_slice(var);
+        at
     }
 
     /// Draws everything recorded into `fb` and empties the scene: on the shared pool of
@@ -155,7 +172,7 @@ impl Scene {
             "scene and framebuffer sizes agree"
         );
         let targets = fb.targets();
-        let (entries, ops) = (&self.entries, &self.ops);
+        let (entries, ops, var) = (&self.entries, &self.ops, &self.varyings[..]);
         let busy = self.bins.iter().filter(|b| !b.is_empty()).count();
         let threads = self.threads.min(busy);
         if let Some(pool) = (threads > 1).then(|| pool(threads)).flatten() {
@@ -176,15 +193,15 @@ impl Scene {
             let first = work.next();
             pool.in_place_scope(|s| {
                 for (mut t, bin) in work {
-                    s.spawn(move |_| run_band(&mut t, bin, entries, ops));
+                    s.spawn(move |_| run_band(&mut t, bin, entries, ops, var));
                 }
                 if let Some((mut t, bin)) = first {
-                    run_band(&mut t, bin, entries, ops);
+                    run_band(&mut t, bin, entries, ops, var);
                 }
             });
         } else {
             for (mut t, bin) in targets.into_iter().zip(&self.bins) {
-                run_band(&mut t, bin, entries, ops);
+                run_band(&mut t, bin, entries, ops, var);
             }
         }
         self.discard();
@@ -194,6 +211,7 @@ impl Scene {
     fn discard(&mut self) {
         self.entries.clear();
         self.ops.clear();
+        self.varyings.clear();
         for bin in &mut self.bins {
             bin.clear();
         }
@@ -283,7 +301,7 @@ impl BandJob {
             let drawn = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
                 let mut t = band_target(self.width, self.height, i, &mut band);
                 let s = &self.scene;
-                run_band(&mut t, &s.bins[i], &s.entries, &s.ops);
+                run_band(&mut t, &s.bins[i], &s.entries, &s.ops, &s.varyings);
             }));
             if drawn.is_err() {
                 // The band goes back as it is, so the scene still finishes.
@@ -461,13 +479,34 @@ impl Renderer {
 
     /// Records a command (see [`Scene::push`]); a full scene goes to the worker first.
     pub fn record(&mut self, command: Command, ops: &RasterOps, y_min: f32, y_max: f32) {
+        self.make_room();
+        self.scene.push(command, ops, y_min, y_max);
+    }
+
+    /// Counts a command about to be recorded, first sending the scene to the worker when
+    /// it is full, or when the worker has run out of scenes (checked every 128 commands).
+    #[inline(always)]
+    fn make_room(&mut self) {
         self.recorded += 1;
-        // Full, or the worker has run out of scenes (checked every 128 commands).
         let n = self.scene.entries.len();
         if n >= self.limit || (n >= FIRST_SCENE && n.is_multiple_of(128) && self.worker_idle()) {
             self.submit();
         }
-        self.scene.push(command, ops, y_min, y_max);
+    }
+
+    /// Records a textured command made by `command` from the index of its varyings `var`
+    /// (see [`Renderer::record`]).
+    pub fn record_varying(
+        &mut self,
+        command: impl FnOnce(u32) -> Command,
+        var: &[RasterVarying],
+        ops: &RasterOps,
+        y_min: f32,
+        y_max: f32,
+    ) {
+        self.make_room();
+        let at = self.scene.push_varyings(var);
+        self.scene.push(command(at), ops, y_min, y_max);
     }
 
     /// Whether the worker has drawn everything sent to it.
@@ -818,7 +857,13 @@ fn pool(threads: usize) -> Option<Arc<rayon::ThreadPool>> {
     Some(p)
 }
 
-fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
+fn run_band(
+    t: &mut Target,
+    bin: &[u32],
+    entries: &[Entry],
+    ops: &[RasterOps],
+    var: &[RasterVarying],
+) {
     for &i in bin {
         let e = &entries[i as usize];
         let o = &ops[e.ops as usize];
@@ -830,11 +875,20 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
             Command::Triangle(v) => triangle::draw(t, o, [&v[0], &v[1], &v[2]]),
             Command::Line(v) => line::draw(t, o, &v[0], &v[1]),
             Command::Point(v) => point::draw(t, o, v),
+            Command::TexTriangle(v, at) => {
+                let w = &var[*at as usize..*at as usize + 3];
+                triangle::draw_textured(t, o, [&v[0], &v[1], &v[2]], [&w[0], &w[1], &w[2]])
+            }
+            Command::TexLine(v, at) => {
+                let w = &var[*at as usize..*at as usize + 2];
+                line::draw_textured(t, o, &v[0], &v[1], Some([&w[0], &w[1]]))
+            }
+            Command::TexPoint(v, at) => point::draw_textured(t, o, v, Some(&var[*at as usize])),
             Command::Clear { color, depth } if o.planes == DrawPlanes::Both => {
                 // Each plane's color (the depth is cleared once).
                 let one = RasterOps {
                     planes: DrawPlanes::Main,
-                    ..*o
+                    ..o.clone()
                 };
                 fragment::clear(t, &one, *color, *depth);
                 if color.is_some() && !t.other.is_empty() {
@@ -853,17 +907,17 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
 fn x_extent(command: &Command, o: &RasterOps) -> Option<(i32, i32)> {
     // Beyond the pixels' extent by a margin: a pixel is drawn when its center is inside.
     let (lo, hi, margin) = match command {
-        Command::Triangle(v) => (
+        Command::Triangle(v) | Command::TexTriangle(v, _) => (
             v[0].x.min(v[1].x).min(v[2].x),
             v[0].x.max(v[1].x).max(v[2].x),
             1.0,
         ),
-        Command::Line(v) => (
+        Command::Line(v) | Command::TexLine(v, _) => (
             v[0].x.min(v[1].x),
             v[0].x.max(v[1].x),
             o.line_width * 0.5 + 1.0,
         ),
-        Command::Point(v) => (v.x, v.x, o.point_size * 0.5 + 1.0),
+        Command::Point(v) | Command::TexPoint(v, _) => (v.x, v.x, o.point_size * 0.5 + 1.0),
         Command::Clear { .. } => return None,
     };
     // `as` saturates (NaN becomes 0: such primitives are not drawn at all).
@@ -1032,7 +1086,7 @@ mod tests {
             let k = rnd(100);
             if k < 6 {
                 // A clear: whole or scissored, color and/or depth, maybe color-masked.
-                let mut ops = base;
+                let mut ops = base.clone();
                 if rnd(2) == 0 {
                     let (x0, y0) = (rnd(w) as i32, rnd(h) as i32);
                     let (x1, y1) = (x0 + 1 + rnd(w) as i32, y0 + 1 + rnd(h) as i32);

@@ -16,7 +16,8 @@
 //! and runs the fragment operations, in a routine chosen per triangle for the depth
 //! function, depth writes and perspective (`choose_span`).
 
-use super::{RasterOps, RasterVertex};
+use super::{RasterOps, RasterVarying, RasterVertex};
+use crate::texture::{self, MAX_UNITS};
 use crate::fragment;
 use crate::framebuffer::{DEPTH_MAX, Target};
 use glam::Vec4;
@@ -100,7 +101,18 @@ impl Plane {
 
 /// Draws one triangle (either winding; culling happened before).
 pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
-    draw_with(fb, ops, v, None, true);
+    draw_with(fb, ops, v, None, None, true);
+}
+
+/// Draws one textured triangle: `var` holds its vertices' texture coordinates and
+/// secondary colors.
+pub fn draw_textured(
+    fb: &mut Target,
+    ops: &RasterOps,
+    v: [&RasterVertex; 3],
+    var: [&RasterVarying; 3],
+) {
+    draw_with(fb, ops, v, Some(var), None, true);
 }
 
 /// [`draw`] with the span routine forced, and with or without coverage masks for narrow
@@ -109,6 +121,7 @@ fn draw_with(
     fb: &mut Target,
     ops: &RasterOps,
     v: [&RasterVertex; 3],
+    var: Option<[&RasterVarying; 3]>,
     force: Option<SpanFn>,
     masks: bool,
 ) {
@@ -119,6 +132,7 @@ fn draw_with(
     }
     let snap = |f: f32| round_i64((f * SUB as f32) as f64);
     let mut v = v;
+    let mut var = var;
     let mut xs = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
     let mut ys = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
     let area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
@@ -128,6 +142,9 @@ fn draw_with(
     if area < 0 {
         // Make it counter-clockwise, the orientation the edge functions assume.
         v.swap(1, 2);
+        if let Some(w) = &mut var {
+            w.swap(1, 2);
+        }
         xs.swap(1, 2);
         ys.swap(1, 2);
     }
@@ -225,6 +242,26 @@ fn draw_with(
             )
         }
     });
+    let tex = var.map(|var| {
+        let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
+        TexPlanes {
+            units: std::array::from_fn(|u| {
+                std::array::from_fn(|i| {
+                    scalar_plane(
+                        var[0].tex[u][i] * w[0],
+                        var[1].tex[u][i] * w[1],
+                        var[2].tex[u][i] * w[2],
+                    )
+                })
+            }),
+            secondary: vec_plane(
+                var[0].secondary * w[0],
+                var[1].secondary * w[1],
+                var[2].secondary * w[2],
+            ),
+            w: scalar_plane(w[0], w[1], w[2]),
+        }
+    });
     let setup = Setup {
         x0,
         y0,
@@ -233,6 +270,7 @@ fn draw_with(
         q,
         color,
         fog,
+        tex,
     };
 
     let width = fb.width;
@@ -400,6 +438,18 @@ struct Setup {
     /// With fog: the fog coordinate over w and 1/w (perspective-correct), or the fog
     /// coordinate itself and a constant 1 when w is the same at every vertex.
     fog: Option<(Plane, Plane)>,
+    /// Textured triangles: the texture coordinates' and secondary color's planes.
+    tex: Option<TexPlanes>,
+}
+
+/// The planes of a textured triangle's varyings, each over w (perspective-correct).
+struct TexPlanes {
+    /// s, t, r and q over w, per unit.
+    units: [[Plane; 4]; MAX_UNITS],
+    /// The secondary color over w.
+    secondary: ColorPlane,
+    /// 1/w.
+    w: Plane,
 }
 
 /// A span routine: fills pixels `lo..=hi` of the row starting at index `row`.
@@ -413,6 +463,13 @@ const NO_DEPTH: u8 = 8;
 /// correction; the general routine (color masks, both color planes, the alpha test,
 /// blending, logic ops) otherwise. Each is tested against the general one.
 fn choose_span(ops: &RasterOps, perspective: bool) -> SpanFn {
+    if ops.texture.is_some() {
+        return if perspective {
+            span_textured::<true>
+        } else {
+            span_textured::<false>
+        };
+    }
     if ops.needs_general_fragments() {
         return if perspective {
             span_general::<true>
@@ -558,6 +615,69 @@ fn span_general<const PERSP: bool>(
         let z = depth24(zf);
         zf += s.dz_fixed;
         let mut color = shade_color::<PERSP>(s, q_row, c_row, k);
+        if let Some((f0, w0, fdx, wdx)) = fog_row {
+            let kf = k as f32;
+            let c = (f0 + fdx * kf) / (w0 + wdx * kf);
+            color = fragment::apply_fog(ops, color, c);
+        }
+        if !fragment::alpha_passes(ops, color.w) {
+            continue;
+        }
+        if ops.depth_test && !fragment::depth_test(fb, ops, idx, z) {
+            continue;
+        }
+        fragment::write_fragment(fb, ops, idx, color);
+    }
+}
+
+/// The span of a textured triangle: texturing and the color sum (per unit: coordinates
+/// divided by q, the level of detail from their exact derivatives), then what
+/// [`span_general`] does.
+fn span_textured<const PERSP: bool>(
+    fb: &mut Target,
+    ops: &RasterOps,
+    s: &Setup,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+) {
+    let (Some(t), Some(tp)) = (&ops.texture, &s.tex) else {
+        return span_general::<PERSP>(fb, ops, s, row, py, lo, hi);
+    };
+    let t = &t.0;
+    let (mut zf, q_row, c_row) = span_start(s, py, lo);
+    let fy = (py as f64 + 0.5 - s.y0) as f32;
+    let fx0 = (lo as f64 + 0.5 - s.x0) as f32;
+    let fog_row = s
+        .fog
+        .map(|(f, w)| (f.at(fx0, fy), w.at(fx0, fy), f.dx, w.dx));
+    let (lo, hi) = (lo as usize, hi as usize);
+    for (k, idx) in (row + lo..=row + hi).enumerate() {
+        let z = depth24(zf);
+        zf += s.dz_fixed;
+        let fx = fx0 + k as f32;
+        let mut coords = [[0.0f32; 3]; MAX_UNITS];
+        let mut lambda = [0.0f32; MAX_UNITS];
+        for u in &t.units {
+            let p = &tp.units[u.index];
+            let inv_q = 1.0 / p[3].at(fx, fy);
+            let c: [f32; 3] = std::array::from_fn(|i| p[i].at(fx, fy) * inv_q);
+            coords[u.index] = c;
+            if texture::needs_lambda(&u.texture) {
+                let d_dx = std::array::from_fn(|i| (p[i].dx - c[i] * p[3].dx) * inv_q);
+                let d_dy = std::array::from_fn(|i| (p[i].dy - c[i] * p[3].dy) * inv_q);
+                lambda[u.index] = texture::sample::lambda(&u.texture, d_dx, d_dy);
+            }
+        }
+        let secondary = if t.color_sum {
+            let sp = &tp.secondary;
+            (sp.base + sp.dy * fy + sp.dx * fx) / tp.w.at(fx, fy)
+        } else {
+            Vec4::ZERO
+        };
+        let color = shade_color::<PERSP>(s, q_row, c_row, k);
+        let mut color = texture::shade_fragment(t, color, &coords, &lambda, secondary);
         if let Some((f0, w0, fdx, wdx)) = fog_row {
             let kf = k as f32;
             let c = (f0 + fdx * kf) / (w0 + wdx * kf);
@@ -790,7 +910,7 @@ mod tests {
                             depth_test: true,
                             depth_func: F::Less,
                             depth_write: true,
-                            ..ops
+                            ..ops.clone()
                         };
                         for t in &tris {
                             fb.draw_each(|tg| {
@@ -798,6 +918,7 @@ mod tests {
                                     tg,
                                     &prime,
                                     [&t[0], &t[1], &t[2]],
+                                    None,
                                     Some(span_general::<false>),
                                     true,
                                 )
@@ -812,7 +933,7 @@ mod tests {
                                     span_general::<false>
                                 };
                                 fb.draw_each(|tg| {
-                                    draw_with(tg, &ops, [&t[0], &t[1], &t[2]], Some(g), true)
+                                    draw_with(tg, &ops, [&t[0], &t[1], &t[2]], None, Some(g), true)
                                 });
                             } else {
                                 fb.draw_each(|tg| draw(tg, &ops, [&t[0], &t[1], &t[2]]));
@@ -871,7 +992,7 @@ mod tests {
         let run = |masks: bool| {
             let mut fb = Framebuffer::new(64, 48, true);
             for t in &tris {
-                fb.draw_each(|tg| draw_with(tg, &ops, [&t[0], &t[1], &t[2]], None, masks));
+                fb.draw_each(|tg| draw_with(tg, &ops, [&t[0], &t[1], &t[2]], None, None, masks));
             }
             (fb.color_pixels(), fb.depth_values())
         };

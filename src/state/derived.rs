@@ -8,6 +8,7 @@ use super::fog::FogState;
 use super::fragment::{CompareFunc, FragmentState, LogicOp};
 use super::lighting::LightingState;
 use super::raster::RasterState;
+use super::texture::TextureState;
 use super::transform::TransformState;
 use crate::raster::{Blend, Fog, RasterOps};
 
@@ -82,6 +83,61 @@ pub struct Derived {
     pub clear_bounds: [i32; 4],
     /// Where vertices take their fog coordinate from, when fog is on.
     pub fog_source: Option<FogSource>,
+    /// How vertices get their texture coordinates, when texturing is on.
+    pub tex_coords: Option<TexCoordSetup>,
+    /// Where the color sum adds the secondary color, if it does.
+    pub secondary: Secondary,
+}
+
+/// Where the color sum (GL 1.5 section 3.9) adds the secondary color.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Secondary {
+    /// No color sum (or nothing to add: lighting without a separate specular color).
+    Off,
+    /// At each vertex, into its color (without texturing the sum of the interpolated
+    /// colors equals the interpolated sum, clamped per fragment).
+    AtVertex,
+    /// Per fragment, after texturing: vertices carry it in their varyings.
+    PerFragment,
+}
+
+/// A texture coordinate generation function with its plane (section 2.11.4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TexGenMode {
+    /// `GL_OBJECT_LINEAR`
+    ObjectLinear(Vec4),
+    /// `GL_EYE_LINEAR` (the plane as stored)
+    EyeLinear(Vec4),
+    /// `GL_SPHERE_MAP`
+    SphereMap,
+    /// `GL_REFLECTION_MAP`
+    ReflectionMap,
+    /// `GL_NORMAL_MAP`
+    NormalMap,
+}
+
+/// One enabled unit's texture coordinate processing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexCoordUnit {
+    /// The unit.
+    pub index: usize,
+    /// Whether any coordinate is generated.
+    pub generates: bool,
+    /// Generation for s, t, r, q (`None`: the current coordinate).
+    pub texgen: [Option<TexGenMode>; 4],
+    /// The unit's texture matrix.
+    pub matrix: Mat4,
+    /// Whether the matrix is the identity.
+    pub identity: bool,
+}
+
+/// Texture coordinate processing of the enabled units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexCoordSetup {
+    /// The enabled units.
+    pub units: Vec<TexCoordUnit>,
+    /// Whether generation needs eye coordinates and normals.
+    pub needs_eye: bool,
 }
 
 /// Where a vertex's fog coordinate comes from (`GL_FOG_COORD_SRC`).
@@ -109,6 +165,8 @@ impl Default for Derived {
             clip: ClipVolume::new((1.0, 1.0)),
             clear_bounds: [0; 4],
             fog_source: None,
+            tex_coords: None,
+            secondary: Secondary::Off,
         }
     }
 }
@@ -133,6 +191,7 @@ impl Derived {
         raster: &RasterState,
         fragment: &FragmentState,
         fog: &FogState,
+        texture: &TextureState,
         surface: Surface,
     ) {
         let Surface {
@@ -261,8 +320,65 @@ impl Derived {
                 end: fog.end,
                 color: [fog.color[0], fog.color[1], fog.color[2]],
             }),
+            texture: None,
             generation: next_generation(),
         };
+        let units = crate::context::texture_units(texture);
+        let color_sum = if lighting.enabled {
+            lighting.separate_specular
+        } else {
+            texture.color_sum
+        };
+        self.secondary = match (color_sum, units.is_empty()) {
+            (false, _) => Secondary::Off,
+            (true, true) => Secondary::AtVertex,
+            (true, false) => Secondary::PerFragment,
+        };
+        self.tex_coords = None;
+        if !units.is_empty() {
+            let tex_units: Vec<TexCoordUnit> = units
+                .iter()
+                .map(|u| {
+                    let state = &texture.units[u.index];
+                    let texgen = std::array::from_fn(|k| {
+                        let g = &state.texgen[k];
+                        g.enabled.then(|| {
+                            use crate::gl_enums as gl;
+                            match g.mode {
+                                gl::OBJECT_LINEAR => TexGenMode::ObjectLinear(g.object_plane),
+                                gl::SPHERE_MAP => TexGenMode::SphereMap,
+                                gl::REFLECTION_MAP => TexGenMode::ReflectionMap,
+                                gl::NORMAL_MAP => TexGenMode::NormalMap,
+                                _ => TexGenMode::EyeLinear(g.eye_plane),
+                            }
+                        })
+                    });
+                    let matrix = *transform.texture[u.index].top();
+                    TexCoordUnit {
+                        index: u.index,
+                        generates: state.generates(),
+                        texgen,
+                        matrix,
+                        identity: matrix == Mat4::IDENTITY,
+                    }
+                })
+                .collect();
+            let needs_eye = tex_units.iter().any(|u| {
+                u.texgen
+                    .iter()
+                    .any(|g| matches!(g, Some(g) if !matches!(g, TexGenMode::ObjectLinear(_))))
+            });
+            self.tex_coords = Some(TexCoordSetup {
+                units: tex_units,
+                needs_eye,
+            });
+            self.ops.texture = Some(crate::texture::Texturing(std::sync::Arc::new(
+                crate::texture::TextureOps {
+                    units,
+                    color_sum: self.secondary == Secondary::PerFragment,
+                },
+            )));
+        }
     }
 }
 

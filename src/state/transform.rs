@@ -94,8 +94,10 @@ pub struct TransformState {
     pub modelview: MatrixStack,
     /// The projection stack.
     pub projection: MatrixStack,
-    /// The texture stack.
-    pub texture: MatrixStack,
+    /// The texture stacks, one per texture unit.
+    pub texture: [MatrixStack; crate::texture::MAX_UNITS],
+    /// The unit whose texture stack `GL_TEXTURE` mode selects (`glActiveTexture`).
+    pub texture_unit: usize,
     /// The viewport.
     pub viewport: Viewport,
     /// `glDepthRange` near and far, clamped to [0, 1].
@@ -121,7 +123,8 @@ impl TransformState {
             mode: MatrixMode::Modelview,
             modelview: MatrixStack::new(MAX_MODELVIEW_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_DEPTH),
-            texture: MatrixStack::new(MAX_TEXTURE_DEPTH),
+            texture: std::array::from_fn(|_| MatrixStack::new(MAX_TEXTURE_DEPTH)),
+            texture_unit: 0,
             viewport: Viewport {
                 x: 0,
                 y: 0,
@@ -141,7 +144,7 @@ impl TransformState {
         match self.mode {
             MatrixMode::Modelview => &mut self.modelview,
             MatrixMode::Projection => &mut self.projection,
-            MatrixMode::Texture => &mut self.texture,
+            MatrixMode::Texture => &mut self.texture[self.texture_unit],
         }
     }
 }

@@ -268,3 +268,66 @@ pub struct Unit {
 /// The enabled units, in order (units without an enabled, complete texture are skipped:
 /// they pass the color through).
 pub type Units = Vec<Unit>;
+
+/// What the fragment stage needs for texturing: the enabled units, and whether the color
+/// sum adds the secondary color after them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureOps {
+    /// The enabled units with complete textures (at least one).
+    pub units: Units,
+    /// Whether the color sum adds the fragment's secondary color after texturing.
+    pub color_sum: bool,
+}
+
+/// Shared [`TextureOps`] in [`crate::raster::RasterOps`]: equal when the same allocation
+/// (the validate step makes a new one each time; comparing images would cost more than
+/// recording the ops again).
+#[derive(Clone, Debug)]
+pub struct Texturing(pub Arc<TextureOps>);
+
+impl PartialEq for Texturing {
+    fn eq(&self, other: &Texturing) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+/// Texturing and the color sum of one fragment (GL 1.5 sections 3.8.13 and 3.9): each
+/// enabled unit samples its texture at `coords[unit]` (s, t, r divided by q) with level
+/// of detail `lambda[unit]` and applies its environment to the color so far; then the
+/// secondary color is added when the color sum is on. `color` is the fragment's primary
+/// color (clamped here).
+#[inline]
+pub fn shade_fragment(
+    t: &TextureOps,
+    color: glam::Vec4,
+    coords: &[[f32; 3]; MAX_UNITS],
+    lambda: &[f32; MAX_UNITS],
+    secondary: glam::Vec4,
+) -> glam::Vec4 {
+    let primary = color.clamp(glam::Vec4::ZERO, glam::Vec4::ONE).to_array();
+    let mut texels = [[0.0f32; 4]; MAX_UNITS];
+    for u in &t.units {
+        texels[u.index] = sample::sample(&u.texture, coords[u.index], lambda[u.index]);
+    }
+    let mut c = primary;
+    for u in &t.units {
+        let mut base = u.texture.base().base;
+        if base == BaseFormat::Depth {
+            base = u.texture.sampler.depth_mode;
+        }
+        c = env::apply(&u.env, base, c, texels[u.index], primary, &texels);
+    }
+    let mut c = glam::Vec4::from_array(c);
+    if t.color_sum {
+        c += secondary.truncate().extend(0.0);
+    }
+    c.clamp(glam::Vec4::ZERO, glam::Vec4::ONE)
+}
+
+/// Whether a texture's sampling depends on the level of detail (otherwise the rasterizer
+/// need not compute it): mipmapping, or different filters for magnification and
+/// minification.
+pub fn needs_lambda(t: &BoundTexture) -> bool {
+    let s = &t.sampler;
+    s.min.mip.is_some() || s.min.filter != s.mag
+}

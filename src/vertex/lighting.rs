@@ -143,6 +143,18 @@ impl VertexLanes {
 /// color plus, when the specular color is separate, the secondary color (each clamped
 /// first). Alpha, the material's diffuse alpha, is the caller's.
 pub fn shade4(setup: &LightSetup, m: &MaterialLanes, vx: &VertexLanes) -> V3 {
+    let (out, spec) = shade4_split(setup, m, vx);
+    if setup.separate_specular {
+        add(out, spec)
+    } else {
+        out
+    }
+}
+
+/// [`shade4`] with the primary color and the secondary (separate specular; zero unless
+/// separate) apart, each clamped to [0, 1].
+#[inline(always)]
+pub fn shade4_split(setup: &LightSetup, m: &MaterialLanes, vx: &VertexLanes) -> (V3, V3) {
     let n = vx.normal;
     let [ex, ey, ez, ew] = vx.eye;
     let keep = ew.simd_eq(f32x4::ONE) | ew.simd_eq(f32x4::ZERO);
@@ -217,11 +229,7 @@ pub fn shade4(setup: &LightSetup, m: &MaterialLanes, vx: &VertexLanes) -> V3 {
         color = select(active, add(color, scale(factor, term)), color);
     }
     let clamp = |c: f32x4| c.fast_max(f32x4::ZERO).fast_min(f32x4::ONE);
-    let mut out = color.map(clamp);
-    if setup.separate_specular {
-        out = add(out, spec_sum.map(clamp));
-    }
-    out
+    (color.map(clamp), spec_sum.map(clamp))
 }
 
 /// [`shade4`] for one vertex at eye position `eye` with (transformed) normal `n`; alpha
@@ -419,6 +427,7 @@ mod tests {
             &crate::state::RasterState::default(),
             &crate::state::FragmentState::new(1, 1),
             &crate::state::FogState::default(),
+            &Default::default(),
             crate::state::derived::Surface {
                 size: (1, 1),
                 depth: true,

@@ -10,7 +10,75 @@ pub mod lighting;
 
 use glam::{Vec3, Vec4};
 
-use crate::state::derived::{Derived, FogSource};
+use crate::state::derived::{Derived, FogSource, TexCoordSetup};
+use crate::texture::MAX_UNITS;
+
+/// What a textured vertex carries besides its color: texture coordinates per unit and
+/// the secondary color, which the color sum adds after texturing (GL 1.5 section 3.9).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Varying {
+    /// Texture coordinates (s, t, r, q) per unit.
+    pub tex: [Vec4; MAX_UNITS],
+    /// Secondary color, front and back (RGB; zero unless the color sum is on).
+    pub secondary: [Vec4; 2],
+}
+
+impl Varying {
+    /// All zero.
+    pub const ZERO: Varying = Varying {
+        tex: [Vec4::ZERO; MAX_UNITS],
+        secondary: [Vec4::ZERO; 2],
+    };
+}
+
+/// The texture coordinates of a vertex for each enabled unit (GL 1.5 section 2.11.4):
+/// generated where `glTexGen` says, then multiplied by the unit's texture matrix.
+fn tex_coords(d: &Derived, t: &TexCoordSetup, v: &VertexIn) -> [Vec4; MAX_UNITS] {
+    let mut out = [Vec4::ZERO; MAX_UNITS];
+    let (eye, normal) = if t.needs_eye {
+        let eye = d.modelview * v.obj;
+        let n = d.normal_matrix * v.normal;
+        let n = if d.normalize {
+            n.normalize_or_zero()
+        } else {
+            n * d.normal_scale
+        };
+        (eye, n)
+    } else {
+        (Vec4::ZERO, Vec3::ZERO)
+    };
+    for u in &t.units {
+        let mut c = v.tex[u.index];
+        if u.generates {
+            // The reflection vector of the unit vector towards the vertex (sphere and
+            // reflection maps).
+            let refl = || {
+                let e = if eye.w != 0.0 { eye.truncate() / eye.w } else { eye.truncate() };
+                let uv = e.normalize_or_zero();
+                uv - 2.0 * normal * normal.dot(uv)
+            };
+            for (k, g) in u.texgen.iter().enumerate() {
+                let Some(mode) = g else { continue };
+                c[k] = match mode {
+                    TexGenMode::ObjectLinear(p) => p.dot(v.obj),
+                    TexGenMode::EyeLinear(p) => p.dot(eye),
+                    TexGenMode::SphereMap => {
+                        let r = refl();
+                        let m = 2.0 * (r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0)).sqrt();
+                        let rk = if k == 0 { r.x } else { r.y };
+                        if m != 0.0 { rk / m + 0.5 } else { 0.5 }
+                    }
+                    TexGenMode::ReflectionMap => refl()[k],
+                    TexGenMode::NormalMap => normal[k],
+                };
+            }
+        }
+        out[u.index] = if u.identity { c } else { u.matrix * c };
+    }
+    out
+}
+
+pub use crate::state::derived::TexGenMode;
 use crate::state::lighting::LightingState;
 
 /// A vertex as specified: object coordinates and the current attributes at `glVertex`.
@@ -22,8 +90,10 @@ pub struct VertexIn {
     pub normal: Vec3,
     /// Current color.
     pub color: Vec4,
-    /// Current texture coordinates.
-    pub tex: Vec4,
+    /// Current texture coordinates, per unit.
+    pub tex: [Vec4; MAX_UNITS],
+    /// Current secondary color.
+    pub secondary: Vec4,
     /// Current edge flag.
     pub edge: bool,
     /// Current fog coordinate (`glFogCoord`).
@@ -39,8 +109,10 @@ pub struct VertexOut {
     /// texturing, the (clamped) secondary color is added here; the sum is clamped per
     /// fragment, which is the spec's color sum.
     pub colors: [Vec4; 2],
-    /// Texture coordinates (after the texture matrix).
-    pub tex: Vec4,
+    /// Texture coordinates per unit (generated, then through the texture matrix), and
+    /// the secondary colors, when the fragment stage needs them (texturing on);
+    /// otherwise left zero.
+    pub var: Varying,
     /// Window coordinates (x, y, depth clamped to [0, 1]) and 1/w, computed once per
     /// vertex; meaningful when the vertex needs no clipping (w > 0).
     pub win: Vec4,
@@ -56,7 +128,7 @@ impl VertexOut {
     pub const ZERO: VertexOut = VertexOut {
         clip: Vec4::ZERO,
         colors: [Vec4::ZERO; 2],
-        tex: Vec4::ZERO,
+        var: Varying::ZERO,
         win: Vec4::ZERO,
         edge: false,
         fog: 0.0,
@@ -85,6 +157,28 @@ fn fog_coord(d: &Derived, v: &VertexIn) -> f32 {
     }
 }
 
+/// The texture coordinates and secondary colors of a vertex (`lit`: the secondary colors
+/// lighting computed, front and back), as far as the state needs them.
+#[inline(always)]
+fn varying(d: &Derived, v: &VertexIn, lit: Option<[Vec4; 2]>) -> Varying {
+    let mut var = Varying::ZERO;
+    if let Some(t) = &d.tex_coords {
+        var.tex = tex_coords(d, t, v);
+    }
+    if d.secondary != Secondary::Off {
+        var.secondary = match lit {
+            Some(s) => s,
+            None => {
+                let s = v.secondary.clamp(Vec4::ZERO, Vec4::ONE).truncate().extend(0.0);
+                [s, s]
+            }
+        };
+    }
+    var
+}
+
+pub use crate::state::derived::Secondary;
+
 /// Transforms and lights `input`, appending to `out`.
 pub fn process(
     derived: &Derived,
@@ -99,11 +193,16 @@ pub fn process(
             for v in input {
                 let clip = mvp * v.obj;
                 let c = v.color.clamp(Vec4::ZERO, Vec4::ONE);
+                let var = varying(derived, v, None);
+                let c = match derived.secondary {
+                    Secondary::AtVertex => c + var.secondary[0],
+                    _ => c,
+                };
                 out.push(VertexOut {
                     clip,
                     win: window(derived, clip),
                     colors: [c, c],
-                    tex: v.tex,
+                    var,
                     edge: v.edge,
                     fog: fog_coord(derived, v),
                 });
@@ -152,24 +251,36 @@ pub fn process(
                     }
                 };
                 let lanes = lighting::VertexLanes::gather(eye, normal);
-                let front = lighting::shade4(setup, &mats[0], &lanes);
+                let (front, front_spec) = lighting::shade4_split(setup, &mats[0], &lanes);
                 let back = setup
                     .two_side
-                    .then(|| lighting::shade4(setup, &mats[1], &lanes.flipped()));
+                    .then(|| lighting::shade4_split(setup, &mats[1], &lanes.flipped()));
                 let unpack = |c: &[wide::f32x4; 3]| c.map(|c| c.to_array());
-                let (front, back) = (unpack(&front), back.as_ref().map(unpack));
+                let (front, front_spec) = (unpack(&front), unpack(&front_spec));
+                let (back, back_spec) = (
+                    back.as_ref().map(|b| unpack(&b.0)),
+                    back.as_ref().map(|b| unpack(&b.1)),
+                );
                 for (i, v) in group.iter().enumerate() {
                     let color = |c: &[[f32; 4]; 3], face: usize| {
                         Vec4::new(c[0][i], c[1][i], c[2][i], alpha(i, face).clamp(0.0, 1.0))
                     };
-                    let f = color(&front, 0);
-                    let b = back.as_ref().map_or(f, |b| color(b, 1));
+                    let mut f = color(&front, 0);
+                    let mut b = back.as_ref().map_or(f, |b| color(b, 1));
+                    let spec = |c: &[[f32; 4]; 3]| Vec4::new(c[0][i], c[1][i], c[2][i], 0.0);
+                    let sf = spec(&front_spec);
+                    let sb = back_spec.as_ref().map_or(sf, spec);
+                    let var = varying(derived, v, Some([sf, sb]));
+                    if derived.secondary == Secondary::AtVertex {
+                        f += sf;
+                        b += sb;
+                    }
                     let clip = mvp * v.obj;
                     out.push(VertexOut {
                         clip,
                         win: window(derived, clip),
                         colors: [f, b],
-                        tex: v.tex,
+                        var,
                         edge: v.edge,
                         fog: fog_coord(derived, v),
                     });

@@ -1,0 +1,676 @@
+//! Texturing entry points (GL 1.1 texture objects, 1.3 multitexture, 1.4 secondary
+//! color; `glTexImage*` and friends are in `teximage.rs`): each converts its C arguments
+//! and calls one [`crate::context::Context`] method, recording any error.
+
+// Written uniformly over every C type, so some casts are from a type to itself.
+#![allow(clippy::unnecessary_cast)]
+
+use super::gl::{b2f, f2i_color, i2f, s2f, ub2f, ui2f, us2f, write_out};
+use super::{call, entry, read_array, slice, with_ctx};
+use crate::context::{
+    GetValue, is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count,
+};
+
+/// Integer texture parameters as floats: colors mapped to [0, 1], the rest converted.
+fn int_params(pname: u32, v: &[i32]) -> Vec<f32> {
+    if is_color_pname(pname) {
+        v.iter().map(|&c| i2f(c)).collect()
+    } else {
+        v.iter().map(|&c| c as f32).collect()
+    }
+}
+
+/// A queried value as glGet*iv returns texture state: colors on the integer range,
+/// the rest rounded.
+fn to_ints(pname: u32, v: &GetValue) -> Vec<i32> {
+    if is_color_pname(pname) {
+        v.to_doubles().iter().map(|&x| f2i_color(x as f32)).collect()
+    } else {
+        v.to_ints()
+    }
+}
+
+fn to_floats(v: &GetValue) -> Vec<f32> {
+    v.to_doubles().iter().map(|&d| d as f32).collect()
+}
+
+entry! {
+    fn glGenTextures(n: i32, textures: *mut u32) {
+        with_ctx(|c| {
+            let r = c.gen_textures(n);
+            if let Some(names) = c.record(r) {
+                write_out(textures, &names);
+            }
+        });
+    }
+    fn glDeleteTextures(n: i32, textures: *const u32) {
+        if n < 0 {
+            return call(|_| Err(crate::error::GlError::InvalidValue));
+        }
+        // SAFETY: GL requires textures to hold n names.
+        let names = unsafe { slice(textures, n as usize) };
+        call(|c| c.delete_textures(names));
+    }
+    fn glBindTexture(target: u32, texture: u32) {
+        call(|c| c.bind_texture(target, texture));
+    }
+    fn glIsTexture(texture: u32) -> u8 {
+        with_ctx(|c| {
+            let r = c.is_texture(texture);
+            c.record(r).map_or(0, u8::from)
+        })
+    }
+    fn glPrioritizeTextures(n: i32, textures: *const u32, priorities: *const f32) {
+        if n < 0 {
+            return call(|_| Err(crate::error::GlError::InvalidValue));
+        }
+        // SAFETY: GL requires both arrays to hold n values.
+        let (names, p) = unsafe { (slice(textures, n as usize), slice(priorities, n as usize)) };
+        call(|c| c.prioritize_textures(names, p));
+    }
+    fn glAreTexturesResident(n: i32, textures: *const u32, residences: *mut u8) -> u8 {
+        if n < 0 {
+            call(|_| Err(crate::error::GlError::InvalidValue));
+            return 0;
+        }
+        // SAFETY: GL requires textures to hold n names; residences is not written when
+        // every texture is resident (softgl's always are).
+        let names = unsafe { slice(textures, n as usize) };
+        let _ = residences;
+        with_ctx(|c| {
+            let r = c.are_textures_resident(names);
+            c.record(r).map_or(0, u8::from)
+        })
+    }
+    fn glTexParameterf(target: u32, pname: u32, param: f32) {
+        if tex_parameter_count(pname) == Some(1) {
+            call(|c| c.tex_parameter(target, pname, &[param]));
+        } else {
+            call(|_| Err(crate::error::GlError::InvalidEnum));
+        }
+    }
+    fn glTexParameteri(target: u32, pname: u32, param: i32) {
+        if tex_parameter_count(pname) == Some(1) {
+            call(|c| c.tex_parameter(target, pname, &[param as f32]));
+        } else {
+            call(|_| Err(crate::error::GlError::InvalidEnum));
+        }
+    }
+    fn glTexParameterfv(target: u32, pname: u32, params: *const f32) {
+        let n = tex_parameter_count(pname).unwrap_or(0);
+        // SAFETY: GL requires params to hold as many values as pname takes.
+        let p = unsafe { slice(params, n) };
+        call(|c| c.tex_parameter(target, pname, p));
+    }
+    fn glTexParameteriv(target: u32, pname: u32, params: *const i32) {
+        let n = tex_parameter_count(pname).unwrap_or(0);
+        // SAFETY: GL requires params to hold as many values as pname takes.
+        let p = int_params(pname, unsafe { slice(params, n) });
+        call(|c| c.tex_parameter(target, pname, &p));
+    }
+    fn glGetTexParameterfv(target: u32, pname: u32, params: *mut f32) {
+        with_ctx(|c| {
+            let r = c.get_tex_parameter(target, pname);
+            if let Some(v) = c.record(r) {
+                write_out(params, &to_floats(&v));
+            }
+        });
+    }
+    fn glGetTexParameteriv(target: u32, pname: u32, params: *mut i32) {
+        with_ctx(|c| {
+            let r = c.get_tex_parameter(target, pname);
+            if let Some(v) = c.record(r) {
+                write_out(params, &to_ints(pname, &v));
+            }
+        });
+    }
+    fn glTexEnvf(target: u32, pname: u32, param: f32) {
+        if tex_env_count(pname) == Some(1) {
+            call(|c| c.tex_env_param(target, pname, &[param]));
+        } else {
+            call(|_| Err(crate::error::GlError::InvalidEnum));
+        }
+    }
+    fn glTexEnvi(target: u32, pname: u32, param: i32) {
+        if tex_env_count(pname) == Some(1) {
+            call(|c| c.tex_env_param(target, pname, &[param as f32]));
+        } else {
+            call(|_| Err(crate::error::GlError::InvalidEnum));
+        }
+    }
+    fn glTexEnvfv(target: u32, pname: u32, params: *const f32) {
+        let n = tex_env_count(pname).unwrap_or(0);
+        // SAFETY: GL requires params to hold as many values as pname takes.
+        let p = unsafe { slice(params, n) };
+        call(|c| c.tex_env_param(target, pname, p));
+    }
+    fn glTexEnviv(target: u32, pname: u32, params: *const i32) {
+        let n = tex_env_count(pname).unwrap_or(0);
+        // SAFETY: GL requires params to hold as many values as pname takes.
+        let p = int_params(pname, unsafe { slice(params, n) });
+        call(|c| c.tex_env_param(target, pname, &p));
+    }
+    fn glGetTexEnvfv(target: u32, pname: u32, params: *mut f32) {
+        with_ctx(|c| {
+            let r = c.get_tex_env(target, pname);
+            if let Some(v) = c.record(r) {
+                write_out(params, &to_floats(&v));
+            }
+        });
+    }
+    fn glGetTexEnviv(target: u32, pname: u32, params: *mut i32) {
+        with_ctx(|c| {
+            let r = c.get_tex_env(target, pname);
+            if let Some(v) = c.record(r) {
+                write_out(params, &to_ints(pname, &v));
+            }
+        });
+    }
+    fn glTexGeni(coord: u32, pname: u32, param: i32) {
+        if tex_gen_count(pname) == Some(1) {
+            call(|c| c.tex_gen(coord, pname, &[param as f64]));
+        } else {
+            call(|_| Err(crate::error::GlError::InvalidEnum));
+        }
+    }
+    fn glTexGenf(coord: u32, pname: u32, param: f32) {
+        if tex_gen_count(pname) == Some(1) {
+            call(|c| c.tex_gen(coord, pname, &[param as f64]));
+        } else {
+            call(|_| Err(crate::error::GlError::InvalidEnum));
+        }
+    }
+    fn glTexGend(coord: u32, pname: u32, param: f64) {
+        if tex_gen_count(pname) == Some(1) {
+            call(|c| c.tex_gen(coord, pname, &[param]));
+        } else {
+            call(|_| Err(crate::error::GlError::InvalidEnum));
+        }
+    }
+    fn glTexGeniv(coord: u32, pname: u32, params: *const i32) {
+        let n = tex_gen_count(pname).unwrap_or(0);
+        // SAFETY: GL requires params to hold as many values as pname takes.
+        let p: Vec<f64> = unsafe { slice(params, n) }.iter().map(|&v| v as f64).collect();
+        call(|c| c.tex_gen(coord, pname, &p));
+    }
+    fn glTexGenfv(coord: u32, pname: u32, params: *const f32) {
+        let n = tex_gen_count(pname).unwrap_or(0);
+        // SAFETY: GL requires params to hold as many values as pname takes.
+        let p: Vec<f64> = unsafe { slice(params, n) }.iter().map(|&v| v as f64).collect();
+        call(|c| c.tex_gen(coord, pname, &p));
+    }
+    fn glTexGendv(coord: u32, pname: u32, params: *const f64) {
+        let n = tex_gen_count(pname).unwrap_or(0);
+        // SAFETY: GL requires params to hold as many values as pname takes.
+        let p = unsafe { slice(params, n) };
+        call(|c| c.tex_gen(coord, pname, p));
+    }
+    fn glGetTexGeniv(coord: u32, pname: u32, params: *mut i32) {
+        with_ctx(|c| {
+            let r = c.get_tex_gen(coord, pname);
+            if let Some(v) = c.record(r) {
+                write_out(params, &v.to_ints());
+            }
+        });
+    }
+    fn glGetTexGenfv(coord: u32, pname: u32, params: *mut f32) {
+        with_ctx(|c| {
+            let r = c.get_tex_gen(coord, pname);
+            if let Some(v) = c.record(r) {
+                write_out(params, &to_floats(&v));
+            }
+        });
+    }
+    fn glGetTexGendv(coord: u32, pname: u32, params: *mut f64) {
+        with_ctx(|c| {
+            let r = c.get_tex_gen(coord, pname);
+            if let Some(v) = c.record(r) {
+                write_out(params, &v.to_doubles());
+            }
+        });
+    }
+    fn glActiveTexture(texture: u32) {
+        call(|c| c.active_texture(texture));
+    }
+    fn glActiveTextureARB(texture: u32) {
+        call(|c| c.active_texture(texture));
+    }
+    fn glClientActiveTexture(texture: u32) {
+        call(|c| c.client_active_texture(texture));
+    }
+    fn glClientActiveTextureARB(texture: u32) {
+        call(|c| c.client_active_texture(texture));
+    }
+    fn glMultiTexCoord1s(target: u32, s: i16) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+    }
+    fn glMultiTexCoord1sv(target: u32, v: *const i16) {
+        // SAFETY: GL requires v to point at 1 values.
+        if let Some(v) = unsafe { read_array::<i16, 1>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord1i(target: u32, s: i32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+    }
+    fn glMultiTexCoord1iv(target: u32, v: *const i32) {
+        // SAFETY: GL requires v to point at 1 values.
+        if let Some(v) = unsafe { read_array::<i32, 1>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord1f(target: u32, s: f32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+    }
+    fn glMultiTexCoord1fv(target: u32, v: *const f32) {
+        // SAFETY: GL requires v to point at 1 values.
+        if let Some(v) = unsafe { read_array::<f32, 1>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord1d(target: u32, s: f64) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+    }
+    fn glMultiTexCoord1dv(target: u32, v: *const f64) {
+        // SAFETY: GL requires v to point at 1 values.
+        if let Some(v) = unsafe { read_array::<f64, 1>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord2s(target: u32, s: i16, t: i16) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+    }
+    fn glMultiTexCoord2sv(target: u32, v: *const i16) {
+        // SAFETY: GL requires v to point at 2 values.
+        if let Some(v) = unsafe { read_array::<i16, 2>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord2i(target: u32, s: i32, t: i32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+    }
+    fn glMultiTexCoord2iv(target: u32, v: *const i32) {
+        // SAFETY: GL requires v to point at 2 values.
+        if let Some(v) = unsafe { read_array::<i32, 2>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord2f(target: u32, s: f32, t: f32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+    }
+    fn glMultiTexCoord2fv(target: u32, v: *const f32) {
+        // SAFETY: GL requires v to point at 2 values.
+        if let Some(v) = unsafe { read_array::<f32, 2>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord2d(target: u32, s: f64, t: f64) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+    }
+    fn glMultiTexCoord2dv(target: u32, v: *const f64) {
+        // SAFETY: GL requires v to point at 2 values.
+        if let Some(v) = unsafe { read_array::<f64, 2>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord3s(target: u32, s: i16, t: i16, r: i16) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+    }
+    fn glMultiTexCoord3sv(target: u32, v: *const i16) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        }
+    }
+    fn glMultiTexCoord3i(target: u32, s: i32, t: i32, r: i32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+    }
+    fn glMultiTexCoord3iv(target: u32, v: *const i32) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        }
+    }
+    fn glMultiTexCoord3f(target: u32, s: f32, t: f32, r: f32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+    }
+    fn glMultiTexCoord3fv(target: u32, v: *const f32) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        }
+    }
+    fn glMultiTexCoord3d(target: u32, s: f64, t: f64, r: f64) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+    }
+    fn glMultiTexCoord3dv(target: u32, v: *const f64) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        }
+    }
+    fn glMultiTexCoord4s(target: u32, s: i16, t: i16, r: i16, q: i16) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+    }
+    fn glMultiTexCoord4sv(target: u32, v: *const i16) {
+        // SAFETY: GL requires v to point at 4 values.
+        if let Some(v) = unsafe { read_array::<i16, 4>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        }
+    }
+    fn glMultiTexCoord4i(target: u32, s: i32, t: i32, r: i32, q: i32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+    }
+    fn glMultiTexCoord4iv(target: u32, v: *const i32) {
+        // SAFETY: GL requires v to point at 4 values.
+        if let Some(v) = unsafe { read_array::<i32, 4>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        }
+    }
+    fn glMultiTexCoord4f(target: u32, s: f32, t: f32, r: f32, q: f32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+    }
+    fn glMultiTexCoord4fv(target: u32, v: *const f32) {
+        // SAFETY: GL requires v to point at 4 values.
+        if let Some(v) = unsafe { read_array::<f32, 4>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        }
+    }
+    fn glMultiTexCoord4d(target: u32, s: f64, t: f64, r: f64, q: f64) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+    }
+    fn glMultiTexCoord4dv(target: u32, v: *const f64) {
+        // SAFETY: GL requires v to point at 4 values.
+        if let Some(v) = unsafe { read_array::<f64, 4>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        }
+    }
+    fn glMultiTexCoord1sARB(target: u32, s: i16) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+    }
+    fn glMultiTexCoord1svARB(target: u32, v: *const i16) {
+        // SAFETY: GL requires v to point at 1 values.
+        if let Some(v) = unsafe { read_array::<i16, 1>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord1iARB(target: u32, s: i32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+    }
+    fn glMultiTexCoord1ivARB(target: u32, v: *const i32) {
+        // SAFETY: GL requires v to point at 1 values.
+        if let Some(v) = unsafe { read_array::<i32, 1>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord1fARB(target: u32, s: f32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+    }
+    fn glMultiTexCoord1fvARB(target: u32, v: *const f32) {
+        // SAFETY: GL requires v to point at 1 values.
+        if let Some(v) = unsafe { read_array::<f32, 1>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord1dARB(target: u32, s: f64) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+    }
+    fn glMultiTexCoord1dvARB(target: u32, v: *const f64) {
+        // SAFETY: GL requires v to point at 1 values.
+        if let Some(v) = unsafe { read_array::<f64, 1>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord2sARB(target: u32, s: i16, t: i16) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+    }
+    fn glMultiTexCoord2svARB(target: u32, v: *const i16) {
+        // SAFETY: GL requires v to point at 2 values.
+        if let Some(v) = unsafe { read_array::<i16, 2>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord2iARB(target: u32, s: i32, t: i32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+    }
+    fn glMultiTexCoord2ivARB(target: u32, v: *const i32) {
+        // SAFETY: GL requires v to point at 2 values.
+        if let Some(v) = unsafe { read_array::<i32, 2>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord2fARB(target: u32, s: f32, t: f32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+    }
+    fn glMultiTexCoord2fvARB(target: u32, v: *const f32) {
+        // SAFETY: GL requires v to point at 2 values.
+        if let Some(v) = unsafe { read_array::<f32, 2>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord2dARB(target: u32, s: f64, t: f64) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+    }
+    fn glMultiTexCoord2dvARB(target: u32, v: *const f64) {
+        // SAFETY: GL requires v to point at 2 values.
+        if let Some(v) = unsafe { read_array::<f64, 2>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+        }
+    }
+    fn glMultiTexCoord3sARB(target: u32, s: i16, t: i16, r: i16) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+    }
+    fn glMultiTexCoord3svARB(target: u32, v: *const i16) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        }
+    }
+    fn glMultiTexCoord3iARB(target: u32, s: i32, t: i32, r: i32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+    }
+    fn glMultiTexCoord3ivARB(target: u32, v: *const i32) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        }
+    }
+    fn glMultiTexCoord3fARB(target: u32, s: f32, t: f32, r: f32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+    }
+    fn glMultiTexCoord3fvARB(target: u32, v: *const f32) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        }
+    }
+    fn glMultiTexCoord3dARB(target: u32, s: f64, t: f64, r: f64) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+    }
+    fn glMultiTexCoord3dvARB(target: u32, v: *const f64) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+        }
+    }
+    fn glMultiTexCoord4sARB(target: u32, s: i16, t: i16, r: i16, q: i16) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+    }
+    fn glMultiTexCoord4svARB(target: u32, v: *const i16) {
+        // SAFETY: GL requires v to point at 4 values.
+        if let Some(v) = unsafe { read_array::<i16, 4>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        }
+    }
+    fn glMultiTexCoord4iARB(target: u32, s: i32, t: i32, r: i32, q: i32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+    }
+    fn glMultiTexCoord4ivARB(target: u32, v: *const i32) {
+        // SAFETY: GL requires v to point at 4 values.
+        if let Some(v) = unsafe { read_array::<i32, 4>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        }
+    }
+    fn glMultiTexCoord4fARB(target: u32, s: f32, t: f32, r: f32, q: f32) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+    }
+    fn glMultiTexCoord4fvARB(target: u32, v: *const f32) {
+        // SAFETY: GL requires v to point at 4 values.
+        if let Some(v) = unsafe { read_array::<f32, 4>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        }
+    }
+    fn glMultiTexCoord4dARB(target: u32, s: f64, t: f64, r: f64, q: f64) {
+        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+    }
+    fn glMultiTexCoord4dvARB(target: u32, v: *const f64) {
+        // SAFETY: GL requires v to point at 4 values.
+        if let Some(v) = unsafe { read_array::<f64, 4>(v) } {
+            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+        }
+    }
+    fn glSecondaryColor3b(r: i8, g: i8, b: i8) {
+        with_ctx(|c| c.secondary_color3f(b2f(r), b2f(g), b2f(b)));
+    }
+    fn glSecondaryColor3bv(v: *const i8) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<i8, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(b2f(v[0]), b2f(v[1]), b2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3s(r: i16, g: i16, b: i16) {
+        with_ctx(|c| c.secondary_color3f(s2f(r), s2f(g), s2f(b)));
+    }
+    fn glSecondaryColor3sv(v: *const i16) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(s2f(v[0]), s2f(v[1]), s2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3i(r: i32, g: i32, b: i32) {
+        with_ctx(|c| c.secondary_color3f(i2f(r), i2f(g), i2f(b)));
+    }
+    fn glSecondaryColor3iv(v: *const i32) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(i2f(v[0]), i2f(v[1]), i2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3f(r: f32, g: f32, b: f32) {
+        with_ctx(|c| c.secondary_color3f(r, g, b));
+    }
+    fn glSecondaryColor3fv(v: *const f32) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(v[0], v[1], v[2]));
+        }
+    }
+    fn glSecondaryColor3d(r: f64, g: f64, b: f64) {
+        with_ctx(|c| c.secondary_color3f(r as f32, g as f32, b as f32));
+    }
+    fn glSecondaryColor3dv(v: *const f64) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(v[0] as f32, v[1] as f32, v[2] as f32));
+        }
+    }
+    fn glSecondaryColor3ub(r: u8, g: u8, b: u8) {
+        with_ctx(|c| c.secondary_color3f(ub2f(r), ub2f(g), ub2f(b)));
+    }
+    fn glSecondaryColor3ubv(v: *const u8) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<u8, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(ub2f(v[0]), ub2f(v[1]), ub2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3us(r: u16, g: u16, b: u16) {
+        with_ctx(|c| c.secondary_color3f(us2f(r), us2f(g), us2f(b)));
+    }
+    fn glSecondaryColor3usv(v: *const u16) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<u16, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(us2f(v[0]), us2f(v[1]), us2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3ui(r: u32, g: u32, b: u32) {
+        with_ctx(|c| c.secondary_color3f(ui2f(r), ui2f(g), ui2f(b)));
+    }
+    fn glSecondaryColor3uiv(v: *const u32) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<u32, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(ui2f(v[0]), ui2f(v[1]), ui2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3bEXT(r: i8, g: i8, b: i8) {
+        with_ctx(|c| c.secondary_color3f(b2f(r), b2f(g), b2f(b)));
+    }
+    fn glSecondaryColor3bvEXT(v: *const i8) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<i8, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(b2f(v[0]), b2f(v[1]), b2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3sEXT(r: i16, g: i16, b: i16) {
+        with_ctx(|c| c.secondary_color3f(s2f(r), s2f(g), s2f(b)));
+    }
+    fn glSecondaryColor3svEXT(v: *const i16) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(s2f(v[0]), s2f(v[1]), s2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3iEXT(r: i32, g: i32, b: i32) {
+        with_ctx(|c| c.secondary_color3f(i2f(r), i2f(g), i2f(b)));
+    }
+    fn glSecondaryColor3ivEXT(v: *const i32) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(i2f(v[0]), i2f(v[1]), i2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3fEXT(r: f32, g: f32, b: f32) {
+        with_ctx(|c| c.secondary_color3f(r, g, b));
+    }
+    fn glSecondaryColor3fvEXT(v: *const f32) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(v[0], v[1], v[2]));
+        }
+    }
+    fn glSecondaryColor3dEXT(r: f64, g: f64, b: f64) {
+        with_ctx(|c| c.secondary_color3f(r as f32, g as f32, b as f32));
+    }
+    fn glSecondaryColor3dvEXT(v: *const f64) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(v[0] as f32, v[1] as f32, v[2] as f32));
+        }
+    }
+    fn glSecondaryColor3ubEXT(r: u8, g: u8, b: u8) {
+        with_ctx(|c| c.secondary_color3f(ub2f(r), ub2f(g), ub2f(b)));
+    }
+    fn glSecondaryColor3ubvEXT(v: *const u8) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<u8, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(ub2f(v[0]), ub2f(v[1]), ub2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3usEXT(r: u16, g: u16, b: u16) {
+        with_ctx(|c| c.secondary_color3f(us2f(r), us2f(g), us2f(b)));
+    }
+    fn glSecondaryColor3usvEXT(v: *const u16) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<u16, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(us2f(v[0]), us2f(v[1]), us2f(v[2])));
+        }
+    }
+    fn glSecondaryColor3uiEXT(r: u32, g: u32, b: u32) {
+        with_ctx(|c| c.secondary_color3f(ui2f(r), ui2f(g), ui2f(b)));
+    }
+    fn glSecondaryColor3uivEXT(v: *const u32) {
+        // SAFETY: GL requires v to point at 3 values.
+        if let Some(v) = unsafe { read_array::<u32, 3>(v) } {
+            with_ctx(|c| c.secondary_color3f(ui2f(v[0]), ui2f(v[1]), ui2f(v[2])));
+        }
+    }
+}
