@@ -16,6 +16,7 @@ mod get;
 mod lighting;
 mod matrix;
 mod pixels;
+mod teximage;
 mod texture;
 
 pub use fog::fog_param_count;
@@ -95,6 +96,7 @@ pub struct Context {
     pub(crate) fragment: FragmentState,
     pub(crate) pack: PixelStore,
     pub(crate) unpack: PixelStore,
+    pub(crate) transfer: crate::state::PixelTransfer,
     pub(crate) derived: Derived,
     pub(crate) current: CurrentAttribs,
     /// The framebuffer and the primitives recorded for it (see [`Context::sync`]).
@@ -155,6 +157,7 @@ impl Context {
             fragment: FragmentState::new(w, h),
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
+            transfer: Default::default(),
             derived: Derived::default(),
             current: CurrentAttribs {
                 color: Vec4::ONE,

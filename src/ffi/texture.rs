@@ -5,8 +5,10 @@
 // Written uniformly over every C type, so some casts are from a type to itself.
 #![allow(clippy::unnecessary_cast)]
 
+use std::ffi::c_void;
+
 use super::gl::{b2f, f2i_color, i2f, s2f, ub2f, ui2f, us2f, write_out};
-use super::{call, entry, read_array, slice, with_ctx};
+use super::{call, entry, read_array, slice, slice_mut, with_ctx};
 use crate::context::{
     GetValue, is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count,
 };
@@ -601,76 +603,305 @@ entry! {
             with_ctx(|c| c.secondary_color3f(ui2f(v[0]), ui2f(v[1]), ui2f(v[2])));
         }
     }
-    fn glSecondaryColor3bEXT(r: i8, g: i8, b: i8) {
-        with_ctx(|c| c.secondary_color3f(b2f(r), b2f(g), b2f(b)));
+    fn glTexImage1D(
+        target: u32,
+        level: i32,
+        internalformat: i32,
+        width: i32,
+        border: i32,
+        format: u32,
+        ty: u32,
+        pixels: *const c_void,
+    ) {
+        tex_image(1, target, level, internalformat, [width, 1, 1], border, format, ty, pixels);
     }
-    fn glSecondaryColor3bvEXT(v: *const i8) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<i8, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(b2f(v[0]), b2f(v[1]), b2f(v[2])));
+    fn glTexImage2D(
+        target: u32,
+        level: i32,
+        internalformat: i32,
+        width: i32,
+        height: i32,
+        border: i32,
+        format: u32,
+        ty: u32,
+        pixels: *const c_void,
+    ) {
+        let size = [width, height, 1];
+        tex_image(2, target, level, internalformat, size, border, format, ty, pixels);
+    }
+    fn glTexImage3D(
+        target: u32,
+        level: i32,
+        internalformat: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        border: i32,
+        format: u32,
+        ty: u32,
+        pixels: *const c_void,
+    ) {
+        let size = [width, height, depth];
+        tex_image(3, target, level, internalformat, size, border, format, ty, pixels);
+    }
+    fn glTexSubImage1D(
+        target: u32,
+        level: i32,
+        xoffset: i32,
+        width: i32,
+        format: u32,
+        ty: u32,
+        pixels: *const c_void,
+    ) {
+        tex_sub_image(1, target, level, [xoffset, 0, 0], [width, 1, 1], format, ty, pixels);
+    }
+    fn glTexSubImage2D(
+        target: u32,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        width: i32,
+        height: i32,
+        format: u32,
+        ty: u32,
+        pixels: *const c_void,
+    ) {
+        let (offset, size) = ([xoffset, yoffset, 0], [width, height, 1]);
+        tex_sub_image(2, target, level, offset, size, format, ty, pixels);
+    }
+    fn glTexSubImage3D(
+        target: u32,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        zoffset: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        format: u32,
+        ty: u32,
+        pixels: *const c_void,
+    ) {
+        let (offset, size) = ([xoffset, yoffset, zoffset], [width, height, depth]);
+        tex_sub_image(3, target, level, offset, size, format, ty, pixels);
+    }
+    fn glCopyTexImage1D(
+        target: u32,
+        level: i32,
+        internalformat: u32,
+        x: i32,
+        y: i32,
+        width: i32,
+        border: i32,
+    ) {
+        call(|c| c.copy_tex_image(1, target, level, internalformat, x, y, width, 1, border));
+    }
+    fn glCopyTexImage2D(
+        target: u32,
+        level: i32,
+        internalformat: u32,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        border: i32,
+    ) {
+        call(|c| c.copy_tex_image(2, target, level, internalformat, x, y, width, height, border));
+    }
+    fn glCopyTexSubImage1D(target: u32, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
+        call(|c| c.copy_tex_sub_image(1, target, level, [xoffset, 0, 0], x, y, width, 1));
+    }
+    fn glCopyTexSubImage2D(
+        target: u32,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    ) {
+        let offset = [xoffset, yoffset, 0];
+        call(|c| c.copy_tex_sub_image(2, target, level, offset, x, y, width, height));
+    }
+    fn glCopyTexSubImage3D(
+        target: u32,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        zoffset: i32,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    ) {
+        let offset = [xoffset, yoffset, zoffset];
+        call(|c| c.copy_tex_sub_image(3, target, level, offset, x, y, width, height));
+    }
+    fn glGetTexImage(target: u32, level: i32, format: u32, ty: u32, pixels: *mut c_void) {
+        with_ctx(|c| {
+            let n = c.tex_image_size(target, level, format, ty);
+            // SAFETY: GL requires pixels to have room for the image glGetTexImage returns
+            // under the pack modes (n bytes, computed the same way).
+            let out = unsafe { slice_mut(pixels.cast::<u8>(), n) };
+            let r = match out {
+                Some(out) => c.get_tex_image(target, level, format, ty, out),
+                None if n == 0 => c.get_tex_image(target, level, format, ty, &mut []),
+                None => Ok(()),
+            };
+            c.record(r);
+        });
+    }
+    fn glGetTexLevelParameterfv(target: u32, level: i32, pname: u32, params: *mut f32) {
+        with_ctx(|c| {
+            let r = c.get_tex_level_parameter(target, level, pname);
+            if let Some(v) = c.record(r) {
+                write_out(params, &to_floats(&v));
+            }
+        });
+    }
+    fn glGetTexLevelParameteriv(target: u32, level: i32, pname: u32, params: *mut i32) {
+        with_ctx(|c| {
+            let r = c.get_tex_level_parameter(target, level, pname);
+            if let Some(v) = c.record(r) {
+                write_out(params, &v.to_ints());
+            }
+        });
+    }
+    fn glCompressedTexImage1D(
+        target: u32,
+        level: i32,
+        internalformat: u32,
+        width: i32,
+        border: i32,
+        image_size: i32,
+        data: *const c_void,
+    ) {
+        let _ = (level, internalformat, width, border, image_size, data);
+        call(|c| c.compressed_tex_image(1, target));
+    }
+    fn glCompressedTexImage2D(
+        target: u32,
+        level: i32,
+        internalformat: u32,
+        width: i32,
+        height: i32,
+        border: i32,
+        image_size: i32,
+        data: *const c_void,
+    ) {
+        let _ = (level, internalformat, width, height, border, image_size, data);
+        call(|c| c.compressed_tex_image(2, target));
+    }
+    fn glCompressedTexImage3D(
+        target: u32,
+        level: i32,
+        internalformat: u32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        border: i32,
+        image_size: i32,
+        data: *const c_void,
+    ) {
+        let _ = (level, internalformat, width, height, depth, border, image_size, data);
+        call(|c| c.compressed_tex_image(3, target));
+    }
+    fn glCompressedTexSubImage1D(
+        target: u32,
+        level: i32,
+        xoffset: i32,
+        width: i32,
+        format: u32,
+        image_size: i32,
+        data: *const c_void,
+    ) {
+        let _ = (level, xoffset, width, format, image_size, data);
+        call(|c| c.compressed_tex_sub_image(1, target));
+    }
+    fn glCompressedTexSubImage2D(
+        target: u32,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        width: i32,
+        height: i32,
+        format: u32,
+        image_size: i32,
+        data: *const c_void,
+    ) {
+        let _ = (level, xoffset, yoffset, width, height, format, image_size, data);
+        call(|c| c.compressed_tex_sub_image(2, target));
+    }
+    fn glCompressedTexSubImage3D(
+        target: u32,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        zoffset: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        format: u32,
+        image_size: i32,
+        data: *const c_void,
+    ) {
+        let _ = (level, xoffset, yoffset, zoffset, width, height, depth, format, image_size, data);
+        call(|c| c.compressed_tex_sub_image(3, target));
+    }
+    fn glGetCompressedTexImage(target: u32, level: i32, img: *mut c_void) {
+        let _ = (level, img);
+        call(|c| c.get_compressed_tex_image(target));
+    }
+}
+
+/// Makes the source slice of a glTexImage call (None for a null pointer) and calls it.
+#[allow(clippy::too_many_arguments)]
+fn tex_image(
+    dims: u8,
+    target: u32,
+    level: i32,
+    internal: i32,
+    size: [i32; 3],
+    border: i32,
+    format: u32,
+    ty: u32,
+    pixels: *const c_void,
+) {
+    call(|c| {
+        let data = if pixels.is_null() {
+            None
+        } else {
+            let n = c.unpack_size(size, format, ty)?;
+            // SAFETY: GL requires pixels to hold the image the unpack modes describe,
+            // n bytes (computed by the same rules).
+            Some(unsafe { slice(pixels.cast::<u8>(), n) })
+        };
+        c.tex_image(dims, target, level, internal, size, border, format, ty, data)
+    });
+}
+
+/// Makes the source slice of a glTexSubImage call and calls it (a null pointer is
+/// GL_INVALID_VALUE: the spec leaves it undefined).
+#[allow(clippy::too_many_arguments)]
+fn tex_sub_image(
+    dims: u8,
+    target: u32,
+    level: i32,
+    offset: [i32; 3],
+    size: [i32; 3],
+    format: u32,
+    ty: u32,
+    pixels: *const c_void,
+) {
+    call(|c| {
+        let n = c.unpack_size(size, format, ty)?;
+        if pixels.is_null() && n > 0 {
+            return Err(crate::error::GlError::InvalidValue);
         }
-    }
-    fn glSecondaryColor3sEXT(r: i16, g: i16, b: i16) {
-        with_ctx(|c| c.secondary_color3f(s2f(r), s2f(g), s2f(b)));
-    }
-    fn glSecondaryColor3svEXT(v: *const i16) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(s2f(v[0]), s2f(v[1]), s2f(v[2])));
-        }
-    }
-    fn glSecondaryColor3iEXT(r: i32, g: i32, b: i32) {
-        with_ctx(|c| c.secondary_color3f(i2f(r), i2f(g), i2f(b)));
-    }
-    fn glSecondaryColor3ivEXT(v: *const i32) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(i2f(v[0]), i2f(v[1]), i2f(v[2])));
-        }
-    }
-    fn glSecondaryColor3fEXT(r: f32, g: f32, b: f32) {
-        with_ctx(|c| c.secondary_color3f(r, g, b));
-    }
-    fn glSecondaryColor3fvEXT(v: *const f32) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(v[0], v[1], v[2]));
-        }
-    }
-    fn glSecondaryColor3dEXT(r: f64, g: f64, b: f64) {
-        with_ctx(|c| c.secondary_color3f(r as f32, g as f32, b as f32));
-    }
-    fn glSecondaryColor3dvEXT(v: *const f64) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(v[0] as f32, v[1] as f32, v[2] as f32));
-        }
-    }
-    fn glSecondaryColor3ubEXT(r: u8, g: u8, b: u8) {
-        with_ctx(|c| c.secondary_color3f(ub2f(r), ub2f(g), ub2f(b)));
-    }
-    fn glSecondaryColor3ubvEXT(v: *const u8) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<u8, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(ub2f(v[0]), ub2f(v[1]), ub2f(v[2])));
-        }
-    }
-    fn glSecondaryColor3usEXT(r: u16, g: u16, b: u16) {
-        with_ctx(|c| c.secondary_color3f(us2f(r), us2f(g), us2f(b)));
-    }
-    fn glSecondaryColor3usvEXT(v: *const u16) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<u16, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(us2f(v[0]), us2f(v[1]), us2f(v[2])));
-        }
-    }
-    fn glSecondaryColor3uiEXT(r: u32, g: u32, b: u32) {
-        with_ctx(|c| c.secondary_color3f(ui2f(r), ui2f(g), ui2f(b)));
-    }
-    fn glSecondaryColor3uivEXT(v: *const u32) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<u32, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(ui2f(v[0]), ui2f(v[1]), ui2f(v[2])));
-        }
-    }
+        // SAFETY: GL requires pixels to hold the image the unpack modes describe, n
+        // bytes (computed by the same rules).
+        let data = unsafe { slice(pixels.cast::<u8>(), n) };
+        c.tex_sub_image(dims, target, level, offset, size, format, ty, data)
+    });
 }

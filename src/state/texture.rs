@@ -304,6 +304,8 @@ pub struct TextureState {
     /// Names handed out by glGenTextures that are not yet bound or deleted (they are
     /// names, though not yet objects; glIsTexture is false for them).
     pub reserved: std::collections::BTreeSet<u32>,
+    /// The proxy textures' state (`GL_PROXY_TEXTURE_*`: sizes only), in [`DIMS`] order.
+    pub proxies: [TextureObject; 4],
     /// `GL_COLOR_SUM` (1.4; the color sum runs with lighting's separate specular color too).
     pub color_sum: bool,
 }
@@ -318,6 +320,7 @@ impl Default for TextureState {
             client_active: 0,
             reserved: Default::default(),
             color_sum: false,
+            proxies: DIMS.map(|d| TextureObject::new(Some(d))),
         }
     }
 }
