@@ -36,6 +36,7 @@ const EXAMPLES: &[&str] = &[
     "clip_planes",
     "clipping",
     "color_material",
+    "color_sum",
     "culling",
     "depth_funcs",
     "flat_provoking",
@@ -46,12 +47,18 @@ const EXAMPLES: &[&str] = &[
     "light_sphere",
     "local_viewer_separate_specular",
     "matrix_stack",
+    "multitex",
     "normalize",
     "polygon_offset",
     "primitives",
     "scissor_colormask",
     "single_buffer",
     "spot_attenuation",
+    "tex_cube_3d",
+    "tex_env",
+    "tex_filters",
+    "tex_mipmap",
+    "texgen",
     "two_sided",
     "wire_shapes",
 ];
@@ -187,20 +194,22 @@ macro_rules! example_tests {
 /// Built against softgl's own headers.
 mod ours {
     example_tests!(super::Headers::Ours;
-        aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
-        depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
-        local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        aligned, attribute_forms, blending, clip_planes, clipping, color_material, color_sum,
+        culling, depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes,
+        light_sphere, local_viewer_separate_specular, matrix_stack, multitex, normalize,
+        polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation,
+        tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
     );
 }
 
 /// Built against the system's (freeglut/Mesa) headers, linked to softgl only.
 mod system_headers {
     example_tests!(super::Headers::System;
-        aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
-        depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
-        local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        aligned, attribute_forms, blending, clip_planes, clipping, color_material, color_sum,
+        culling, depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes,
+        light_sphere, local_viewer_separate_specular, matrix_stack, multitex, normalize,
+        polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation,
+        tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
     );
 }
 
