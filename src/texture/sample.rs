@@ -1,1 +1,747 @@
 //! Texture sampling (GL 1.5 sections 3.8.7-3.8.9): wrap modes, level of detail, filters.
+//!
+//! The contract: [`lambda`] (or [`lambda_cube`]) gives the unbiased level of detail of a
+//! fragment from the derivatives of its texture coordinates; [`sample`] gives the filtered
+//! texture value at the fragment's (s, t, r) (already divided by q; the direction vector for
+//! cube maps) as RGBA in [0, 1], the base format's missing components filled in as stored
+//! (table 3.15: LUMINANCE is (L, L, L, 1), ALPHA (0, 0, 0, A) ...), depth textures compared
+//! and expanded by the depth texture mode. [`choose`] picks, once per primitive, a function
+//! equal to [`sample`] for the texture (a fast one where there is one: [`Fast2d`]).
+//!
+//! Rounding follows Mesa's swrast (`s_texfilter.c`) where the spec leaves room: the texel
+//! index of NEAREST is `floor(s * size)` and LINEAR's `u = s * size - 1/2` (for REPEAT
+//! without first taking the fraction of s), the clamps as Mesa writes them, the nearest
+//! mipmap level as `ceil(lambda + 1/2) - 1`. Filtering is done in texel units (0..255
+//! for color images) with `a + w * (b - a)` lerps, s first, then t, then r, and divided by
+//! 255 once at the end; so every fast path that does the same operations equals it to
+//! the bit.
+//!
+//! Non-finite coordinates are taken as 0, a NaN level of detail as 0 (magnification).
+
+use super::{BaseFormat, BoundTexture, Dim, Filter, Image, Sampler, Texels, Wrap};
+use crate::state::fragment::CompareFunc;
+
+/// `GL_MAX_TEXTURE_LOD_BIAS`: what Mesa's llvmpipe reports (16).
+pub const MAX_TEXTURE_LOD_BIAS: f32 = 16.0;
+
+/// floor(x) in floats without a libm call (x86-64's baseline has no `roundss`); exact for
+/// every finite x (from 2^23 on, floats are integers).
+#[inline(always)]
+fn floorf(x: f32) -> f32 {
+    if x.abs() < 8_388_608.0 {
+        let t = (x as i32) as f32;
+        if t > x { t - 1.0 } else { t }
+    } else {
+        x
+    }
+}
+
+/// floor(x) as an integer (saturating beyond the i32 range, NaN gives 0).
+#[inline(always)]
+fn ifloor(x: f32) -> i32 {
+    floorf(x) as i32
+}
+
+/// A coordinate as the wrap modes see it: non-finite values are taken as 0.
+#[inline(always)]
+fn finite(x: f32) -> f32 {
+    if x.is_finite() { x } else { 0.0 }
+}
+
+/// `a + w * (b - a)`: the interpolation every filter uses (Mesa's LERP).
+#[inline(always)]
+fn lerp4(w: f32, a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
+    [
+        a[0] + w * (b[0] - a[0]),
+        a[1] + w * (b[1] - a[1]),
+        a[2] + w * (b[2] - a[2]),
+        a[3] + w * (b[3] - a[3]),
+    ]
+}
+
+/// The texel index along one axis of `size` texels for NEAREST (section 3.8.7 and 3.8.8,
+/// as Mesa's `nearest_texel_location`): in [0, size) except for CLAMP_TO_BORDER, which
+/// gives -1 or `size` (the border) outside.
+#[inline(always)]
+pub fn nearest_index(wrap: Wrap, s: f32, size: i32) -> i32 {
+    let sz = size as f32;
+    match wrap {
+        Wrap::Repeat => ifloor(s * sz).rem_euclid(size),
+        Wrap::Clamp => {
+            if s <= 0.0 {
+                0
+            } else if s >= 1.0 {
+                size - 1
+            } else {
+                ifloor(s * sz)
+            }
+        }
+        Wrap::ClampToEdge => {
+            let min = 1.0 / (2.0 * sz);
+            let max = 1.0 - min;
+            if s < min {
+                0
+            } else if s > max {
+                size - 1
+            } else {
+                ifloor(s * sz)
+            }
+        }
+        Wrap::ClampToBorder => {
+            let min = -1.0 / (2.0 * sz);
+            let max = 1.0 - min;
+            if s <= min {
+                -1
+            } else if s >= max {
+                size
+            } else {
+                ifloor(s * sz)
+            }
+        }
+        Wrap::MirroredRepeat => {
+            let min = 1.0 / (2.0 * sz);
+            let max = 1.0 - min;
+            let u = mirror(s);
+            if u < min {
+                0
+            } else if u > max {
+                size - 1
+            } else {
+                ifloor(u * sz)
+            }
+        }
+    }
+}
+
+/// mirror(s) of MIRRORED_REPEAT: the fraction of s, reversed when floor(s) is odd.
+#[inline(always)]
+fn mirror(s: f32) -> f32 {
+    let flr = floorf(s);
+    if (flr as i64) & 1 != 0 { 1.0 - (s - flr) } else { s - flr }
+}
+
+/// The two texel indices along one axis of `size` texels for LINEAR and the weight of the
+/// second (section 3.8.8, as Mesa's `linear_texel_locations`): i0 = floor(u), i1 = i0 + 1,
+/// alpha = frac(u), u = s' * size - 1/2 for the wrapped s'. REPEAT wraps both indices,
+/// CLAMP_TO_EDGE and MIRRORED_REPEAT keep them in [0, size), CLAMP gives -1 or `size`
+/// (the border) at the edges, CLAMP_TO_BORDER also.
+#[inline(always)]
+pub fn linear_indices(wrap: Wrap, s: f32, size: i32) -> (i32, i32, f32) {
+    let sz = size as f32;
+    match wrap {
+        Wrap::Repeat => {
+            let u = s * sz - 0.5;
+            let f = floorf(u);
+            let i0 = (f as i32).rem_euclid(size);
+            let i1 = if i0 + 1 == size { 0 } else { i0 + 1 };
+            (i0, i1, u - f)
+        }
+        Wrap::Clamp | Wrap::ClampToEdge => {
+            let u = if s <= 0.0 {
+                0.0
+            } else if s >= 1.0 {
+                sz
+            } else {
+                s * sz
+            } - 0.5;
+            let f = floorf(u);
+            let i0 = f as i32;
+            if wrap == Wrap::Clamp {
+                (i0, i0 + 1, u - f)
+            } else {
+                (i0.max(0), (i0 + 1).min(size - 1), u - f)
+            }
+        }
+        Wrap::ClampToBorder => {
+            let min = -1.0 / (2.0 * sz);
+            let max = 1.0 - min;
+            let u = if s <= min {
+                min * sz
+            } else if s >= max {
+                max * sz
+            } else {
+                s * sz
+            } - 0.5;
+            let f = floorf(u);
+            let i0 = f as i32;
+            (i0, i0 + 1, u - f)
+        }
+        Wrap::MirroredRepeat => {
+            let u = mirror(s) * sz - 0.5;
+            let f = floorf(u);
+            let i0 = f as i32;
+            (i0.max(0), (i0 + 1).min(size - 1), u - f)
+        }
+    }
+}
+
+/// The border color as a texel of `base` (Mesa's `get_border_color`: the missing
+/// components as the format fills them; L and I take the red component).
+pub fn border_texel(border: [f32; 4], base: BaseFormat) -> [f32; 4] {
+    let [r, g, b, a] = border;
+    match base {
+        BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
+        BaseFormat::Luminance => [r, r, r, 1.0],
+        BaseFormat::LuminanceAlpha => [r, r, r, a],
+        BaseFormat::Intensity => [r, r, r, r],
+        BaseFormat::Rgb => [r, g, b, 1.0],
+        BaseFormat::Rgba => [r, g, b, a],
+        BaseFormat::Depth => [r, r, r, r],
+    }
+}
+
+/// One level being sampled: the image, how many of its axes are used, and its
+/// out-of-image value, in texel units (0..255 for color; depth, or the comparison's 0 or
+/// 1, for depth images).
+struct Level<'a> {
+    img: &'a Image,
+    axes: u8,
+    border: [f32; 4],
+    compare: Option<(CompareFunc, f32)>,
+}
+
+impl<'a> Level<'a> {
+    fn new(img: &'a Image, axes: u8, s: &Sampler, r: f32) -> Level<'a> {
+        let compare = match img.texels {
+            Texels::Depth(_) => s.compare.map(|f| (f, r.clamp(0.0, 1.0))),
+            Texels::Color(_) => None,
+        };
+        let border = match img.texels {
+            Texels::Color(_) => border_texel(s.border_color, img.base).map(|c| c * 255.0),
+            Texels::Depth(_) => {
+                let d = s.border_color[0];
+                [compared(compare, d); 4]
+            }
+        };
+        Level { img, axes, border, compare }
+    }
+
+    /// The texel at (i, j, k) counted from the first texel inside the border (so -1 is
+    /// the border), or the border color outside the image.
+    #[inline]
+    fn fetch(&self, i: i32, j: i32, k: i32) -> [f32; 4] {
+        let img = self.img;
+        let b = img.border as i32;
+        let i = i + b;
+        let j = if self.axes >= 2 { j + b } else { j };
+        let k = if self.axes >= 3 { k + b } else { k };
+        if i < 0
+            || j < 0
+            || k < 0
+            || i >= img.width as i32
+            || j >= img.height as i32
+            || k >= img.depth as i32
+        {
+            return self.border;
+        }
+        let idx = ((k as usize * img.height as usize) + j as usize) * img.width as usize + i as usize;
+        match &img.texels {
+            Texels::Color(t) => t[idx].map(|c| c as f32),
+            Texels::Depth(d) => [compared(self.compare, d[idx]); 4],
+        }
+    }
+}
+
+/// A depth value, or its comparison's result (1 or 0) with the texture's r.
+#[inline]
+fn compared(compare: Option<(CompareFunc, f32)>, d: f32) -> f32 {
+    match compare {
+        Some((f, r)) => {
+            if f.test_f32(r, d) {
+                1.0
+            } else {
+                0.0
+            }
+        }
+        None => d,
+    }
+}
+
+/// The value within one level with one filter, in texel units.
+fn sample_level(lv: &Level, wrap: [Wrap; 3], c: [f32; 3], filter: Filter) -> [f32; 4] {
+    let img = lv.img;
+    let size = [
+        img.inner_width() as i32,
+        img.inner_height() as i32,
+        img.inner_depth() as i32,
+    ];
+    match filter {
+        Filter::Nearest => {
+            let i = nearest_index(wrap[0], c[0], size[0]);
+            let j = if lv.axes >= 2 { nearest_index(wrap[1], c[1], size[1]) } else { 0 };
+            let k = if lv.axes >= 3 { nearest_index(wrap[2], c[2], size[2]) } else { 0 };
+            lv.fetch(i, j, k)
+        }
+        Filter::Linear => {
+            let (i0, i1, a) = linear_indices(wrap[0], c[0], size[0]);
+            if lv.axes == 1 {
+                return lerp4(a, lv.fetch(i0, 0, 0), lv.fetch(i1, 0, 0));
+            }
+            let (j0, j1, b) = linear_indices(wrap[1], c[1], size[1]);
+            let plane = |k: i32| {
+                lerp4(
+                    b,
+                    lerp4(a, lv.fetch(i0, j0, k), lv.fetch(i1, j0, k)),
+                    lerp4(a, lv.fetch(i0, j1, k), lv.fetch(i1, j1, k)),
+                )
+            };
+            if lv.axes == 2 {
+                return plane(0);
+            }
+            let (k0, k1, g) = linear_indices(wrap[2], c[2], size[2]);
+            lerp4(g, plane(k0), plane(k1))
+        }
+    }
+}
+
+/// The level of detail lambda_base = log2(rho) (section 3.8.8, equations 3.18-3.20) from
+/// the derivatives of (s, t, r) with respect to window x and y, each scaled by the base
+/// level's size without borders (w_s, h_s, d_s); 1D textures use only s, 2D ones s and t.
+/// No bias, no clamps (see [`sample`]); -inf when the derivatives are 0.
+///
+/// Cube maps: as Mesa's swrast does, the derivatives of s and t (the direction's first two
+/// components) scaled by the face's size; an approximation: [`lambda_cube`] is exact.
+pub fn lambda(tex: &BoundTexture, d_dx: [f32; 3], d_dy: [f32; 3]) -> f32 {
+    let img = tex.base();
+    let (w, h, d) = (
+        img.inner_width() as f32,
+        img.inner_height() as f32,
+        img.inner_depth() as f32,
+    );
+    let scale = match tex.dim {
+        Dim::D1 => [w, 0.0, 0.0],
+        Dim::D2 | Dim::Cube => [w, h, 0.0],
+        Dim::D3 => [w, h, d],
+    };
+    rho_log2(scale, d_dx, d_dy)
+}
+
+fn rho_log2(scale: [f32; 3], d_dx: [f32; 3], d_dy: [f32; 3]) -> f32 {
+    let len = |v: [f32; 3]| {
+        let (x, y, z) = (v[0] * scale[0], v[1] * scale[1], v[2] * scale[2]);
+        (x * x + y * y + z * z).sqrt()
+    };
+    len(d_dx).max(len(d_dy)).log2()
+}
+
+/// The level of detail of a cube map, exactly: the derivatives of the face's (s, t)
+/// (table 3.17's s = (sc / |ma| + 1) / 2, differentiated through the face the direction
+/// `dir` selects) from those of the direction, scaled by the face's size.
+pub fn lambda_cube(tex: &BoundTexture, dir: [f32; 3], d_dx: [f32; 3], d_dy: [f32; 3]) -> f32 {
+    let Some(axes) = cube_axes(dir) else {
+        return 0.0;
+    };
+    let img = tex.base();
+    let ma = dir[axes.ma].abs();
+    let sm = dir[axes.ma].signum();
+    let sc = axes.sc_sign * dir[axes.sc];
+    let tc = axes.tc_sign * dir[axes.tc];
+    let face = |d: [f32; 3]| {
+        let dma = sm * d[axes.ma];
+        let ds = 0.5 * (axes.sc_sign * d[axes.sc] * ma - sc * dma) / (ma * ma);
+        let dt = 0.5 * (axes.tc_sign * d[axes.tc] * ma - tc * dma) / (ma * ma);
+        [ds, dt, 0.0]
+    };
+    let scale = [img.inner_width() as f32, img.inner_height() as f32, 0.0];
+    rho_log2(scale, face(d_dx), face(d_dy))
+}
+
+/// Which components of a direction give a cube face's sc, tc and ma (table 3.17).
+struct CubeAxes {
+    face: usize,
+    sc: usize,
+    sc_sign: f32,
+    tc: usize,
+    tc_sign: f32,
+    ma: usize,
+}
+
+/// Table 3.17, with Mesa's choice on ties (x before y before z; +X, +Y for a zero major
+/// component, -Z for rz = 0). `None` for the zero vector.
+fn cube_axes(r: [f32; 3]) -> Option<CubeAxes> {
+    let [rx, ry, rz] = r;
+    let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
+    let a = |face, sc, sc_sign, tc, tc_sign, ma| CubeAxes { face, sc, sc_sign, tc, tc_sign, ma };
+    let axes = if ax >= ay && ax >= az {
+        if ax == 0.0 {
+            return None;
+        }
+        if rx >= 0.0 { a(0, 2, -1.0, 1, -1.0, 0) } else { a(1, 2, 1.0, 1, -1.0, 0) }
+    } else if ay >= ax && ay >= az {
+        if ry >= 0.0 { a(2, 0, 1.0, 2, 1.0, 1) } else { a(3, 0, 1.0, 2, -1.0, 1) }
+    } else if rz > 0.0 {
+        a(4, 0, 1.0, 1, -1.0, 2)
+    } else {
+        a(5, 0, -1.0, 1, -1.0, 2)
+    };
+    Some(axes)
+}
+
+/// The cube face a direction selects (0..6: +X, -X, +Y, -Y, +Z, -Z) and the face's (s, t)
+/// = ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2) (table 3.17). The zero vector (or a NaN
+/// one) gives +X at its center.
+pub fn cube_face(r: [f32; 3]) -> (usize, f32, f32) {
+    match cube_axes(r) {
+        Some(a) => {
+            let ima = 1.0 / r[a.ma].abs();
+            let sc = a.sc_sign * r[a.sc];
+            let tc = a.tc_sign * r[a.tc];
+            (a.face, (sc * ima + 1.0) * 0.5, (tc * ima + 1.0) * 0.5)
+        }
+        None => (0, 0.5, 0.5),
+    }
+}
+
+/// The spec's c (section 3.8.9): the level of detail above which the min filter applies.
+#[inline]
+pub fn mag_min_threshold(s: &Sampler) -> f32 {
+    if s.mag == Filter::Linear && s.min.filter == Filter::Nearest && s.min.mip.is_some() {
+        0.5
+    } else {
+        0.0
+    }
+}
+
+/// The level of detail as [`sample`] uses it: lambda plus the bias (clamped to
+/// +-[`MAX_TEXTURE_LOD_BIAS`]), clamped to [min_lod, max_lod]; NaN gives 0.
+#[inline]
+pub fn final_lambda(s: &Sampler, lambda: f32) -> f32 {
+    let l = lambda + s.lod_bias.clamp(-MAX_TEXTURE_LOD_BIAS, MAX_TEXTURE_LOD_BIAS);
+    let l = if l > s.max_lod { s.max_lod } else { l };
+    let l = if l < s.min_lod { s.min_lod } else { l };
+    if l.is_nan() { 0.0 } else { l }
+}
+
+/// The level (counted from the base level) MIPMAP_NEAREST selects among `levels` levels
+/// (section 3.8.8: the base for lambda <= 1/2, else ceil(lambda + 1/2) - 1, at most the
+/// last).
+#[inline]
+pub fn nearest_level(lambda: f32, levels: usize) -> usize {
+    let last = levels - 1;
+    if lambda <= 0.5 {
+        0
+    } else {
+        let d = (lambda + 0.5).ceil() - 1.0;
+        if d >= last as f32 { last } else { d as usize }
+    }
+}
+
+/// The two levels MIPMAP_LINEAR blends and the weight of the second (section 3.8.8:
+/// floor(lambda) and the next, frac(lambda); the last level alone, weight 0, from
+/// lambda >= last on).
+#[inline]
+pub fn linear_levels(lambda: f32, levels: usize) -> (usize, usize, f32) {
+    let last = levels - 1;
+    if lambda >= last as f32 {
+        (last, last, 0.0)
+    } else {
+        let f = floorf(lambda.max(0.0));
+        (f as usize, f as usize + 1, lambda.max(0.0) - f)
+    }
+}
+
+/// The filtered value of `tex` at (s, t, r) (divided by q; the direction for cube maps)
+/// with the unbiased level of detail `lambda` ([`lambda`]), as RGBA in [0, 1]: the bias,
+/// the lod clamps, magnification or minification (section 3.8.9's c), mipmap level
+/// selection and blending, the wrap modes, borders and the border color. Depth textures:
+/// with a comparison, each texel compared with r clamped to [0, 1] (1 or 0) before
+/// filtering, as Mesa does; then (d, d, d, 1), (d, d, d, d) or (0, 0, 0, d) as the depth
+/// texture mode (Luminance, Intensity, Alpha) says.
+pub fn sample(tex: &BoundTexture, coord: [f32; 3], lambda: f32) -> [f32; 4] {
+    let sp = &tex.sampler;
+    let coord = coord.map(finite);
+    let (face, c, axes) = match tex.dim {
+        Dim::D1 => (0, coord, 1),
+        Dim::D2 => (0, coord, 2),
+        Dim::D3 => (0, coord, 3),
+        Dim::Cube => {
+            let (f, s, t) = cube_face(coord);
+            (f, [s, t, coord[2]], 2)
+        }
+    };
+    let levels = &tex.faces[face];
+    let l = final_lambda(sp, lambda);
+    let at = |level: usize, filter: Filter| {
+        let lv = Level::new(&levels[level], axes, sp, coord[2]);
+        sample_level(&lv, sp.wrap, c, filter)
+    };
+    let v = if l <= mag_min_threshold(sp) {
+        at(0, sp.mag)
+    } else {
+        match sp.min.mip {
+            None => at(0, sp.min.filter),
+            Some(Filter::Nearest) => at(nearest_level(l, levels.len()), sp.min.filter),
+            Some(Filter::Linear) => {
+                let (d1, d2, f) = linear_levels(l, levels.len());
+                let t1 = at(d1, sp.min.filter);
+                if d1 == d2 { t1 } else { lerp4(f, t1, at(d2, sp.min.filter)) }
+            }
+        }
+    };
+    match levels[0].texels {
+        Texels::Color(_) => v.map(|x| x / 255.0),
+        Texels::Depth(_) => expand_depth(v[0], sp.depth_mode),
+    }
+}
+
+/// A depth texture's value as the depth texture mode expands it.
+#[inline]
+pub fn expand_depth(d: f32, mode: BaseFormat) -> [f32; 4] {
+    match mode {
+        BaseFormat::Intensity => [d, d, d, d],
+        BaseFormat::Alpha => [0.0, 0.0, 0.0, d],
+        _ => [d, d, d, 1.0],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::texture::MinFilter;
+    use std::sync::Arc;
+
+    const NEAREST: MinFilter = MinFilter { filter: Filter::Nearest, mip: None };
+    const LINEAR: MinFilter = MinFilter { filter: Filter::Linear, mip: None };
+
+    fn color_image(w: u32, h: u32, border: u32, base: BaseFormat, t: Vec<[u8; 4]>) -> Arc<Image> {
+        assert_eq!(t.len(), (w * h) as usize);
+        Arc::new(Image {
+            width: w,
+            height: h,
+            depth: 1,
+            border,
+            internal_format: 0,
+            base,
+            texels: Texels::Color(t),
+        })
+    }
+
+    fn depth_image(w: u32, h: u32, d: Vec<f32>) -> Arc<Image> {
+        Arc::new(Image {
+            width: w,
+            height: h,
+            depth: 1,
+            border: 0,
+            internal_format: 0,
+            base: BaseFormat::Depth,
+            texels: Texels::Depth(d),
+        })
+    }
+
+    fn tex(dim: Dim, levels: Vec<Arc<Image>>, min: MinFilter, mag: Filter, wrap: Wrap) -> BoundTexture {
+        BoundTexture {
+            dim,
+            faces: vec![levels],
+            sampler: Sampler { min, mag, wrap: [wrap; 3], ..Sampler::default() },
+        }
+    }
+
+    /// Red channel values (0..255) of a 1D RGBA image.
+    fn red_1d(reds: &[u8]) -> Arc<Image> {
+        let t = reds.iter().map(|&r| [r, 0, 0, 255]).collect::<Vec<_>>();
+        color_image(reds.len() as u32, 1, 0, BaseFormat::Rgba, t)
+    }
+
+    fn close(a: [f32; 4], b: [f32; 4]) -> bool {
+        a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-5)
+    }
+
+    #[track_caller]
+    fn red_is(t: &BoundTexture, s: [f32; 3], expected_255: f32) {
+        let v = sample(t, s, 0.0);
+        assert!(
+            (v[0] - expected_255 / 255.0).abs() < 1e-5,
+            "at {s:?}: red {} expected {}",
+            v[0] * 255.0,
+            expected_255
+        );
+    }
+
+    #[test]
+    fn nearest_wrap_modes_on_3x1() {
+        use Wrap::*;
+        // Texels 10, 20, 30; the border color's red 1.0 (255). u = s * 3, i = floor(u).
+        let rows: &[(Wrap, f32, f32)] = &[
+            (Repeat, 0.5, 20.0),        // u 1.5 -> 1
+            (Repeat, -0.1, 30.0),       // u -0.3 -> -1 mod 3 = 2
+            (Repeat, 1.2, 10.0),        // u 3.6 -> 3 mod 3 = 0
+            (Repeat, 2.9, 30.0),        // u 8.7 -> 8 mod 3 = 2
+            (Clamp, -0.5, 10.0),        // s <= 0 -> 0
+            (Clamp, 1.5, 30.0),         // s >= 1 -> 2
+            (Clamp, 1.0, 30.0),         // s = 1 -> w - 1
+            (ClampToEdge, -0.5, 10.0),  // clamped to 1/6 -> 0
+            (ClampToEdge, 0.99, 30.0),  // u 2.97 -> 2
+            (ClampToEdge, 7.0, 30.0),   // clamped to 5/6 -> 2
+            (ClampToBorder, -0.2, 255.0), // below -1/6: i = -1, the border color
+            (ClampToBorder, -0.1, 255.0), // u -0.3 -> -1
+            (ClampToBorder, 0.0, 10.0),   // u 0 -> 0
+            (ClampToBorder, 1.1, 255.0),  // u 3.3 -> 3 = w
+            (ClampToBorder, 0.5, 20.0),
+            (MirroredRepeat, 1.2, 30.0),  // floor 1 odd: 1 - 0.2 = 0.8, u 2.4 -> 2
+            (MirroredRepeat, -0.2, 10.0), // floor -1 odd: 1 - 0.8 = 0.2, u 0.6 -> 0
+            (MirroredRepeat, 2.5, 20.0),  // floor 2 even: 0.5, u 1.5 -> 1
+            (MirroredRepeat, 1.0, 30.0),  // floor 1 odd: 1 - 0 = 1 > 5/6 -> 2
+        ];
+        for &(wrap, s, expected) in rows {
+            let mut t = tex(Dim::D1, vec![red_1d(&[10, 20, 30])], NEAREST, Filter::Nearest, wrap);
+            t.sampler.border_color = [1.0, 0.0, 0.0, 1.0];
+            red_is(&t, [s, 0.0, 0.0], expected);
+        }
+    }
+
+    #[test]
+    fn linear_wrap_modes_on_3x1() {
+        use Wrap::*;
+        // Texels 0, 90, 180; border color red 255. u = s' * 3 - 0.5, i0 = floor(u),
+        // alpha = frac(u), value = T[i0] + alpha * (T[i1] - T[i0]).
+        let rows: &[(Wrap, f32, f32)] = &[
+            (Repeat, 0.0, 90.0),    // u -0.5: i0 = -1 mod 3 = 2 (180), i1 = 0 (0), a .5
+            (Repeat, 0.5, 90.0),    // u 1: i0 1, a 0
+            (Repeat, 0.25, 22.5),   // u 0.25: 0 + .25 * 90
+            (Repeat, 1.25, 22.5),   // u 3.25: i0 3 mod 3 = 0
+            (Clamp, 0.0, 127.5),    // u -0.5: border 255 and 0, a .5
+            (Clamp, -3.0, 127.5),   // s clamped to 0
+            (Clamp, 1.0, 217.5),    // u 2.5: 180 and the border 255, a .5
+            (ClampToEdge, 0.0, 0.0),    // i0 -1 -> 0, i1 0
+            (ClampToEdge, 0.1, 0.0),    // u -0.2: both 0
+            (ClampToEdge, 1.0, 180.0),  // u 2.5: i0 2, i1 3 -> 2
+            (ClampToEdge, 0.5, 90.0),
+            (ClampToBorder, -1.0, 255.0), // s -> -1/6, u -1: i0 -1 (border), a 0
+            (ClampToBorder, 0.0, 127.5),  // u -0.5: border and 0, a .5
+            (ClampToBorder, 2.0, 255.0),  // s -> 7/6, u 3: i0 3 (border), a 0
+            (MirroredRepeat, 1.25, 157.5), // mirror 0.75, u 1.75: 90 + .75 * 90
+            (MirroredRepeat, -0.1, 0.0),   // mirror 0.1, u -0.2 -> edge 0
+            (MirroredRepeat, 2.25, 22.5),  // mirror 0.25 (floor 2 even)
+        ];
+        for &(wrap, s, expected) in rows {
+            let mut t = tex(Dim::D1, vec![red_1d(&[0, 90, 180])], LINEAR, Filter::Linear, wrap);
+            t.sampler.border_color = [1.0, 0.0, 0.0, 1.0];
+            red_is(&t, [s, 0.0, 0.0], expected);
+        }
+    }
+
+    /// A 2x2 image with a one-texel border: inner red 10, 20 / 30, 40 (rows j = 0, 1),
+    /// the border texels red 200 + their i + 10 j in the bordered image (i, j in 0..4).
+    fn bordered_2x2() -> Arc<Image> {
+        let mut t = vec![[0u8; 4]; 16];
+        for j in 0..4 {
+            for i in 0..4 {
+                t[j * 4 + i] = [200 + i as u8 + 10 * j as u8, 0, 0, 255];
+            }
+        }
+        t[4 + 1] = [10, 0, 0, 255];
+        t[4 + 2] = [20, 0, 0, 255];
+        t[8 + 1] = [30, 0, 0, 255];
+        t[8 + 2] = [40, 0, 0, 255];
+        color_image(4, 4, 1, BaseFormat::Rgba, t)
+    }
+
+    #[test]
+    fn borders_are_texels_and_the_border_color_is_not_used() {
+        use Wrap::*;
+        let mk = |min, mag, wrap| {
+            let mut t = tex(Dim::D2, vec![bordered_2x2()], min, mag, wrap);
+            t.sampler.border_color = [0.5, 0.5, 0.5, 0.5];
+            t
+        };
+        // CLAMP, LINEAR at (0, 0.25): u = -0.5 -> i0 -1 (bordered 0), i1 0 (bordered 1),
+        // a .5; v = 0.25 * 2 - 0.5 = 0 -> j0 0 (bordered 1), b 0.
+        // Border texel (0, 1) is 200 + 0 + 10 = 210; inner (0, 0) 10: 110.
+        red_is(&mk(LINEAR, Filter::Linear, Clamp), [0.0, 0.25, 0.0], 110.0);
+        // At (1, 1): u = 1.5 -> i0 1 (bordered 2: inner), i1 2 (bordered 3: border),
+        // v likewise; texels (2,2) = 40, (3,2) = 223, (2,3) = 232, (3,3) = 233:
+        // rows: 40 + .5 * 183 = 131.5, 232 + .5 * 1 = 232.5; then 131.5 + .5 * 101 = 182.
+        red_is(&mk(LINEAR, Filter::Linear, Clamp), [1.0, 1.0, 0.0], 182.0);
+        // CLAMP_TO_EDGE never reaches the border: (0, 0.25) gives inner (0, 0).
+        red_is(&mk(LINEAR, Filter::Linear, ClampToEdge), [0.0, 0.25, 0.0], 10.0);
+        // CLAMP_TO_BORDER, NEAREST, at (-0.5, 0.75): i -1 (bordered 0), j 1 (bordered 2):
+        // the border texel 200 + 0 + 20 = 220.
+        red_is(&mk(NEAREST, Filter::Nearest, ClampToBorder), [-0.5, 0.75, 0.0], 220.0);
+        // REPEAT: (0, 0) LINEAR: i0 -1 mod 2 = 1, i1 0; j likewise: all four inner:
+        // rows (j0 = 1): 40 + .5 * (30 - 40) = 35, (j1 = 0): 20 + .5 * (10 - 20) = 15;
+        // 35 + .5 * (15 - 35) = 25.
+        red_is(&mk(LINEAR, Filter::Linear, Repeat), [0.0, 0.0, 0.0], 25.0);
+    }
+
+    #[test]
+    fn the_border_color_takes_the_image_format() {
+        // CLAMP_TO_BORDER, NEAREST, outside a 1x1 image: the border color (.2, .4, .6, .8)
+        // as each base format keeps it (L and I from red).
+        let rows = [
+            (BaseFormat::Alpha, [0.0, 0.0, 0.0, 0.8]),
+            (BaseFormat::Luminance, [0.2, 0.2, 0.2, 1.0]),
+            (BaseFormat::LuminanceAlpha, [0.2, 0.2, 0.2, 0.8]),
+            (BaseFormat::Intensity, [0.2, 0.2, 0.2, 0.2]),
+            (BaseFormat::Rgb, [0.2, 0.4, 0.6, 1.0]),
+            (BaseFormat::Rgba, [0.2, 0.4, 0.6, 0.8]),
+        ];
+        for (base, expected) in rows {
+            let img = color_image(1, 1, 0, base, vec![[9, 9, 9, 9]]);
+            let mut t = tex(Dim::D2, vec![img], NEAREST, Filter::Nearest, Wrap::ClampToBorder);
+            t.sampler.border_color = [0.2, 0.4, 0.6, 0.8];
+            let v = sample(&t, [-1.0, 0.5, 0.0], 0.0);
+            assert!(close(v, expected), "{base:?}: {v:?}");
+            // Inside: the texel.
+            assert!(close(sample(&t, [0.5, 0.5, 0.0], 0.0), [9.0 / 255.0; 4]));
+        }
+        // With LINEAR and CLAMP on a 1x1 image at s = 0, t = .5: half the border color
+        // (red .2 -> 51 of 255) and half the texel (100): 75.5.
+        let img = color_image(1, 1, 0, BaseFormat::Rgba, vec![[100, 0, 0, 255]]);
+        let mut t = tex(Dim::D2, vec![img], LINEAR, Filter::Linear, Wrap::Clamp);
+        t.sampler.wrap[1] = Wrap::ClampToEdge;
+        t.sampler.border_color = [0.2, 0.4, 0.6, 0.8];
+        red_is(&t, [0.0, 0.5, 0.0], 75.5);
+    }
+
+    /// A 2D texture of 4 levels 8x8, 4x4, 2x2, 1x1 of reds 0, 40, 80, 120.
+    fn mipmapped(min: MinFilter, mag: Filter) -> BoundTexture {
+        let levels = (0..4)
+            .map(|l| {
+                let n = 8 >> l;
+                color_image(n, n, 0, BaseFormat::Rgba, vec![[40 * l as u8, 0, 0, 255]; (n * n) as usize])
+            })
+            .collect();
+        tex(Dim::D2, levels, min, mag, Wrap::Repeat)
+    }
+
+    #[test]
+    fn mipmap_level_selection() {
+        use Filter::{Linear as L, Nearest as N};
+        let mf = |filter, mip| MinFilter { filter, mip };
+        let lambdas = [0.0, 0.4, 0.6, 1.0, 2.5, 3.2, 5.0];
+        // Expected red per lambda. c = 0.5 for mag LINEAR with NEAREST_MIPMAP_*, else 0.
+        // MIPMAP_NEAREST: level 0 for lambda <= .5, else ceil(lambda + .5) - 1
+        //   (0.6 -> 1, 1 -> 1, 2.5 -> 2, 3.2 -> 3, 5 -> 3 the last).
+        // MIPMAP_LINEAR: floor(lambda) and the next, weight frac(lambda), the last from 3 on:
+        //   0.4 -> .4 * 40 = 16, 0.6 -> 24, 1 -> 40, 2.5 -> 80 + .5 * 40 = 100.
+        let rows: &[(MinFilter, Filter, [f32; 7])] = &[
+            (mf(N, None), L, [0.0; 7]),
+            (mf(L, None), L, [0.0; 7]),
+            (mf(N, Some(N)), L, [0.0, 0.0, 40.0, 40.0, 80.0, 120.0, 120.0]),
+            (mf(L, Some(N)), L, [0.0, 0.0, 40.0, 40.0, 80.0, 120.0, 120.0]),
+            (mf(N, Some(L)), L, [0.0, 0.0, 24.0, 40.0, 100.0, 120.0, 120.0]), // 0.4 <= c
+            (mf(L, Some(L)), L, [0.0, 16.0, 24.0, 40.0, 100.0, 120.0, 120.0]),
+            (mf(N, Some(L)), N, [0.0, 16.0, 24.0, 40.0, 100.0, 120.0, 120.0]), // c = 0
+        ];
+        for (min, mag, expected) in rows {
+            let t = mipmapped(*min, *mag);
+            for (l, e) in lambdas.iter().zip(expected) {
+                let v = sample(&t, [0.3, 0.6, 0.0], *l);
+                assert!((v[0] * 255.0 - e).abs() < 1e-3, "{min:?} {mag:?} lambda {l}: {} not {e}", v[0] * 255.0);
+            }
+        }
+        // The bias (lambda 0 + 1 -> level 1), clamped to 16 (-20 + 16 = -4: magnified),
+        // and the lod clamps (2.5 -> max_lod 1.5: 40 + .5 * 40 = 60; 0 -> min_lod 1: 40).
+        let mut t = mipmapped(mf(L, Some(N)), L);
+        t.sampler.lod_bias = 1.0;
+        assert!((sample(&t, [0.3, 0.6, 0.0], 0.0)[0] * 255.0 - 40.0).abs() < 1e-3);
+        t.sampler.lod_bias = 100.0;
+        assert!((sample(&t, [0.3, 0.6, 0.0], -20.0)[0]).abs() < 1e-6);
+        assert!((sample(&t, [0.3, 0.6, 0.0], -15.0)[0] * 255.0 - 40.0).abs() < 1e-3);
+        let mut t = mipmapped(mf(L, Some(L)), L);
+        t.sampler.max_lod = 1.5;
+        assert!((sample(&t, [0.3, 0.6, 0.0], 2.5)[0] * 255.0 - 60.0).abs() < 1e-3);
+        t.sampler.min_lod = 1.0;
+        assert!((sample(&t, [0.3, 0.6, 0.0], 0.0)[0] * 255.0 - 40.0).abs() < 1e-3);
+    }
+}
