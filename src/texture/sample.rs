@@ -744,4 +744,155 @@ mod tests {
         t.sampler.min_lod = 1.0;
         assert!((sample(&t, [0.3, 0.6, 0.0], 0.0)[0] * 255.0 - 40.0).abs() < 1e-3);
     }
+
+    #[test]
+    fn lambda_from_known_derivatives() {
+        let img = |w, h, d| {
+            Arc::new(Image {
+                width: w,
+                height: h,
+                depth: d,
+                border: 0,
+                internal_format: 0,
+                base: BaseFormat::Rgba,
+                texels: Texels::Color(vec![[0; 4]; (w * h * d) as usize]),
+            })
+        };
+        let t2 = tex(Dim::D2, vec![img(64, 32, 1)], NEAREST, Filter::Nearest, Wrap::Repeat);
+        // u = 64 s, v = 32 t: one texel per pixel in x and y: rho 1, lambda 0.
+        assert_eq!(lambda(&t2, [1.0 / 64.0, 0.0, 0.0], [0.0, 1.0 / 32.0, 0.0]), 0.0);
+        // du/dx 4, dv/dx 3: |(4, 3)| = 5 beats dv/dy 2: log2 5.
+        let l = lambda(&t2, [4.0 / 64.0, 3.0 / 32.0, 0.0], [0.0, 2.0 / 32.0, 0.0]);
+        assert!((l - 5f32.log2()).abs() < 1e-6);
+        // The y derivatives win: (0, 8) -> 3. r is ignored in 2D.
+        assert_eq!(lambda(&t2, [1.0 / 64.0, 0.0, 9.0], [0.0, 8.0 / 32.0, 9.0]), 3.0);
+        // 1D (16 wide): only s: 0.5 * 16 = 8 -> 3.
+        let t1 = tex(Dim::D1, vec![img(16, 1, 1)], NEAREST, Filter::Nearest, Wrap::Repeat);
+        assert_eq!(lambda(&t1, [0.5, 100.0, 100.0], [0.0, 100.0, 0.0]), 3.0);
+        // 3D (16 cubed): dw/dx = 0.25 * 16 = 4 -> 2.
+        let t3 = tex(Dim::D3, vec![img(16, 16, 16)], NEAREST, Filter::Nearest, Wrap::Repeat);
+        assert_eq!(lambda(&t3, [0.0, 0.0, 0.25], [0.0; 3]), 2.0);
+        // Magnification by 4: -2; no change: -inf (then clamped by min_lod in sample).
+        assert_eq!(lambda(&t2, [1.0 / 256.0, 0.0, 0.0], [0.0, 1.0 / 128.0, 0.0]), -2.0);
+        assert_eq!(lambda(&t2, [0.0; 3], [0.0; 3]), f32::NEG_INFINITY);
+    }
+
+    #[test]
+    fn lambda_of_cube_maps() {
+        let face = color_image(16, 16, 0, BaseFormat::Rgba, vec![[0; 4]; 256]);
+        let t = BoundTexture {
+            dim: Dim::Cube,
+            faces: vec![vec![face]; 6],
+            sampler: Sampler::default(),
+        };
+        // +X at (1, 0, 0): s = (-rz / rx + 1) / 2, t = (-ry / rx + 1) / 2.
+        // drz/dx = 1/8: ds/dx = -1/16, times 16 = -1; dry/dy = 1/4: dt/dy = -1/8 -> -2.
+        // rho = 2: lambda 1.
+        assert_eq!(lambda_cube(&t, [1.0, 0.0, 0.0], [0.0, 0.0, 0.125], [0.0, 0.25, 0.0]), 1.0);
+        // Along the major axis at (2, 0, 1): sc = -1, s = (-1 / rx + 1) / 2,
+        // ds/drx = 1 / (2 rx^2) = 1/8, times 16 = 2: lambda 1.
+        let l = lambda_cube(&t, [2.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0; 3]);
+        assert!((l - 1.0).abs() < 1e-6, "{l}");
+        // -Z at (0, 0, -4): s = (-rx / 4 + 1) / 2: drx/dx = 2 -> ds = -1/4, times 16: 4 -> 2.
+        assert_eq!(lambda_cube(&t, [0.0, 0.0, -4.0], [2.0, 0.0, 0.0], [0.0; 3]), 2.0);
+        // The approximation of lambda: s and t derivatives times the face size: 16 * 1/4 -> 2.
+        assert_eq!(lambda(&t, [0.25, 0.0, 5.0], [0.0; 3]), 2.0);
+    }
+
+    #[test]
+    fn cube_face_selection() {
+        // Table 3.17: face, sc, tc, ma; s = (sc / |ma| + 1) / 2, t = (tc / |ma| + 1) / 2.
+        let rows = [
+            // +X: sc = -rz = .4, tc = -ry = -.2: (.7, .4)
+            ([1.0, 0.2, -0.4], 0, 0.7, 0.4),
+            // -X: sc = rz = -.4, tc = -ry = -.2: (.3, .4)
+            ([-1.0, 0.2, -0.4], 1, 0.3, 0.4),
+            // +Y: sc = rx = .2, tc = rz = -.4: (.6, .3)
+            ([0.2, 1.0, -0.4], 2, 0.6, 0.3),
+            // -Y: sc = rx = .2, tc = -rz = .4: (.6, .7)
+            ([0.2, -1.0, -0.4], 3, 0.6, 0.7),
+            // +Z: sc = rx = .2, tc = -ry = .4: (.6, .7)
+            ([0.2, -0.4, 1.0], 4, 0.6, 0.7),
+            // -Z: sc = -rx = -.2, tc = -ry = .4: (.4, .7)
+            ([0.2, -0.4, -1.0], 5, 0.4, 0.7),
+            // -Z with |ma| = 2: sc = -.4 / 2, tc = .8 / 2: (.4, .7)
+            ([0.4, -0.8, -2.0], 5, 0.4, 0.7),
+            // Ties: x before y before z.
+            ([1.0, 1.0, 1.0], 0, 0.0, 0.0),
+            ([0.5, -1.0, 1.0], 3, 0.75, 0.0),
+        ];
+        for (dir, face, s, t) in rows {
+            let (f, fs, ft) = cube_face(dir);
+            assert_eq!(f, face, "{dir:?}");
+            assert!((fs - s).abs() < 1e-6 && (ft - t).abs() < 1e-6, "{dir:?}: ({fs}, {ft})");
+        }
+        // Sampling reads the selected face: each 1x1 face red 10 * (face + 1).
+        let t = BoundTexture {
+            dim: Dim::Cube,
+            faces: (0..6)
+                .map(|f| vec![color_image(1, 1, 0, BaseFormat::Rgb, vec![[10 * (f + 1), 0, 0, 255]])])
+                .collect(),
+            sampler: Sampler { min: NEAREST, mag: Filter::Nearest, ..Sampler::default() },
+        };
+        for (dir, face, _, _) in rows {
+            red_is(&t, dir, 10.0 * (face as f32 + 1.0));
+        }
+    }
+
+    #[test]
+    fn depth_comparison_with_each_function() {
+        use CompareFunc::*;
+        // A 1x1 depth texture of 0.5; r = .25, .5, .75: 1 where "r <func> 0.5" holds.
+        let rows = [
+            (Never, [0.0, 0.0, 0.0]),
+            (Less, [1.0, 0.0, 0.0]),
+            (Equal, [0.0, 1.0, 0.0]),
+            (LessEqual, [1.0, 1.0, 0.0]),
+            (Greater, [0.0, 0.0, 1.0]),
+            (NotEqual, [1.0, 0.0, 1.0]),
+            (GreaterEqual, [0.0, 1.0, 1.0]),
+            (Always, [1.0, 1.0, 1.0]),
+        ];
+        for (func, expected) in rows {
+            let mut t = tex(Dim::D2, vec![depth_image(1, 1, vec![0.5])], NEAREST, Filter::Nearest, Wrap::Repeat);
+            t.sampler.compare = Some(func);
+            for (r, e) in [0.25, 0.5, 0.75].into_iter().zip(expected) {
+                assert_eq!(sample(&t, [0.5, 0.5, r], 0.0), [e, e, e, 1.0], "{func:?} r {r}");
+            }
+        }
+        // r is clamped to [0, 1]: 1.5 > 1.0 would pass, 1.0 > 1.0 does not.
+        let mut t = tex(Dim::D2, vec![depth_image(1, 1, vec![1.0])], NEAREST, Filter::Nearest, Wrap::Repeat);
+        t.sampler.compare = Some(Greater);
+        assert_eq!(sample(&t, [0.5, 0.5, 1.5], 0.0)[0], 0.0);
+        t.sampler.compare = Some(GreaterEqual);
+        assert_eq!(sample(&t, [0.5, 0.5, 1.5], 0.0)[0], 1.0);
+        // The depth texture modes: Luminance (d, d, d, 1), Intensity (d, d, d, d),
+        // Alpha (0, 0, 0, d); without comparison, the depth itself.
+        let mut t = tex(Dim::D2, vec![depth_image(1, 1, vec![0.25])], NEAREST, Filter::Nearest, Wrap::Repeat);
+        assert_eq!(sample(&t, [0.5, 0.5, 0.9], 0.0), [0.25, 0.25, 0.25, 1.0]);
+        t.sampler.depth_mode = BaseFormat::Intensity;
+        assert_eq!(sample(&t, [0.5, 0.5, 0.9], 0.0), [0.25; 4]);
+        t.sampler.depth_mode = BaseFormat::Alpha;
+        assert_eq!(sample(&t, [0.5, 0.5, 0.9], 0.0), [0.0, 0.0, 0.0, 0.25]);
+        t.sampler.compare = Some(LessEqual);
+        assert_eq!(sample(&t, [0.5, 0.5, 0.1], 0.0), [0.0, 0.0, 0.0, 1.0]);
+        // LINEAR compares each texel, then weights the results: texels .2 and .8, r .5,
+        // LEQUAL: 0 and 1; at s = .375 (u = .25): .25. Without comparison: .2 + .25 * .6.
+        let mut t = tex(Dim::D2, vec![depth_image(2, 1, vec![0.2, 0.8])], LINEAR, Filter::Linear, Wrap::ClampToEdge);
+        t.sampler.compare = Some(LessEqual);
+        assert!((sample(&t, [0.375, 0.5, 0.5], 0.0)[0] - 0.25).abs() < 1e-6);
+        t.sampler.compare = None;
+        assert!((sample(&t, [0.375, 0.5, 0.5], 0.0)[0] - 0.35).abs() < 1e-6);
+    }
+
+    #[test]
+    fn non_finite_inputs_give_colors_in_range() {
+        let t = mipmapped(MinFilter { filter: Filter::Linear, mip: Some(Filter::Linear) }, Filter::Linear);
+        for c in [f32::NAN, f32::INFINITY, -f32::INFINITY, 1e30, -1e30] {
+            for l in [f32::NAN, f32::INFINITY, -f32::INFINITY, 0.7] {
+                let v = sample(&t, [c, 0.5, c], l);
+                assert!(v.iter().all(|x| (0.0..=1.0).contains(x)), "{c} {l}: {v:?}");
+            }
+        }
+    }
 }
