@@ -494,6 +494,184 @@ pub fn expand_depth(d: f32, mode: BaseFormat) -> [f32; 4] {
     }
 }
 
+/// A sampling function chosen once per primitive ([`choose`]): the arguments and result
+/// of [`sample`].
+pub type SampleFn = fn(&BoundTexture, [f32; 3], f32) -> [f32; 4];
+
+/// The function to sample `tex` with: a [`Fast2d`] one where the texture allows it, else
+/// [`sample`]; equal to [`sample`] to the bit either way.
+pub fn choose(tex: &BoundTexture) -> SampleFn {
+    match Fast2d::new(tex) {
+        Some(f) => FAST_FNS[f.code()],
+        None => sample,
+    }
+}
+
+/// [`Fast2d`]'s eight variants as [`SampleFn`]s, by [`Fast2d::code`].
+const FAST_FNS: [SampleFn; 8] = [
+    fast_fn::<false, false, false>,
+    fast_fn::<false, false, true>,
+    fast_fn::<false, true, false>,
+    fast_fn::<false, true, true>,
+    fast_fn::<true, false, false>,
+    fast_fn::<true, false, true>,
+    fast_fn::<true, true, false>,
+    fast_fn::<true, true, true>,
+];
+
+fn fast_fn<const LINEAR: bool, const REPEAT_S: bool, const REPEAT_T: bool>(
+    tex: &BoundTexture,
+    c: [f32; 3],
+    _lambda: f32,
+) -> [f32; 4] {
+    match Fast2d::new(tex) {
+        Some(f) => f.at::<LINEAR, REPEAT_S, REPEAT_T>(c[0], c[1]),
+        None => sample(tex, c, _lambda),
+    }
+}
+
+/// The fast path for the common texture: 2D, color, no border, no mipmapping and the same
+/// filter (NEAREST or LINEAR) for minification and magnification (so the level of detail
+/// does not matter), REPEAT or CLAMP_TO_EDGE in s and t. It samples the `[u8; 4]` texels
+/// directly, with power-of-two wrapping by masks, and computes what [`sample`] computes,
+/// operation for operation (equal to the bit).
+///
+/// Build it once per primitive (or span) with [`Fast2d::new`], then call
+/// [`Fast2d::sample`] (one predictable branch on the variant) or, in code specialized per
+/// variant, [`Fast2d::at`].
+#[derive(Clone, Copy, Debug)]
+pub struct Fast2d<'a> {
+    texels: &'a [[u8; 4]],
+    w: i32,
+    h: i32,
+    wf: f32,
+    hf: f32,
+    /// w - 1 for a power-of-two width, else -1 (wrap with rem_euclid).
+    wmask: i32,
+    hmask: i32,
+    linear: bool,
+    repeat_s: bool,
+    repeat_t: bool,
+}
+
+impl<'a> Fast2d<'a> {
+    /// The fast path for `tex`, if it has one.
+    pub fn new(tex: &'a BoundTexture) -> Option<Fast2d<'a>> {
+        let sp = &tex.sampler;
+        if tex.dim != Dim::D2 || sp.min.mip.is_some() || sp.min.filter != sp.mag {
+            return None;
+        }
+        let repeat = |w: Wrap| match w {
+            Wrap::Repeat => Some(true),
+            Wrap::ClampToEdge => Some(false),
+            _ => None,
+        };
+        let (repeat_s, repeat_t) = (repeat(sp.wrap[0])?, repeat(sp.wrap[1])?);
+        let img: &Image = tex.faces.first()?.first()?;
+        let Texels::Color(texels) = &img.texels else {
+            return None;
+        };
+        if img.border != 0 || img.depth != 1 || img.width == 0 || img.height == 0 {
+            return None;
+        }
+        let (w, h) = (img.width as i32, img.height as i32);
+        if w < 1 || h < 1 || texels.len() != (w as usize) * (h as usize) {
+            return None;
+        }
+        let mask = |n: i32| if n & (n - 1) == 0 { n - 1 } else { -1 };
+        Some(Fast2d {
+            texels,
+            w,
+            h,
+            wf: w as f32,
+            hf: h as f32,
+            wmask: mask(w),
+            hmask: mask(h),
+            linear: sp.mag == Filter::Linear,
+            repeat_s,
+            repeat_t,
+        })
+    }
+
+    /// The variant: LINEAR * 4 + REPEAT_S * 2 + REPEAT_T (the index of [`choose`]'s
+    /// functions).
+    pub fn code(&self) -> usize {
+        self.linear as usize * 4 + self.repeat_s as usize * 2 + self.repeat_t as usize
+    }
+
+    /// The texture value at (s, t), as [`sample`] gives it.
+    #[inline(always)]
+    pub fn sample(&self, s: f32, t: f32) -> [f32; 4] {
+        match self.code() {
+            0 => self.at::<false, false, false>(s, t),
+            1 => self.at::<false, false, true>(s, t),
+            2 => self.at::<false, true, false>(s, t),
+            3 => self.at::<false, true, true>(s, t),
+            4 => self.at::<true, false, false>(s, t),
+            5 => self.at::<true, false, true>(s, t),
+            6 => self.at::<true, true, false>(s, t),
+            _ => self.at::<true, true, true>(s, t),
+        }
+    }
+
+    #[inline(always)]
+    fn nearest<const REPEAT: bool>(s: f32, size: i32, sizef: f32, mask: i32) -> i32 {
+        if REPEAT {
+            let i = ifloor(s * sizef);
+            if mask >= 0 { i & mask } else { i.rem_euclid(size) }
+        } else {
+            nearest_index(Wrap::ClampToEdge, s, size)
+        }
+    }
+
+    #[inline(always)]
+    fn linear<const REPEAT: bool>(s: f32, size: i32, sizef: f32, mask: i32) -> (i32, i32, f32) {
+        if REPEAT {
+            let u = s * sizef - 0.5;
+            let f = floorf(u);
+            if mask >= 0 {
+                let i0 = (f as i32) & mask;
+                (i0, (i0 + 1) & mask, u - f)
+            } else {
+                let i0 = (f as i32).rem_euclid(size);
+                (i0, if i0 + 1 == size { 0 } else { i0 + 1 }, u - f)
+            }
+        } else {
+            linear_indices(Wrap::ClampToEdge, s, size)
+        }
+    }
+
+    #[inline(always)]
+    fn texel(&self, i: i32, j: i32) -> [f32; 4] {
+        self.texels[(j * self.w + i) as usize].map(|c| c as f32)
+    }
+
+    /// The texture value at (s, t) for one variant (which must be this texture's: see
+    /// [`Fast2d::code`]).
+    #[inline(always)]
+    pub fn at<const LINEAR: bool, const REPEAT_S: bool, const REPEAT_T: bool>(
+        &self,
+        s: f32,
+        t: f32,
+    ) -> [f32; 4] {
+        let (s, t) = (finite(s), finite(t));
+        let v = if LINEAR {
+            let (i0, i1, a) = Self::linear::<REPEAT_S>(s, self.w, self.wf, self.wmask);
+            let (j0, j1, b) = Self::linear::<REPEAT_T>(t, self.h, self.hf, self.hmask);
+            lerp4(
+                b,
+                lerp4(a, self.texel(i0, j0), self.texel(i1, j0)),
+                lerp4(a, self.texel(i0, j1), self.texel(i1, j1)),
+            )
+        } else {
+            let i = Self::nearest::<REPEAT_S>(s, self.w, self.wf, self.wmask);
+            let j = Self::nearest::<REPEAT_T>(t, self.h, self.hf, self.hmask);
+            self.texel(i, j)
+        };
+        v.map(|x| x / 255.0)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -894,5 +1072,144 @@ mod tests {
                 assert!(v.iter().all(|x| (0.0..=1.0).contains(x)), "{c} {l}: {v:?}");
             }
         }
+    }
+
+    /// A small deterministic generator (xorshift) for the random comparisons.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        fn f(&mut self, lo: f32, hi: f32) -> f32 {
+            lo + (hi - lo) * ((self.next() >> 40) as f32 / (1u64 << 24) as f32)
+        }
+    }
+
+    fn random_image(rng: &mut Rng, w: u32, h: u32) -> Arc<Image> {
+        let t = (0..w * h).map(|_| rng.next().to_le_bytes()[..4].try_into().unwrap()).collect();
+        color_image(w, h, 0, BaseFormat::Rgba, t)
+    }
+
+    /// Coordinates that test the edges: texel boundaries and centers, 0, 1, outside,
+    /// huge and non-finite values.
+    fn edge_coords(n: u32) -> Vec<f32> {
+        let mut v = vec![
+            0.0, -0.0, 1.0, -1.0, 2.0, 0.5, 1e-7, -1e-7, 0.9999999, 1.0000001, 1e9, -1e9, 3e9,
+            -3e9, 1e30, -1e30, f32::NAN, f32::INFINITY, -f32::INFINITY, f32::MIN_POSITIVE,
+        ];
+        for k in -(2 * n as i32)..=(4 * n as i32) {
+            v.push(k as f32 / (2 * n) as f32);
+            v.push(k as f32 / n as f32);
+        }
+        v
+    }
+
+    #[test]
+    fn fast_paths_equal_the_general_sampler_to_the_bit() {
+        let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+        let mut variants = [false; 8];
+        for (w, h) in [(1, 1), (2, 2), (8, 4), (5, 3), (3, 8), (256, 256), (7, 1), (1, 6)] {
+            let img = random_image(&mut rng, w, h);
+            for filter in [Filter::Nearest, Filter::Linear] {
+                for ws in [Wrap::Repeat, Wrap::ClampToEdge] {
+                    for wt in [Wrap::Repeat, Wrap::ClampToEdge] {
+                        let mut t = tex(Dim::D2, vec![img.clone()], MinFilter { filter, mip: None }, filter, ws);
+                        t.sampler.wrap[1] = wt;
+                        let fast = Fast2d::new(&t).expect("eligible");
+                        variants[fast.code()] = true;
+                        let f = choose(&t);
+                        let check = |s: f32, tc: f32| {
+                            let g = sample(&t, [s, tc, 0.3], 0.7);
+                            let a = fast.sample(s, tc);
+                            let b = f(&t, [s, tc, 0.3], 0.7);
+                            assert!(
+                                g.map(f32::to_bits) == a.map(f32::to_bits) && a.map(f32::to_bits) == b.map(f32::to_bits),
+                                "{w}x{h} {filter:?} {ws:?} {wt:?} at ({s}, {tc}): {g:?} {a:?} {b:?}"
+                            );
+                        };
+                        for _ in 0..3000 {
+                            check(rng.f(-3.0, 3.0), rng.f(-3.0, 3.0));
+                        }
+                        let es = edge_coords(w);
+                        let et = edge_coords(h);
+                        for &s in &es {
+                            for &tc in et.iter().step_by(3) {
+                                check(s, tc);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(variants.iter().all(|&v| v));
+    }
+
+    #[test]
+    fn fast_paths_are_chosen_only_where_they_apply() {
+        let img = color_image(4, 4, 0, BaseFormat::Rgba, vec![[1; 4]; 16]);
+        let base = tex(Dim::D2, vec![img], LINEAR, Filter::Linear, Wrap::Repeat);
+        assert!(Fast2d::new(&base).is_some());
+        let mut t = base.clone();
+        t.sampler.mag = Filter::Nearest; // min LINEAR, mag NEAREST: lambda matters
+        assert!(Fast2d::new(&t).is_none());
+        let mut t = base.clone();
+        t.sampler.min.mip = Some(Filter::Nearest);
+        assert!(Fast2d::new(&t).is_none());
+        for w in [Wrap::Clamp, Wrap::ClampToBorder, Wrap::MirroredRepeat] {
+            let mut t = base.clone();
+            t.sampler.wrap[1] = w;
+            assert!(Fast2d::new(&t).is_none());
+        }
+        let mut t = base.clone();
+        t.dim = Dim::D1;
+        assert!(Fast2d::new(&t).is_none());
+        let t = tex(Dim::D2, vec![bordered_2x2()], LINEAR, Filter::Linear, Wrap::Repeat);
+        assert!(Fast2d::new(&t).is_none());
+        let t = tex(Dim::D2, vec![depth_image(1, 1, vec![0.5])], LINEAR, Filter::Linear, Wrap::Repeat);
+        assert!(Fast2d::new(&t).is_none());
+        // choose falls back to the general sampler.
+        assert_eq!(choose(&t) as usize, sample as SampleFn as usize);
+    }
+
+    /// Time per fragment of the fast bilinear path on a 256x256 texture, as the benchmark
+    /// draws it (run with --ignored --nocapture).
+    #[test]
+    #[ignore]
+    fn fast_bilinear_timing() {
+        let mut rng = Rng(1);
+        let img = random_image(&mut rng, 256, 256);
+        let t = tex(Dim::D2, vec![img], LINEAR, Filter::Linear, Wrap::Repeat);
+        let fast = Fast2d::new(&t).unwrap();
+        let (w, h) = (1920, 1080);
+        let start = std::time::Instant::now();
+        let mut acc = [0.0f32; 4];
+        for y in 0..h {
+            let tc = (y as f32 + 0.5) / h as f32;
+            for x in 0..w {
+                let s = (x as f32 + 0.5) / w as f32;
+                let v = fast.sample(s, tc);
+                for k in 0..4 {
+                    acc[k] += v[k];
+                }
+            }
+        }
+        let ns = start.elapsed().as_nanos() as f64 / (w * h) as f64;
+        let start = std::time::Instant::now();
+        let mut acc2 = [0.0f32; 4];
+        for y in 0..h / 8 {
+            let tc = (y as f32 + 0.5) / h as f32;
+            for x in 0..w {
+                let s = (x as f32 + 0.5) / w as f32;
+                let v = sample(&t, [s, tc, 0.0], 0.0);
+                for k in 0..4 {
+                    acc2[k] += v[k];
+                }
+            }
+        }
+        let ns_general = start.elapsed().as_nanos() as f64 / (w * h / 8) as f64;
+        println!("fast bilinear: {ns:.2} ns/fragment, general: {ns_general:.2} ns ({acc:?} {acc2:?})");
     }
 }
