@@ -6,7 +6,12 @@
 //! cube maps) as RGBA in [0, 1], the base format's missing components filled in as stored
 //! (table 3.15: LUMINANCE is (L, L, L, 1), ALPHA (0, 0, 0, A) ...), depth textures compared
 //! and expanded by the depth texture mode. [`choose`] picks, once per primitive, a function
-//! equal to [`sample`] for the texture (a fast one where there is one: [`Fast2d`]).
+//! equal to [`sample`] for the texture (a fast one where there is one); [`Fast2d`] is that
+//! fast path as a value to keep for a primitive, one fragment ([`Fast2d::sample`]) or four
+//! ([`Fast2d::sample4`]) at a time.
+//!
+//! `tex` must be complete (the validate step's job): every face has its levels, each level
+//! as many texels as its size says.
 //!
 //! Rounding follows Mesa's swrast (`s_texfilter.c`) where the spec leaves room: the texel
 //! index of NEAREST is `floor(s * size)` and LINEAR's `u = s * size - 1/2` (for REPEAT
@@ -16,7 +21,8 @@
 //! 255 once at the end; so every fast path that does the same operations equals it to
 //! the bit.
 //!
-//! Non-finite coordinates are taken as 0, a NaN level of detail as 0 (magnification).
+//! NaN coordinates are taken as 0 and the others clamped to +-2^30 (where floats have no
+//! fraction left); a NaN level of detail is taken as 0 (magnification).
 
 use super::{BaseFormat, BoundTexture, Dim, Filter, Image, Sampler, Texels, Wrap};
 use crate::state::fragment::CompareFunc;
@@ -36,16 +42,29 @@ fn floorf(x: f32) -> f32 {
     }
 }
 
-/// floor(x) as an integer (saturating beyond the i32 range, NaN gives 0).
+/// Coordinates and texel positions are kept within +-2^30 (where floats have no fraction
+/// left, and the texel position times any texture size stays finite).
+const COORD_LIMIT: f32 = 1_073_741_824.0;
+
+/// An integral float as an integer, clamped to +-2^30 first (so a SIMD conversion, which
+/// does not saturate, gives the same).
 #[inline(always)]
-fn ifloor(x: f32) -> i32 {
-    floorf(x) as i32
+fn to_int(f: f32) -> i32 {
+    f.clamp(-COORD_LIMIT, COORD_LIMIT) as i32
 }
 
-/// A coordinate as the wrap modes see it: non-finite values are taken as 0.
+/// floor(x) as an integer, clamped to +-2^30.
+#[inline(always)]
+fn ifloor(x: f32) -> i32 {
+    to_int(floorf(x))
+}
+
+/// A coordinate as the wrap modes see it: NaN is taken as 0, the rest clamped to +-2^30.
 #[inline(always)]
 fn finite(x: f32) -> f32 {
-    if x.is_finite() { x } else { 0.0 }
+    #[allow(clippy::eq_op)]
+    let x = if x == x { x } else { 0.0 };
+    x.clamp(-COORD_LIMIT, COORD_LIMIT)
 }
 
 /// `a + w * (b - a)`: the interpolation every filter uses (Mesa's LERP).
@@ -132,7 +151,7 @@ pub fn linear_indices(wrap: Wrap, s: f32, size: i32) -> (i32, i32, f32) {
         Wrap::Repeat => {
             let u = s * sz - 0.5;
             let f = floorf(u);
-            let i0 = (f as i32).rem_euclid(size);
+            let i0 = to_int(f).rem_euclid(size);
             let i1 = if i0 + 1 == size { 0 } else { i0 + 1 };
             (i0, i1, u - f)
         }
@@ -145,7 +164,7 @@ pub fn linear_indices(wrap: Wrap, s: f32, size: i32) -> (i32, i32, f32) {
                 s * sz
             } - 0.5;
             let f = floorf(u);
-            let i0 = f as i32;
+            let i0 = to_int(f);
             if wrap == Wrap::Clamp {
                 (i0, i0 + 1, u - f)
             } else {
@@ -163,13 +182,13 @@ pub fn linear_indices(wrap: Wrap, s: f32, size: i32) -> (i32, i32, f32) {
                 s * sz
             } - 0.5;
             let f = floorf(u);
-            let i0 = f as i32;
+            let i0 = to_int(f);
             (i0, i0 + 1, u - f)
         }
         Wrap::MirroredRepeat => {
             let u = mirror(s) * sz - 0.5;
             let f = floorf(u);
-            let i0 = f as i32;
+            let i0 = to_int(f);
             (i0.max(0), (i0 + 1).min(size - 1), u - f)
         }
     }
@@ -630,10 +649,10 @@ impl<'a> Fast2d<'a> {
             let u = s * sizef - 0.5;
             let f = floorf(u);
             if mask >= 0 {
-                let i0 = (f as i32) & mask;
+                let i0 = to_int(f) & mask;
                 (i0, (i0 + 1) & mask, u - f)
             } else {
-                let i0 = (f as i32).rem_euclid(size);
+                let i0 = to_int(f).rem_euclid(size);
                 (i0, if i0 + 1 == size { 0 } else { i0 + 1 }, u - f)
             }
         } else {
@@ -655,22 +674,173 @@ impl<'a> Fast2d<'a> {
         t: f32,
     ) -> [f32; 4] {
         let (s, t) = (finite(s), finite(t));
-        let v = if LINEAR {
+        if LINEAR {
             let (i0, i1, a) = Self::linear::<REPEAT_S>(s, self.w, self.wf, self.wmask);
             let (j0, j1, b) = Self::linear::<REPEAT_T>(t, self.h, self.hf, self.hmask);
-            lerp4(
+            let row0 = (j0 * self.w) as usize;
+            let row1 = (j1 * self.w) as usize;
+            let (i0, i1) = (i0 as usize, i1 as usize);
+            bilinear(
+                [self.texels[row0 + i0], self.texels[row0 + i1], self.texels[row1 + i0], self.texels[row1 + i1]],
+                a,
                 b,
-                lerp4(a, self.texel(i0, j0), self.texel(i1, j0)),
-                lerp4(a, self.texel(i0, j1), self.texel(i1, j1)),
             )
         } else {
             let i = Self::nearest::<REPEAT_S>(s, self.w, self.wf, self.wmask);
             let j = Self::nearest::<REPEAT_T>(t, self.h, self.hf, self.hmask);
-            self.texel(i, j)
-        };
-        v.map(|x| x / 255.0)
+            self.texel(i, j).map(|x| x / 255.0)
+        }
     }
 }
+
+impl Fast2d<'_> {
+    /// Four fragments at once: the texture values at (s[k], t[k]), each as [`sample`]
+    /// gives it (equal to the bit). LINEAR with power-of-two REPEAT or CLAMP_TO_EDGE
+    /// computes the four fragments' texel positions and weights in SIMD.
+    #[inline(always)]
+    pub fn sample4(&self, s: [f32; 4], t: [f32; 4]) -> [[f32; 4]; 4] {
+        match self.code() {
+            0 => self.at4::<false, false, false>(s, t),
+            1 => self.at4::<false, false, true>(s, t),
+            2 => self.at4::<false, true, false>(s, t),
+            3 => self.at4::<false, true, true>(s, t),
+            4 => self.at4::<true, false, false>(s, t),
+            5 => self.at4::<true, false, true>(s, t),
+            6 => self.at4::<true, true, false>(s, t),
+            _ => self.at4::<true, true, true>(s, t),
+        }
+    }
+
+    /// [`Fast2d::sample4`] for one variant (which must be this texture's).
+    #[inline(always)]
+    pub fn at4<const LINEAR: bool, const REPEAT_S: bool, const REPEAT_T: bool>(
+        &self,
+        s: [f32; 4],
+        t: [f32; 4],
+    ) -> [[f32; 4]; 4] {
+        #[cfg(target_arch = "x86_64")]
+        if LINEAR && (!REPEAT_S || self.wmask >= 0) && (!REPEAT_T || self.hmask >= 0) {
+            use safe_arch::m128;
+            let (i0, i1, a) = simd::linear_axis::<REPEAT_S>(m128::from_array(s), self.w, self.wf, self.wmask);
+            let (j0, j1, b) = simd::linear_axis::<REPEAT_T>(m128::from_array(t), self.h, self.hf, self.hmask);
+            return [0, 1, 2, 3].map(|k| {
+                let row0 = (j0[k] * self.w) as usize;
+                let row1 = (j1[k] * self.w) as usize;
+                let (i0, i1) = (i0[k] as usize, i1[k] as usize);
+                bilinear(
+                    [self.texels[row0 + i0], self.texels[row0 + i1], self.texels[row1 + i0], self.texels[row1 + i1]],
+                    a[k],
+                    b[k],
+                )
+            });
+        }
+        [0, 1, 2, 3].map(|k| self.at::<LINEAR, REPEAT_S, REPEAT_T>(s[k], t[k]))
+    }
+}
+
+/// The fast path's texel positions for four fragments: the scalar functions' operations,
+/// lane by lane (so equal to them).
+#[cfg(target_arch = "x86_64")]
+mod simd {
+    use super::COORD_LIMIT;
+    use safe_arch::*;
+
+    /// [`super::finite`]
+    #[inline(always)]
+    fn finite(x: m128) -> m128 {
+        let x = bitand_m128(x, cmp_eq_mask_m128(x, x));
+        min_m128(max_m128(x, set_splat_m128(-COORD_LIMIT)), set_splat_m128(COORD_LIMIT))
+    }
+
+    /// [`super::floorf`]
+    #[inline(always)]
+    fn floorf(x: m128) -> m128 {
+        let t = convert_to_m128_from_i32_m128i(truncate_m128_to_m128i(x));
+        let t = t - bitand_m128(cmp_gt_mask_m128(t, x), set_splat_m128(1.0));
+        let abs = bitand_m128(x, cast_to_m128_from_m128i(set_splat_i32_m128i(0x7fff_ffff)));
+        let small = cmp_lt_mask_m128(abs, set_splat_m128(8_388_608.0));
+        bitor_m128(bitand_m128(small, t), bitandnot_m128(small, x))
+    }
+
+    /// [`super::to_int`]
+    #[inline(always)]
+    fn to_int(f: m128) -> m128i {
+        truncate_m128_to_m128i(min_m128(
+            max_m128(f, set_splat_m128(-COORD_LIMIT)),
+            set_splat_m128(COORD_LIMIT),
+        ))
+    }
+
+    /// [`super::Fast2d`]'s linear indices (REPEAT with a power-of-two size `mask + 1`, or
+    /// [`super::linear_indices`]'s CLAMP_TO_EDGE) for four coordinates.
+    #[inline(always)]
+    pub(super) fn linear_axis<const REPEAT: bool>(
+        s: m128,
+        size: i32,
+        sizef: f32,
+        mask: i32,
+    ) -> ([i32; 4], [i32; 4], [f32; 4]) {
+        let s = finite(s);
+        let sz = set_splat_m128(sizef);
+        let half = set_splat_m128(0.5);
+        let u = if REPEAT {
+            s * sz - half
+        } else {
+            let m = s * sz;
+            let ge1 = cmp_ge_mask_m128(s, set_splat_m128(1.0));
+            let m = bitor_m128(bitand_m128(ge1, sz), bitandnot_m128(ge1, m));
+            let le0 = cmp_le_mask_m128(s, m128::default());
+            bitandnot_m128(le0, m) - half
+        };
+        let f = floorf(u);
+        let a = (u - f).to_array();
+        let i = to_int(f);
+        let one = set_splat_i32_m128i(1);
+        let (i0, i1) = if REPEAT {
+            let m = set_splat_i32_m128i(mask);
+            let i0 = bitand_m128i(i, m);
+            (i0, bitand_m128i(add_i32_m128i(i0, one), m))
+        } else {
+            let zero = m128i::default();
+            let i0 = bitandnot_m128i(cmp_lt_mask_i32_m128i(i, zero), i);
+            let i1 = add_i32_m128i(i, one);
+            let last = set_splat_i32_m128i(size - 1);
+            let over = cmp_gt_mask_i32_m128i(i1, last);
+            let i1 = bitor_m128i(bitand_m128i(over, last), bitandnot_m128i(over, i1));
+            (i0, i1)
+        };
+        (<[i32; 4]>::from(i0), <[i32; 4]>::from(i1), a)
+    }
+}
+
+/// The bilinear filter of four texels t00, t10, t01, t11 (weights a in s, b in t), divided
+/// by 255: [`sample_level`]'s lerps, four components at once.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn bilinear(t: [[u8; 4]; 4], a: f32, b: f32) -> [f32; 4] {
+    use safe_arch::{
+        add_m128, convert_to_m128_from_i32_m128i, div_m128, m128, m128i, mul_m128, set_i32_m128i_s,
+        set_splat_m128, sub_m128, unpack_low_i8_m128i, unpack_low_i16_m128i,
+    };
+    let z = m128i::default();
+    let f = |c: [u8; 4]| {
+        let v = set_i32_m128i_s(i32::from_le_bytes(c));
+        convert_to_m128_from_i32_m128i(unpack_low_i16_m128i(unpack_low_i8_m128i(v, z), z))
+    };
+    let lerp = |w: m128, x: m128, y: m128| add_m128(x, mul_m128(w, sub_m128(y, x)));
+    let (wa, wb) = (set_splat_m128(a), set_splat_m128(b));
+    let v = lerp(wb, lerp(wa, f(t[0]), f(t[1])), lerp(wa, f(t[2]), f(t[3])));
+    div_m128(v, set_splat_m128(255.0)).to_array()
+}
+
+/// The bilinear filter of four texels (portable form).
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn bilinear(t: [[u8; 4]; 4], a: f32, b: f32) -> [f32; 4] {
+    let f = |c: [u8; 4]| c.map(|c| c as f32);
+    lerp4(b, lerp4(a, f(t[0]), f(t[1])), lerp4(a, f(t[2]), f(t[3]))).map(|x| x / 255.0)
+}
+
 
 #[cfg(test)]
 mod tests {
@@ -1130,14 +1300,30 @@ mod tests {
                                 "{w}x{h} {filter:?} {ws:?} {wt:?} at ({s}, {tc}): {g:?} {a:?} {b:?}"
                             );
                         };
-                        for _ in 0..3000 {
-                            check(rng.f(-3.0, 3.0), rng.f(-3.0, 3.0));
+                        let check4 = |s: [f32; 4], tc: [f32; 4]| {
+                            let v = fast.sample4(s, tc);
+                            for k in 0..4 {
+                                check(s[k], tc[k]);
+                                let g = sample(&t, [s[k], tc[k], 0.0], 0.0);
+                                assert!(
+                                    g.map(f32::to_bits) == v[k].map(f32::to_bits),
+                                    "sample4 {w}x{h} {filter:?} {ws:?} {wt:?} at ({}, {}): {g:?} {:?}",
+                                    s[k],
+                                    tc[k],
+                                    v[k]
+                                );
+                            }
+                        };
+                        for _ in 0..1000 {
+                            let mut r = || rng.f(-3.0, 3.0);
+                            check4([r(), r(), r(), r()], [r(), r(), r(), r()]);
                         }
                         let es = edge_coords(w);
                         let et = edge_coords(h);
-                        for &s in &es {
-                            for &tc in et.iter().step_by(3) {
-                                check(s, tc);
+                        for (k, &s) in es.iter().enumerate() {
+                            for q in et.chunks(4).skip(k % 3).step_by(3) {
+                                let tc = [q[0], q[q.len() / 2], q[q.len() - 1], s];
+                                check4([s, -s, s * 0.5, tc[0]], tc);
                             }
                         }
                     }
@@ -1184,8 +1370,16 @@ mod tests {
         let t = tex(Dim::D2, vec![img], LINEAR, Filter::Linear, Wrap::Repeat);
         let fast = Fast2d::new(&t).unwrap();
         let (w, h) = (1920, 1080);
-        let start = std::time::Instant::now();
+        // CPU time of this thread (the machine is shared), in clock ticks of 10 ms.
+        let cpu = || -> f64 {
+            let st = std::fs::read_to_string("/proc/thread-self/stat").unwrap();
+            let f: Vec<&str> = st.rsplit(')').next().unwrap().split_whitespace().collect();
+            f[11].parse::<f64>().unwrap() * 1e7
+        };
+        let reps = 10;
+        let c0 = cpu();
         let mut acc = [0.0f32; 4];
+        for _ in 0..reps {
         for y in 0..h {
             let tc = (y as f32 + 0.5) / h as f32;
             for x in 0..w {
@@ -1196,7 +1390,26 @@ mod tests {
                 }
             }
         }
-        let ns = start.elapsed().as_nanos() as f64 / (w * h) as f64;
+        }
+        let ns = (cpu() - c0) / (reps * w * h) as f64;
+        let c0 = cpu();
+        let mut acc4 = [0.0f32; 4];
+        for _ in 0..reps {
+            for y in 0..h {
+                let tc = (y as f32 + 0.5) / h as f32;
+                for x in (0..w).step_by(4) {
+                    let s = [0, 1, 2, 3].map(|k| ((x + k) as f32 + 0.5) / w as f32);
+                    let v = fast.sample4(s, [tc; 4]);
+                    for p in v {
+                        for k in 0..4 {
+                            acc4[k] += p[k];
+                        }
+                    }
+                }
+            }
+        }
+        let ns4 = (cpu() - c0) / (reps * w * h) as f64;
+        assert_eq!(acc, acc4);
         let start = std::time::Instant::now();
         let mut acc2 = [0.0f32; 4];
         for y in 0..h / 8 {
@@ -1210,6 +1423,6 @@ mod tests {
             }
         }
         let ns_general = start.elapsed().as_nanos() as f64 / (w * h / 8) as f64;
-        println!("fast bilinear: {ns:.2} ns/fragment, general: {ns_general:.2} ns ({acc:?} {acc2:?})");
+        println!("fast bilinear: {ns:.2} ns/fragment, four at once {ns4:.2} ns, general: {ns_general:.2} ns ({acc:?} {acc2:?})");
     }
 }
