@@ -1094,6 +1094,32 @@ mod tests {
     }
 
     #[test]
+    fn three_dimensional_filters() {
+        // 2x2x2, red 10 * (4 k + 2 j + i) at (i, j, k).
+        let img = Arc::new(Image {
+            width: 2,
+            height: 2,
+            depth: 2,
+            border: 0,
+            internal_format: 0,
+            base: BaseFormat::Rgba,
+            texels: Texels::Color((0..8).map(|n| [10 * n, 0, 0, 255]).collect()),
+        });
+        let t = tex(Dim::D3, vec![img.clone()], LINEAR, Filter::Linear, Wrap::ClampToEdge);
+        // The center: every weight .5, the mean of 0..70: 35.
+        red_is(&t, [0.5, 0.5, 0.5], 35.0);
+        // u = v = w = 0: texel (0, 0, 0).
+        red_is(&t, [0.25, 0.25, 0.25], 0.0);
+        // s: .5 between i 0 and 1; t: j 0; r: w = 1.0, k 1 (k1 clamped to 1):
+        // (40 + 50) / 2 = 45.
+        red_is(&t, [0.5, 0.25, 0.75], 45.0);
+        // NEAREST with REPEAT in r: r = 1.6 -> floor(3.2) = 3 mod 2 = 1; (0.7, 0.2): i 1, j 0:
+        // 10 * (4 + 0 + 1) = 50.
+        let t = tex(Dim::D3, vec![img], NEAREST, Filter::Nearest, Wrap::Repeat);
+        red_is(&t, [0.7, 0.2, 1.6], 50.0);
+    }
+
+    #[test]
     fn lambda_from_known_derivatives() {
         let img = |w, h, d| {
             Arc::new(Image {
