@@ -85,7 +85,7 @@ fn lerp4(w: f32, a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
 pub fn nearest_index(wrap: Wrap, s: f32, size: i32) -> i32 {
     let sz = size as f32;
     match wrap {
-        Wrap::Repeat => ifloor(s * sz).rem_euclid(size),
+        Wrap::Repeat => wrap_repeat(ifloor(s * sz), size),
         Wrap::Clamp => {
             if s <= 0.0 {
                 0
@@ -132,6 +132,12 @@ pub fn nearest_index(wrap: Wrap, s: f32, size: i32) -> i32 {
     }
 }
 
+/// i mod size (in [0, size)), by a mask for powers of two.
+#[inline(always)]
+fn wrap_repeat(i: i32, size: i32) -> i32 {
+    if size & (size - 1) == 0 { i & (size - 1) } else { i.rem_euclid(size) }
+}
+
 /// mirror(s) of MIRRORED_REPEAT: the fraction of s, reversed when floor(s) is odd.
 #[inline(always)]
 fn mirror(s: f32) -> f32 {
@@ -151,7 +157,7 @@ pub fn linear_indices(wrap: Wrap, s: f32, size: i32) -> (i32, i32, f32) {
         Wrap::Repeat => {
             let u = s * sz - 0.5;
             let f = floorf(u);
-            let i0 = to_int(f).rem_euclid(size);
+            let i0 = wrap_repeat(to_int(f), size);
             let i1 = if i0 + 1 == size { 0 } else { i0 + 1 };
             (i0, i1, u - f)
         }
@@ -467,6 +473,19 @@ pub fn linear_levels(lambda: f32, levels: usize) -> (usize, usize, f32) {
 /// filtering, as Mesa does; then (d, d, d, 1), (d, d, d, d) or (0, 0, 0, d) as the depth
 /// texture mode (Luminance, Intensity, Alpha) says.
 pub fn sample(tex: &BoundTexture, coord: [f32; 3], lambda: f32) -> [f32; 4] {
+    sample_with::<true>(tex, coord, lambda)
+}
+
+/// [`sample`] without the fast path for levels (what the fast paths are tested against).
+#[cfg(test)]
+fn sample_reference(tex: &BoundTexture, coord: [f32; 3], lambda: f32) -> [f32; 4] {
+    sample_with::<false>(tex, coord, lambda)
+}
+
+/// [`sample`]; `FAST`: levels [`Fast2d::level`] accepts are sampled by it (equal to the
+/// bit to the general level sampler, tested so).
+#[inline]
+fn sample_with<const FAST: bool>(tex: &BoundTexture, coord: [f32; 3], lambda: f32) -> [f32; 4] {
     let sp = &tex.sampler;
     let coord = coord.map(finite);
     let (face, c, axes) = match tex.dim {
@@ -480,9 +499,20 @@ pub fn sample(tex: &BoundTexture, coord: [f32; 3], lambda: f32) -> [f32; 4] {
     };
     let levels = &tex.faces[face];
     let l = final_lambda(sp, lambda);
+    // One level's value: color in [0, 1], depth (or the comparison's result).
     let at = |level: usize, filter: Filter| {
-        let lv = Level::new(&levels[level], axes, sp, coord[2]);
-        sample_level(&lv, sp.wrap, c, filter)
+        let img = &levels[level];
+        if FAST && axes == 2 {
+            if let Some(f) = Fast2d::level(img, sp.wrap, filter) {
+                return f.sample(c[0], c[1]);
+            }
+        }
+        let lv = Level::new(img, axes, sp, coord[2]);
+        let v = sample_level(&lv, sp.wrap, c, filter);
+        match img.texels {
+            Texels::Color(_) => v.map(|x| x / 255.0),
+            Texels::Depth(_) => v,
+        }
     };
     let v = if l <= mag_min_threshold(sp) {
         at(0, sp.mag)
@@ -498,7 +528,7 @@ pub fn sample(tex: &BoundTexture, coord: [f32; 3], lambda: f32) -> [f32; 4] {
         }
     };
     match levels[0].texels {
-        Texels::Color(_) => v.map(|x| x / 255.0),
+        Texels::Color(_) => v,
         Texels::Depth(_) => expand_depth(v[0], sp.depth_mode),
     }
 }
@@ -580,17 +610,24 @@ impl<'a> Fast2d<'a> {
         if tex.dim != Dim::D2 || sp.min.mip.is_some() || sp.min.filter != sp.mag {
             return None;
         }
+        Fast2d::level(tex.faces.first()?.first()?, sp.wrap, sp.mag)
+    }
+
+    /// The fast path for one 2D level (of a 2D texture or a cube map's face) sampled with
+    /// `filter` and these wraps (s and t), if it has one: a color image without border,
+    /// REPEAT or CLAMP_TO_EDGE.
+    #[inline]
+    pub fn level(img: &'a Image, wrap: [Wrap; 3], filter: Filter) -> Option<Fast2d<'a>> {
         let repeat = |w: Wrap| match w {
             Wrap::Repeat => Some(true),
             Wrap::ClampToEdge => Some(false),
             _ => None,
         };
-        let (repeat_s, repeat_t) = (repeat(sp.wrap[0])?, repeat(sp.wrap[1])?);
-        let img: &Image = tex.faces.first()?.first()?;
+        let (repeat_s, repeat_t) = (repeat(wrap[0])?, repeat(wrap[1])?);
         let Texels::Color(texels) = &img.texels else {
             return None;
         };
-        if img.border != 0 || img.depth != 1 || img.width == 0 || img.height == 0 {
+        if img.border != 0 || img.depth != 1 {
             return None;
         }
         let (w, h) = (img.width as i32, img.height as i32);
@@ -606,7 +643,7 @@ impl<'a> Fast2d<'a> {
             hf: h as f32,
             wmask: mask(w),
             hmask: mask(h),
-            linear: sp.mag == Filter::Linear,
+            linear: filter == Filter::Linear,
             repeat_s,
             repeat_t,
         })
@@ -1318,7 +1355,7 @@ mod tests {
                         variants[fast.code()] = true;
                         let f = choose(&t);
                         let check = |s: f32, tc: f32| {
-                            let g = sample(&t, [s, tc, 0.3], 0.7);
+                            let g = sample_reference(&t, [s, tc, 0.3], 0.7);
                             let a = fast.sample(s, tc);
                             let b = f(&t, [s, tc, 0.3], 0.7);
                             assert!(
@@ -1330,7 +1367,7 @@ mod tests {
                             let v = fast.sample4(s, tc);
                             for k in 0..4 {
                                 check(s[k], tc[k]);
-                                let g = sample(&t, [s[k], tc[k], 0.0], 0.0);
+                                let g = sample_reference(&t, [s[k], tc[k], 0.0], 0.0);
                                 assert!(
                                     g.map(f32::to_bits) == v[k].map(f32::to_bits),
                                     "sample4 {w}x{h} {filter:?} {ws:?} {wt:?} at ({}, {}): {g:?} {:?}",
@@ -1357,6 +1394,47 @@ mod tests {
             }
         }
         assert!(variants.iter().all(|&v| v));
+    }
+
+    #[test]
+    fn fast_levels_of_mipmaps_and_cube_faces_equal_the_general_sampler_to_the_bit() {
+        let mut rng = Rng(77);
+        let mip = |rng: &mut Rng, w: u32, h: u32| {
+            let mut levels = vec![];
+            let (mut w, mut h) = (w, h);
+            loop {
+                levels.push(random_image(rng, w, h));
+                if w == 1 && h == 1 {
+                    break;
+                }
+                (w, h) = ((w / 2).max(1), (h / 2).max(1));
+            }
+            levels
+        };
+        use Filter::{Linear as L, Nearest as N};
+        let mins = [(N, None), (L, None), (N, Some(N)), (L, Some(N)), (N, Some(L)), (L, Some(L))];
+        for (w, h) in [(16, 8), (6, 5)] {
+            let levels = mip(&mut rng, w, h);
+            for (filter, m) in mins {
+                for mag in [N, L] {
+                    for wrap in [Wrap::Repeat, Wrap::ClampToEdge, Wrap::Clamp] {
+                        let mut t = tex(Dim::D2, levels.clone(), MinFilter { filter, mip: m }, mag, wrap);
+                        t.sampler.wrap[1] = Wrap::Repeat;
+                        let mut cube = t.clone();
+                        cube.dim = Dim::Cube;
+                        cube.faces = (0..6).map(|_| mip(&mut rng, w, w)).collect();
+                        for _ in 0..500 {
+                            let c = [rng.f(-2.0, 2.0), rng.f(-2.0, 2.0), rng.f(-2.0, 2.0)];
+                            let l = rng.f(-1.0, 5.0);
+                            for t in [&t, &cube] {
+                                let (a, b) = (sample(t, c, l), sample_reference(t, c, l));
+                                assert!(a.map(f32::to_bits) == b.map(f32::to_bits), "{:?} {c:?} {l}: {a:?} {b:?}", t.sampler);
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]
@@ -1442,7 +1520,7 @@ mod tests {
             let tc = (y as f32 + 0.5) / h as f32;
             for x in 0..w {
                 let s = (x as f32 + 0.5) / w as f32;
-                let v = sample(&t, [s, tc, 0.0], 0.0);
+                let v = sample_reference(&t, [s, tc, 0.0], 0.0);
                 for k in 0..4 {
                     acc2[k] += v[k];
                 }
