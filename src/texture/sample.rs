@@ -1527,6 +1527,26 @@ mod tests {
             }
         }
         let ns_general = start.elapsed().as_nanos() as f64 / (w * h / 8) as f64;
+        // LINEAR_MIPMAP_LINEAR between two levels through sample.
+        let mut levels = vec![];
+        for n in [256, 128, 64, 32, 16, 8, 4, 2, 1] {
+            levels.push(random_image(&mut rng, n, n));
+        }
+        let mm = tex(Dim::D2, levels, MinFilter { filter: Filter::Linear, mip: Some(Filter::Linear) }, Filter::Linear, Wrap::Repeat);
+        let c0 = cpu();
+        let mut acc3 = [0.0f32; 4];
+        for y in 0..h / 4 {
+            let tc = (y as f32 + 0.5) / h as f32;
+            for x in 0..w {
+                let s = (x as f32 + 0.5) / w as f32;
+                let v = sample(&mm, [s, tc, 0.0], 0.6);
+                for k in 0..4 {
+                    acc3[k] += v[k];
+                }
+            }
+        }
+        let ns_mip = (cpu() - c0) / (w * h / 4) as f64;
+        println!("sample, LINEAR_MIPMAP_LINEAR: {ns_mip:.2} ns/fragment ({acc3:?})");
         println!("fast bilinear: {ns:.2} ns/fragment, four at once {ns4:.2} ns, general: {ns_general:.2} ns ({acc:?} {acc2:?})");
     }
 }
