@@ -5,7 +5,10 @@
  * GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
  * GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR; in the last panel also
  * GL_TEXTURE_BASE_LEVEL 1 and GL_TEXTURE_MIN_LOD 0.5 on a second floor, and
- * GL_GENERATE_MIPMAP for a third texture (a fine checkerboard, which averages to grey). */
+ * GL_GENERATE_MIPMAP for a third texture (a fine checkerboard, which averages to grey).
+ * The level of detail takes its derivatives across 2x2 pixel quads, as llvmpipe does
+ * (an approximation the spec allows); with exact per-pixel derivatives the mipmap bands
+ * sit about 0.07 levels off Mesa's and this comparison fails. */
 #include <GL/glut.h>
 
 static GLuint tex[2];

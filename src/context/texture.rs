@@ -391,8 +391,8 @@ pub(crate) fn units(t: &tex::TextureState) -> crate::texture::Units {
             continue;
         };
         let mut sampler = obj.sampler;
-        sampler.lod_bias = (sampler.lod_bias + unit.lod_bias)
-            .clamp(-MAX_TEXTURE_LOD_BIAS, MAX_TEXTURE_LOD_BIAS);
+        // (The sampler clamps the sum to +-MAX_TEXTURE_LOD_BIAS.)
+        sampler.lod_bias += unit.lod_bias;
         out.push(crate::texture::Unit {
             index,
             texture: crate::texture::BoundTexture {

@@ -665,9 +665,23 @@ fn span_textured<const PERSP: bool>(
             let c: [f32; 3] = std::array::from_fn(|i| p[i].at(fx, fy) * inv_q);
             coords[u.index] = c;
             if texture::needs_lambda(&u.texture) {
-                let d_dx = std::array::from_fn(|i| (p[i].dx - c[i] * p[3].dx) * inv_q);
-                let d_dy = std::array::from_fn(|i| (p[i].dy - c[i] * p[3].dy) * inv_q);
-                lambda[u.index] = texture::sample::lambda(&u.texture, d_dx, d_dy);
+                // Derivatives as differences across the 2x2 quad of pixels this one is
+                // in (the same for its four pixels), as Mesa's llvmpipe takes them; the
+                // spec allows such approximations of the exact derivatives.
+                let px = (lo as usize + k) as i64;
+                let qx = (px & !1) as f64 + 0.5 - s.x0;
+                let qy = (py & !1) as f64 + 0.5 - s.y0;
+                let at = |fx: f32, fy: f32| -> [f32; 3] {
+                    let iq = 1.0 / p[3].at(fx, fy);
+                    std::array::from_fn(|i| p[i].at(fx, fy) * iq)
+                };
+                let (qx, qy) = (qx as f32, qy as f32);
+                let c00 = at(qx, qy);
+                let c10 = at(qx + 1.0, qy);
+                let c01 = at(qx, qy + 1.0);
+                let d_dx = std::array::from_fn(|i| c10[i] - c00[i]);
+                let d_dy = std::array::from_fn(|i| c01[i] - c00[i]);
+                lambda[u.index] = texture::lambda(&u.texture, c00, d_dx, d_dy);
             }
         }
         let secondary = if t.color_sum {

@@ -19,8 +19,7 @@ pub const MAX_3D_TEXTURE_SIZE: u32 = 512;
 pub const MAX_CUBE_MAP_TEXTURE_SIZE: u32 = 4096;
 /// Mipmap levels a texture can have: log2(MAX_TEXTURE_SIZE) + 1.
 pub const MAX_LEVELS: usize = 13;
-/// `GL_MAX_TEXTURE_LOD_BIAS`
-pub const MAX_TEXTURE_LOD_BIAS: f32 = 16.0;
+pub use crate::texture::sample::MAX_TEXTURE_LOD_BIAS;
 
 /// The four texture targets, in the order of [`TexUnit::enabled`] and [`TexUnit::bound`].
 pub const DIMS: [Dim; 4] = [Dim::D1, Dim::D2, Dim::D3, Dim::Cube];

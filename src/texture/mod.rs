@@ -331,3 +331,14 @@ pub fn needs_lambda(t: &BoundTexture) -> bool {
     let s = &t.sampler;
     s.min.mip.is_some() || s.min.filter != s.mag
 }
+
+/// The level of detail (unbiased) at coordinates `c` with derivatives `d_dx`, `d_dy`
+/// (for cube maps exactly, through the face `c` selects).
+#[inline]
+pub fn lambda(t: &BoundTexture, c: [f32; 3], d_dx: [f32; 3], d_dy: [f32; 3]) -> f32 {
+    if t.dim == Dim::Cube {
+        sample::lambda_cube(t, c, d_dx, d_dy)
+    } else {
+        sample::lambda(t, d_dx, d_dy)
+    }
+}
