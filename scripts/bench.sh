@@ -24,7 +24,7 @@ out=target/bench
 mkdir -p "$out"
 cargo build --release --quiet
 lib=$PWD/target/release
-# Texturing is not implemented yet: build softgl's glbench without it (reported as not run).
+# Without glTexImage2D in the headers, softgl's glbench is built without texturing (not run).
 notex=""
 grep -q "glTexImage2D" include/GL/gl.h || notex="-DGLBENCH_NO_TEXTURE"
 cc -O2 $notex "$src" -o "$out/glbench-softgl" -Iinclude -L"$lib" -lsoftgl -lm "-Wl,-rpath,$lib"

@@ -463,11 +463,12 @@ const NO_DEPTH: u8 = 8;
 /// correction; the general routine (color masks, both color planes, the alpha test,
 /// blending, logic ops) otherwise. Each is tested against the general one.
 fn choose_span(ops: &RasterOps, perspective: bool) -> SpanFn {
-    if ops.texture.is_some() {
-        return if perspective {
-            span_textured::<true>
-        } else {
-            span_textured::<false>
+    if let Some(t) = &ops.texture {
+        return match (fast_texture(ops, &t.0), perspective) {
+            (true, true) => span_tex_fast::<true>,
+            (true, false) => span_tex_fast::<false>,
+            (false, true) => span_textured::<true>,
+            (false, false) => span_textured::<false>,
         };
     }
     if ops.needs_general_fragments() {
@@ -627,6 +628,74 @@ fn span_general<const PERSP: bool>(
             continue;
         }
         fragment::write_fragment(fb, ops, idx, color);
+    }
+}
+
+/// Whether textured spans can take [`span_tex_fast`]: one unit with a 2D texture the
+/// texture stage's fast sampler takes ([`texture::sample::Fast2d`]), in GL_MODULATE (a
+/// base format whose stored texels multiply right: not GL_ALPHA) or GL_REPLACE of an RGBA
+/// texture, no color sum, and no per-fragment operation but the depth test.
+fn fast_texture(ops: &RasterOps, t: &texture::TextureOps) -> bool {
+    use texture::{BaseFormat, EnvMode};
+    let [u] = &t.units[..] else { return false };
+    let base = u.texture.base().base;
+    let env_ok = match u.env.mode {
+        EnvMode::Modulate => !matches!(base, BaseFormat::Alpha | BaseFormat::Depth),
+        EnvMode::Replace => base == BaseFormat::Rgba,
+        _ => false,
+    };
+    env_ok
+        && !t.color_sum
+        && texture::sample::Fast2d::new(&u.texture).is_some()
+        && ops.color_mask == [true; 4]
+        && ops.planes != crate::framebuffer::DrawPlanes::Both
+        && ops.fog.is_none()
+        && ops.alpha_test.is_none()
+        && ops.blend.is_none()
+        && ops.logic_op.is_none()
+}
+
+/// The span of a textured triangle that [`fast_texture`] accepts: s/q and t/q stepped
+/// along the row, the fast sampler, the one environment, then the depth test (first:
+/// nothing before it can discard the fragment) and the write. Equal to the bit to
+/// [`span_textured`].
+fn span_tex_fast<const PERSP: bool>(
+    fb: &mut Target,
+    ops: &RasterOps,
+    s: &Setup,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+) {
+    let (Some(t), Some(tp)) = (&ops.texture, &s.tex) else {
+        return span_general::<PERSP>(fb, ops, s, row, py, lo, hi);
+    };
+    let u = &t.0.units[0];
+    let Some(fast) = texture::sample::Fast2d::new(&u.texture) else {
+        return span_textured::<PERSP>(fb, ops, s, row, py, lo, hi);
+    };
+    let modulate = matches!(u.env.mode, texture::EnvMode::Modulate);
+    let p = &tp.units[u.index];
+    let (mut zf, q_row, c_row) = span_start(s, py, lo);
+    let fy = (py as f64 + 0.5 - s.y0) as f32;
+    let fx0 = (lo as f64 + 0.5 - s.x0) as f32;
+    let (lo, hi) = (lo as usize, hi as usize);
+    for (k, idx) in (row + lo..=row + hi).enumerate() {
+        let z = depth24(zf);
+        zf += s.dz_fixed;
+        if ops.depth_test && !fragment::depth_test(fb, ops, idx, z) {
+            continue;
+        }
+        let fx = fx0 + k as f32;
+        let inv_q = 1.0 / p[3].at(fx, fy);
+        let texel = Vec4::from_array(fast.sample(p[0].at(fx, fy) * inv_q, p[1].at(fx, fy) * inv_q));
+        let color = if modulate {
+            shade_color::<PERSP>(s, q_row, c_row, k).clamp(Vec4::ZERO, Vec4::ONE) * texel
+        } else {
+            texel
+        };
+        fragment::write_color(fb, ops, idx, fragment::to_unorm8x4(color));
     }
 }
 
