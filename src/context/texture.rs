@@ -696,3 +696,218 @@ impl Context {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::context::{Context, ContextConfig};
+    use crate::error::GlError;
+    use crate::gl_enums as gl;
+
+    fn ctx() -> Context {
+        Context::new(ContextConfig::new(8, 8))
+    }
+
+    fn rgba(w: usize, h: usize) -> Vec<u8> {
+        (0..w * h * 4).map(|i| (i * 7) as u8).collect()
+    }
+
+    #[test]
+    fn objects_follow_the_spec() {
+        let mut c = ctx();
+        let names = c.gen_textures(3).unwrap();
+        assert_eq!(names, vec![1, 2, 3]);
+        assert_eq!(c.gen_textures(-1), Err(GlError::InvalidValue));
+        // A generated name is no texture until bound.
+        assert!(!c.is_texture(1).unwrap());
+        c.bind_texture(gl::TEXTURE_2D, 1).unwrap();
+        assert!(c.is_texture(1).unwrap());
+        // Bound to another target: GL_INVALID_OPERATION, binding unchanged.
+        assert_eq!(c.bind_texture(gl::TEXTURE_1D, 1), Err(GlError::InvalidOperation));
+        assert_eq!(c.get(gl::TEXTURE_BINDING_1D).unwrap().to_ints(), vec![0]);
+        assert_eq!(c.get(gl::TEXTURE_BINDING_2D).unwrap().to_ints(), vec![1]);
+        assert_eq!(c.bind_texture(gl::TEXTURE, 1), Err(GlError::InvalidEnum));
+        // Deleting a bound texture binds 0; its name is free again.
+        c.delete_textures(&[1, 99, 0]).unwrap();
+        assert_eq!(c.get(gl::TEXTURE_BINDING_2D).unwrap().to_ints(), vec![0]);
+        assert!(!c.is_texture(1).unwrap());
+        assert_eq!(c.gen_textures(1).unwrap(), vec![1]);
+        // Binding a name never generated makes it a texture.
+        c.bind_texture(gl::TEXTURE_3D, 40).unwrap();
+        assert!(c.is_texture(40).unwrap());
+        assert_eq!(c.are_textures_resident(&[40]), Ok(true));
+        assert_eq!(c.are_textures_resident(&[41]), Err(GlError::InvalidValue));
+        c.prioritize_textures(&[40], &[2.0]).unwrap();
+        assert_eq!(
+            c.get_tex_parameter(gl::TEXTURE_3D, gl::TEXTURE_PRIORITY).unwrap().to_doubles(),
+            vec![1.0]
+        );
+    }
+
+    #[test]
+    fn parameters_and_their_errors() {
+        let mut c = ctx();
+        let p = |c: &Context, pname| c.get_tex_parameter(gl::TEXTURE_2D, pname).unwrap().to_ints();
+        assert_eq!(p(&c, gl::TEXTURE_MIN_FILTER), vec![gl::NEAREST_MIPMAP_LINEAR as i32]);
+        assert_eq!(p(&c, gl::TEXTURE_WRAP_S), vec![gl::REPEAT as i32]);
+        c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, &[gl::LINEAR as f32]).unwrap();
+        c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, &[gl::MIRRORED_REPEAT as f32])
+            .unwrap();
+        assert_eq!(p(&c, gl::TEXTURE_MIN_FILTER), vec![gl::LINEAR as i32]);
+        assert_eq!(p(&c, gl::TEXTURE_WRAP_T), vec![gl::MIRRORED_REPEAT as i32]);
+        // Bad values change nothing.
+        assert_eq!(
+            c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, &[gl::LINEAR_MIPMAP_LINEAR as f32]),
+            Err(GlError::InvalidEnum)
+        );
+        assert_eq!(
+            c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_BASE_LEVEL, &[-1.0]),
+            Err(GlError::InvalidValue)
+        );
+        assert_eq!(
+            c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, &[gl::LINEAR as f32]),
+            Err(GlError::InvalidEnum)
+        );
+        assert_eq!(p(&c, gl::TEXTURE_WRAP_S), vec![gl::REPEAT as i32]);
+        assert_eq!(p(&c, gl::TEXTURE_MAG_FILTER), vec![gl::LINEAR as i32]);
+        // Border colors are clamped.
+        c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR, &[2.0, -1.0, 0.5, 1.0])
+            .unwrap();
+        assert_eq!(
+            c.get_tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR).unwrap().to_doubles(),
+            vec![1.0, 0.0, 0.5, 1.0]
+        );
+    }
+
+    #[test]
+    fn environments_texgen_and_units() {
+        let mut c = ctx();
+        assert_eq!(
+            c.tex_env_param(gl::TEXTURE_ENV, gl::RGB_SCALE, &[3.0]),
+            Err(GlError::InvalidValue)
+        );
+        assert_eq!(
+            c.tex_env_param(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &[gl::LINEAR as f32]),
+            Err(GlError::InvalidEnum)
+        );
+        assert_eq!(
+            c.tex_env_param(gl::TEXTURE_ENV, gl::COMBINE_ALPHA, &[gl::DOT3_RGB as f32]),
+            Err(GlError::InvalidEnum)
+        );
+        c.tex_env_param(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &[gl::DECAL as f32]).unwrap();
+        c.active_texture(gl::TEXTURE1).unwrap();
+        // Each unit has its own environment.
+        let mode = |c: &Context| c.get_tex_env(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE).unwrap().to_ints();
+        assert_eq!(mode(&c), vec![gl::MODULATE as i32]);
+        c.active_texture(gl::TEXTURE0).unwrap();
+        assert_eq!(mode(&c), vec![gl::DECAL as i32]);
+        assert_eq!(c.active_texture(gl::TEXTURE0 + 4), Err(GlError::InvalidEnum));
+        assert_eq!(c.get(gl::MAX_TEXTURE_UNITS).unwrap().to_ints(), vec![4]);
+        // Sphere maps only for s and t, normal and reflection maps not for q.
+        assert_eq!(
+            c.tex_gen(gl::R, gl::TEXTURE_GEN_MODE, &[gl::SPHERE_MAP as f64]),
+            Err(GlError::InvalidEnum)
+        );
+        assert_eq!(
+            c.tex_gen(gl::Q, gl::TEXTURE_GEN_MODE, &[gl::NORMAL_MAP as f64]),
+            Err(GlError::InvalidEnum)
+        );
+        c.tex_gen(gl::R, gl::TEXTURE_GEN_MODE, &[gl::REFLECTION_MAP as f64]).unwrap();
+        // Eye planes are stored times the inverse modelview: a translation by 2 in x
+        // makes (1, 0, 0, 0) into (1, 0, 0, -2).
+        c.translate(2.0, 0.0, 0.0);
+        c.tex_gen(gl::S, gl::EYE_PLANE, &[1.0, 0.0, 0.0, 0.0]).unwrap();
+        assert_eq!(
+            c.get_tex_gen(gl::S, gl::EYE_PLANE).unwrap().to_doubles(),
+            vec![1.0, 0.0, 0.0, -2.0]
+        );
+        // Texture enables are per unit.
+        c.enable(gl::TEXTURE_2D).unwrap();
+        c.active_texture(gl::TEXTURE2).unwrap();
+        assert!(!c.is_enabled(gl::TEXTURE_2D).unwrap());
+        c.multi_tex_coord4f(gl::TEXTURE2, 0.5, 0.25, 0.0, 1.0).unwrap();
+        assert_eq!(
+            c.get(gl::CURRENT_TEXTURE_COORDS).unwrap().to_doubles(),
+            vec![0.5, 0.25, 0.0, 1.0]
+        );
+    }
+
+    #[test]
+    fn image_errors_follow_the_spec() {
+        let mut c = ctx();
+        let img = rgba(4, 4);
+        let t2 = |c: &mut Context, level, internal, w, h, border, format| {
+            c.tex_image(2, gl::TEXTURE_2D, level, internal, [w, h, 1], border, format,
+                        gl::UNSIGNED_BYTE, Some(&img))
+        };
+        assert_eq!(t2(&mut c, 0, gl::RGBA as i32, 4, 4, 2, gl::RGBA), Err(GlError::InvalidValue));
+        assert_eq!(t2(&mut c, -1, gl::RGBA as i32, 4, 4, 0, gl::RGBA), Err(GlError::InvalidValue));
+        assert_eq!(t2(&mut c, 0, 5, 4, 4, 0, gl::RGBA), Err(GlError::InvalidValue));
+        assert_eq!(t2(&mut c, 0, gl::RGBA as i32, 4, 4, 0, gl::TEXTURE_2D), Err(GlError::InvalidEnum));
+        assert_eq!(
+            t2(&mut c, 0, gl::DEPTH_COMPONENT as i32, 4, 4, 0, gl::RGBA),
+            Err(GlError::InvalidOperation)
+        );
+        // Nothing was stored.
+        let w = |c: &Context, level| {
+            c.get_tex_level_parameter(gl::TEXTURE_2D, level, gl::TEXTURE_WIDTH).unwrap().to_ints()
+        };
+        assert_eq!(w(&c, 0), vec![0]);
+        // Non-power-of-two sizes are fine.
+        t2(&mut c, 0, gl::RGB as i32, 3, 2, 0, gl::RGBA).unwrap();
+        assert_eq!(w(&c, 0), vec![3]);
+        // Sub-images: inside the level only, and only of a level that exists.
+        let sub = |c: &mut Context, level, x, y, w, h| {
+            c.tex_sub_image(2, gl::TEXTURE_2D, level, [x, y, 0], [w, h, 1], gl::RGBA,
+                            gl::UNSIGNED_BYTE, &img)
+        };
+        assert_eq!(sub(&mut c, 0, 2, 0, 2, 1), Err(GlError::InvalidValue));
+        assert_eq!(sub(&mut c, 1, 0, 0, 1, 1), Err(GlError::InvalidOperation));
+        sub(&mut c, 0, 1, 1, 2, 1).unwrap();
+        // Cube faces must be square.
+        assert_eq!(
+            c.tex_image(2, gl::TEXTURE_CUBE_MAP_POSITIVE_X, 0, gl::RGB as i32, [4, 2, 1], 0,
+                        gl::RGBA, gl::UNSIGNED_BYTE, Some(&img)),
+            Err(GlError::InvalidValue)
+        );
+        // A proxy too large is no error: its level stays empty.
+        c.tex_image(2, gl::PROXY_TEXTURE_2D, 0, gl::RGBA as i32, [1 << 20, 4, 1], 0, gl::RGBA,
+                    gl::UNSIGNED_BYTE, None).unwrap();
+        assert_eq!(
+            c.get_tex_level_parameter(gl::PROXY_TEXTURE_2D, 0, gl::TEXTURE_WIDTH).unwrap().to_ints(),
+            vec![0]
+        );
+        assert_eq!(c.compressed_tex_image(2, gl::TEXTURE_2D), Err(GlError::InvalidEnum));
+    }
+
+    #[test]
+    fn images_read_back_by_base_format() {
+        let mut c = ctx();
+        // One texel (R, G, B, A) = (10, 20, 30, 40) as LUMINANCE_ALPHA keeps R as L and A.
+        c.tex_image(2, gl::TEXTURE_2D, 0, gl::LUMINANCE_ALPHA as i32, [1, 1, 1], 0, gl::RGBA,
+                    gl::UNSIGNED_BYTE, Some(&[10, 20, 30, 40])).unwrap();
+        let mut out = [0u8; 4];
+        c.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out).unwrap();
+        // glGetTexImage gives L as R, 0 for G and B (section 6.1.4).
+        assert_eq!(out, [10, 0, 0, 40]);
+        assert_eq!(
+            c.get_tex_level_parameter(gl::TEXTURE_2D, 0, gl::TEXTURE_LUMINANCE_SIZE).unwrap().to_ints(),
+            vec![8]
+        );
+        // GL_GENERATE_MIPMAP makes every level: a 4x2 image gets 2x1 and 1x1 levels,
+        // each texel the rounded mean of the 2x2 (or 2x1) block below.
+        c.tex_parameter(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, &[1.0]).unwrap();
+        let img: Vec<u8> = [0u8, 10, 20, 30, 40, 50, 60, 70]
+            .iter()
+            .flat_map(|&v| [v, v, v, 255])
+            .collect();
+        c.tex_image(2, gl::TEXTURE_2D, 0, gl::RGBA as i32, [4, 2, 1], 0, gl::RGBA,
+                    gl::UNSIGNED_BYTE, Some(&img)).unwrap();
+        let mut l1 = [0u8; 8];
+        c.get_tex_image(gl::TEXTURE_2D, 1, gl::RGBA, gl::UNSIGNED_BYTE, &mut l1).unwrap();
+        // (0 + 10 + 40 + 50 + 2) / 4 = 25, (20 + 30 + 60 + 70 + 2) / 4 = 45.
+        assert_eq!(l1, [25, 25, 25, 255, 45, 45, 45, 255]);
+        let mut l2 = [0u8; 4];
+        c.get_tex_image(gl::TEXTURE_2D, 2, gl::RGBA, gl::UNSIGNED_BYTE, &mut l2).unwrap();
+        assert_eq!(l2, [35, 35, 35, 255]);
+    }
+}
