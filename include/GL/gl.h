@@ -1206,6 +1206,13 @@ GLAPI void GLAPIENTRY glScissor (GLint x, GLint y, GLsizei width, GLsizei height
 GLAPI void GLAPIENTRY glPointSize (GLfloat size);
 GLAPI void GLAPIENTRY glLineWidth (GLfloat width);
 GLAPI void GLAPIENTRY glPolygonMode (GLenum face, GLenum mode);
+GLAPI void GLAPIENTRY glLineStipple (GLint factor, GLushort pattern);
+GLAPI void GLAPIENTRY glPolygonStipple (const GLubyte *mask);
+GLAPI void GLAPIENTRY glGetPolygonStipple (GLubyte *mask);
+GLAPI void GLAPIENTRY glPointParameterf (GLenum pname, GLfloat param);
+GLAPI void GLAPIENTRY glPointParameterfv (GLenum pname, const GLfloat *params);
+GLAPI void GLAPIENTRY glPointParameteri (GLenum pname, GLint param);
+GLAPI void GLAPIENTRY glPointParameteriv (GLenum pname, const GLint *params);
 GLAPI void GLAPIENTRY glPolygonOffset (GLfloat factor, GLfloat units);
 GLAPI void GLAPIENTRY glAlphaFunc (GLenum func, GLclampf ref);
 GLAPI void GLAPIENTRY glFogf (GLenum pname, GLfloat param);

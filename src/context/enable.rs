@@ -17,8 +17,7 @@ pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
         }
         gl::STENCIL_TEST => "the stencil test",
         gl::INDEX_LOGIC_OP => "color-index logic ops",
-        gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => "antialiasing",
-        gl::LINE_STIPPLE | gl::POLYGON_STIPPLE => "stippling",
+        gl::MULTISAMPLE => "multisampling",
         gl::AUTO_NORMAL => "evaluators",
         gl::MAP1_COLOR_4..=gl::MAP1_VERTEX_4 | gl::MAP2_COLOR_4..=gl::MAP2_VERTEX_4 => "evaluators",
         gl::SAMPLE_ALPHA_TO_COVERAGE | gl::SAMPLE_ALPHA_TO_ONE | gl::SAMPLE_COVERAGE => {
@@ -168,6 +167,11 @@ impl Context {
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0] = on,
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1] = on,
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2] = on,
+            gl::LINE_STIPPLE => self.raster.style.line_stipple = on,
+            gl::POLYGON_STIPPLE => self.raster.style.polygon_stipple = on,
+            gl::POINT_SMOOTH => self.raster.style.point_smooth = on,
+            gl::LINE_SMOOTH => self.raster.style.line_smooth = on,
+            gl::POLYGON_SMOOTH => self.raster.style.polygon_smooth = on,
             _ => {
                 let what = unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
                 if on {
@@ -218,6 +222,11 @@ impl Context {
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0],
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1],
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2],
+            gl::LINE_STIPPLE => self.raster.style.line_stipple,
+            gl::POLYGON_STIPPLE => self.raster.style.polygon_stipple,
+            gl::POINT_SMOOTH => self.raster.style.point_smooth,
+            gl::LINE_SMOOTH => self.raster.style.line_smooth,
+            gl::POLYGON_SMOOTH => self.raster.style.polygon_smooth,
             _ => {
                 unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
                 self.unimplemented_caps.contains(&cap)

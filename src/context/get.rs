@@ -209,10 +209,23 @@ impl Context {
             gl::POLYGON_OFFSET_FILL => b(r.offset_enabled[2]),
             gl::POLYGON_OFFSET_FACTOR => f(&[r.offset_factor]),
             gl::POLYGON_OFFSET_UNITS => f(&[r.offset_units]),
-            gl::POINT_SIZE_RANGE
-            | gl::LINE_WIDTH_RANGE
-            | gl::ALIASED_POINT_SIZE_RANGE
-            | gl::ALIASED_LINE_WIDTH_RANGE => f(&[1.0, 64.0]),
+            gl::POINT_SIZE_RANGE | gl::ALIASED_POINT_SIZE_RANGE => {
+                f(&[1.0, crate::state::raster::MAX_POINT_SIZE])
+            }
+            gl::LINE_WIDTH_RANGE | gl::ALIASED_LINE_WIDTH_RANGE => {
+                f(&[1.0, crate::state::raster::MAX_LINE_WIDTH])
+            }
+            gl::LINE_STIPPLE => b(r.style.line_stipple),
+            gl::LINE_STIPPLE_PATTERN => i(r.style.line_stipple_pattern as i64),
+            gl::LINE_STIPPLE_REPEAT => i(r.style.line_stipple_factor as i64),
+            gl::POLYGON_STIPPLE => b(r.style.polygon_stipple),
+            gl::POINT_SMOOTH => b(r.style.point_smooth),
+            gl::LINE_SMOOTH => b(r.style.line_smooth),
+            gl::POLYGON_SMOOTH => b(r.style.polygon_smooth),
+            gl::POINT_SIZE_MIN => f(&[r.style.point_size_min]),
+            gl::POINT_SIZE_MAX => f(&[r.style.point_size_max]),
+            gl::POINT_FADE_THRESHOLD_SIZE => f(&[r.style.point_fade_threshold]),
+            gl::POINT_DISTANCE_ATTENUATION => f(&r.style.point_attenuation),
             gl::POINT_SIZE_GRANULARITY | gl::LINE_WIDTH_GRANULARITY => f(&[1.0]),
             gl::DEPTH_TEST => b(fr.depth_test),
             gl::FOG => b(self.fog.enabled),

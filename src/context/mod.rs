@@ -7,7 +7,8 @@
 //!
 //! The methods live in files by GL area: `begin_end.rs` (vertices and primitives),
 //! `matrix.rs`, `lighting.rs`, `enable.rs` (capabilities and fragment/raster state),
-//! `get.rs` (queries), `pixels.rs` (clear, readback, pixel storage).
+//! `get.rs` (queries), `pixels.rs` (clear, readback, pixel storage), `style.rs` (stipples and
+//! point parameters).
 
 mod begin_end;
 mod enable;
@@ -16,10 +17,12 @@ mod get;
 mod lighting;
 mod matrix;
 mod pixels;
+mod style;
 
 pub use fog::fog_param_count;
 pub use get::GetValue;
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
+pub use style::{BitmapLayout, point_parameter_count};
 
 use std::collections::BTreeSet;
 

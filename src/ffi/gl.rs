@@ -722,6 +722,58 @@ entry! {
     fn glPolygonMode(face: u32, mode: u32) {
         call(|c| c.polygon_mode(face, mode));
     }
+    fn glLineStipple(factor: i32, pattern: u16) {
+        call(|c| c.line_stipple(factor, pattern));
+    }
+    fn glPolygonStipple(mask: *const u8) {
+        call(|c| {
+            let n = c.polygon_stipple_size();
+            if mask.is_null() {
+                eprintln!("softgl: glPolygonStipple: NULL mask; ignored");
+                return Ok(());
+            }
+            // SAFETY: GL requires mask to hold the 32x32 bitmap the unpack parameters
+            // describe, which spans `n` bytes (not NULL: checked above).
+            c.polygon_stipple(unsafe { slice(mask, n) })
+        });
+    }
+    fn glGetPolygonStipple(mask: *mut u8) {
+        call(|c| {
+            let n = c.get_polygon_stipple_size();
+            // SAFETY: GL requires mask to have room for the 32x32 bitmap the pack
+            // parameters describe, which spans `n` bytes (NULL: nothing is written).
+            match unsafe { slice_mut(mask, n) } {
+                Some(out) => c.get_polygon_stipple(out),
+                None => Ok(()),
+            }
+        });
+    }
+    fn glPointParameterf(pname: u32, param: f32) {
+        call(|c| c.point_parameter(pname, &[param], false));
+    }
+    fn glPointParameteri(pname: u32, param: i32) {
+        call(|c| c.point_parameter(pname, &[param as f32], false));
+    }
+    fn glPointParameterfv(pname: u32, params: *const f32) {
+        let n = crate::context::point_parameter_count(pname);
+        // SAFETY: GL requires params to hold as many values as pname takes (NULL: none).
+        let p = unsafe { slice(params, n) };
+        if params.is_null() && n > 0 {
+            eprintln!("softgl: glPointParameterfv: NULL params; ignored");
+            return;
+        }
+        call(|c| c.point_parameter(pname, p, true));
+    }
+    fn glPointParameteriv(pname: u32, params: *const i32) {
+        let n = crate::context::point_parameter_count(pname);
+        // SAFETY: GL requires params to hold as many values as pname takes (NULL: none).
+        let p: Vec<f32> = unsafe { slice(params, n) }.iter().map(|&v| v as f32).collect();
+        if params.is_null() && n > 0 {
+            eprintln!("softgl: glPointParameteriv: NULL params; ignored");
+            return;
+        }
+        call(|c| c.point_parameter(pname, &p, true));
+    }
     fn glClipPlane(plane: u32, equation: *const f64) {
         // SAFETY: GL requires equation to point at four doubles (read unaligned; NULL:
         // nothing to read, the call is ignored).

@@ -110,22 +110,28 @@ impl Assembler {
             Points => sink.point(&v),
             Lines => {
                 if i % 2 == 1 {
+                    sink.reset_line_stipple();
                     sink.line(self.back(1), &v, &v);
                 }
             }
             LineStrip | LineLoop => {
+                if i == 1 {
+                    sink.reset_line_stipple();
+                }
                 if i >= 1 {
                     sink.line(self.back(1), &v, &v);
                 }
             }
             Triangles => {
                 if i % 3 == 2 {
+                    sink.reset_line_stipple();
                     let (a, b) = (self.back(2), self.back(1));
                     sink.triangle([a, b, &v], &v, [a.edge, b.edge, v.edge]);
                 }
             }
             TriangleStrip => {
                 if i >= 2 {
+                    sink.reset_line_stipple();
                     let (a, b) = (self.back(2), self.back(1));
                     // Odd triangles swap the first two vertices to keep the winding.
                     if (i - 2).is_multiple_of(2) {
@@ -137,12 +143,14 @@ impl Assembler {
             }
             TriangleFan => {
                 if i >= 2 {
+                    sink.reset_line_stipple();
                     let f = self.first.as_ref().expect("first");
                     sink.triangle([f, self.back(1), &v], &v, [true; 3]);
                 }
             }
             Quads => {
                 if i % 4 == 3 {
+                    sink.reset_line_stipple();
                     let (a, b, c) = (self.back(3), self.back(2), self.back(1));
                     // The spec leaves the split to the implementation. Mesa's llvmpipe
                     // splits along v0-v2 when nothing needs clipping and along v1-v3 on its
@@ -162,6 +170,7 @@ impl Assembler {
             }
             QuadStrip => {
                 if i >= 3 && i % 2 == 1 {
+                    sink.reset_line_stipple();
                     let (a, b, c) = (self.back(3), self.back(2), self.back(1));
                     // The quad (a, b, v, c): triangles (c, a, v) and (a, b, v).
                     sink.triangle([c, a, &v], &v, [true, false, true]);
@@ -169,6 +178,9 @@ impl Assembler {
                 }
             }
             Polygon => {
+                if i == 2 {
+                    sink.reset_line_stipple();
+                }
                 if i >= 2 {
                     let (f, b) = (self.first.expect("first"), *self.back(1));
                     // A fan around the first vertex, which provokes (flat shading).

@@ -76,6 +76,9 @@ pub struct Scratch {
     b: Vec<ClipVertex>,
     /// Window-coordinate vertices of the last clipped polygon (used by the pipeline).
     pub window: Vec<crate::raster::RasterVertex>,
+    /// The line stipple counter the next segment starts from: state of the pipeline after
+    /// assembly kept here, as this lives as long as the context (GL 1.5 section 3.4.2).
+    pub line_stipple: u32,
 }
 
 /// Smallest w kept, so the perspective division is finite.

@@ -27,6 +27,10 @@ pub trait PrimitiveSink {
     /// came from (not necessarily one of the three: a quad's v3 provokes both halves);
     /// `edges[i]` is the edge flag of the edge from vertex i to vertex i+1 (polygon mode).
     fn triangle(&mut self, v: [&VertexOut; 3], pv: &VertexOut, edges: [bool; 3]);
+    /// The line stipple counter restarts (GL 1.5 section 3.4.2): before each segment of
+    /// `GL_LINES`, the first of a strip or loop, and each polygon (its edges in
+    /// `GL_LINE` mode).
+    fn reset_line_stipple(&mut self) {}
 }
 
 /// The rest of the pipeline after assembly, drawing into a framebuffer.
@@ -110,9 +114,14 @@ impl<'a> Pipeline<'a> {
         self.render.record(command, &self.derived.ops, y_min, y_max);
     }
 
-    fn record_point(&mut self, v: RasterVertex) {
-        let half = self.derived.ops.point_size * 0.5 + 1.0;
-        self.record(Command::Point(v), v.y - half, v.y + half);
+    /// A point with the width and alpha fade its clip position gives it.
+    fn record_point(&mut self, mut v: RasterVertex, clip: Vec4) {
+        let (size, fade) = self.derived.point_sizing.width(clip, false);
+        if fade != 1.0 {
+            v.color[3] = v.color[3].clamp(0.0, 1.0) * fade;
+        }
+        let half = size * 0.5 + 1.0;
+        self.record(Command::Point(v, size), v.y - half, v.y + half);
     }
 
     fn emit_line(&mut self, a: ClipVertex, b: ClipVertex) {
@@ -126,8 +135,16 @@ impl<'a> Pipeline<'a> {
             offset_depth(&mut ra, offset);
             offset_depth(&mut rb, offset);
             let half = self.derived.ops.line_width * 0.5 + 1.0;
+            // The stipple counter of the first fragment, and where the next segment's
+            // starts.
+            let stipple = self.scratch.line_stipple;
+            if self.derived.ops.style.line_stipple.is_some() {
+                self.scratch.line_stipple = stipple.wrapping_add(
+                    crate::raster::line::stipple_advance(&self.derived.ops, &ra, &rb),
+                );
+            }
             self.record(
-                Command::Line([ra, rb]),
+                Command::Line([ra, rb], stipple),
                 ra.y.min(rb.y) - half,
                 ra.y.max(rb.y) + half,
             );
@@ -173,7 +190,11 @@ impl PrimitiveSink for Pipeline<'_> {
                 fog: v.fog,
             },
         );
-        self.record_point(rv);
+        self.record_point(rv, v.clip);
+    }
+
+    fn reset_line_stipple(&mut self) {
+        self.scratch.line_stipple = 0;
     }
 
     fn line(&mut self, a: &VertexOut, b: &VertexOut, pv: &VertexOut) {
@@ -259,7 +280,7 @@ impl PrimitiveSink for Pipeline<'_> {
                 } else if clip::point_kept(cv[i].pos, &self.derived.clip) {
                     let mut rv = to_window(self.derived, &cv[i]);
                     offset_depth(&mut rv, offset);
-                    self.record_point(rv);
+                    self.record_point(rv, cv[i].pos);
                 }
             }
             return;

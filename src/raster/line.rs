@@ -18,27 +18,26 @@ use crate::framebuffer::Target;
 
 const MAX_COORD: f32 = 1.0e6;
 
-/// Draws a segment from `a` to `b`.
-pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex) {
+/// The fragments along the major axis a segment from `a` to `b` generates before any
+/// bounds: the range `lo..=hi` of columns (rows, for a y-major segment) whose centers lie in
+/// the half-open extent, and whether it is x-major. None for a segment drawing nothing.
+fn major_range(a: &RasterVertex, b: &RasterVertex) -> Option<(bool, i64, i64)> {
     for p in [a, b] {
         if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
-            return;
+            return None;
         }
     }
     let (dx, dy) = (b.x - a.x, b.y - a.y);
     if dx == 0.0 && dy == 0.0 {
-        return;
+        return None;
     }
     let x_major = dx.abs() >= dy.abs();
-    let (a_major, b_major, a_minor, d_major, d_minor) = if x_major {
-        (a.x, b.x, a.y, dx, dy)
+    let (a_major, b_major, d_major) = if x_major {
+        (a.x, b.x, dx)
     } else {
-        (a.y, b.y, a.x, dy, dx)
+        (a.y, b.y, dy)
     };
-    let width = (ops.line_width.round() as i32).max(1);
-    let rising_x_major = x_major && (d_major > 0.0) == (d_minor > 0.0) && d_minor != 0.0;
-    let [bx0, by0, bx1, by1] = ops.bounds_in(fb);
-    // Centers c + 0.5 in [min, max) along the major axis, ordered from a to b.
+    // Centers c + 0.5 in [min, max) along the major axis.
     let (lo, hi) = if d_major > 0.0 {
         (
             (a_major - 0.5).ceil() as i64,
@@ -50,9 +49,62 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
             (a_major - 0.5).floor() as i64,
         )
     };
-    if lo > hi {
-        return;
+    (lo <= hi).then_some((x_major, lo, hi))
+}
+
+/// How far a segment advances the line stipple counter (GL 1.5 section 3.4.2: by one per
+/// fragment along the major axis, whatever the bounds; a smooth line by its length in
+/// pixels, rounded up, as its unit sub-rectangles count): what the next segment of a strip
+/// or loop starts from.
+pub fn stipple_advance(ops: &RasterOps, a: &RasterVertex, b: &RasterVertex) -> u32 {
+    if ops.style.line_smooth {
+        return super::smooth::stipple_length(a, b);
     }
+    major_range(a, b).map_or(0, |(_, lo, hi)| (hi - lo + 1).min(u32::MAX as i64) as u32)
+}
+
+/// Whether the line stipple keeps the fragment with counter value `s` (GL 1.5 section
+/// 3.4.2: bit (s / factor) mod 16 of the pattern).
+#[inline(always)]
+pub fn stipple_bit(pattern: u16, factor: u32, s: u32) -> bool {
+    pattern >> ((s / factor.max(1)) % 16) & 1 != 0
+}
+
+/// Draws a segment from `a` to `b`; `stipple` is the line stipple counter of its first
+/// fragment (used when the line stipple is on).
+pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex, stipple: u32) {
+    if ops.style.line_smooth {
+        super::smooth::line(fb, ops, a, b, stipple);
+    } else if ops.style.line_stipple.is_some() {
+        draw_aliased::<true>(fb, ops, a, b, stipple);
+    } else {
+        draw_aliased::<false>(fb, ops, a, b, 0);
+    }
+}
+
+/// The aliased segment, stippled or not (decided per segment, not per fragment).
+fn draw_aliased<const STIPPLE: bool>(
+    fb: &mut Target,
+    ops: &RasterOps,
+    a: &RasterVertex,
+    b: &RasterVertex,
+    stipple: u32,
+) {
+    let Some((x_major, lo, hi)) = major_range(a, b) else {
+        return;
+    };
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let (a_major, a_minor, d_major, d_minor) = if x_major {
+        (a.x, a.y, dx, dy)
+    } else {
+        (a.y, a.x, dy, dx)
+    };
+    let width = (ops.line_width.round() as i32).max(1);
+    let rising_x_major = x_major && (d_major > 0.0) == (d_minor > 0.0) && d_minor != 0.0;
+    let [bx0, by0, bx1, by1] = ops.bounds_in(fb);
+    let (pattern, factor) = ops.style.line_stipple.unwrap_or((0xFFFF, 1));
+    // The fragment at major position m is the k-th from a: its counter is stipple + k.
+    let first = if d_major > 0.0 { lo } else { hi };
     // Limit the walk to the bounds along the major axis.
     let (major_min, major_max) = if x_major {
         (bx0, bx1 - 1)
@@ -62,6 +114,12 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
     let lo = lo.max(major_min as i64);
     let hi = hi.min(major_max as i64);
     for m in lo..=hi {
+        if STIPPLE {
+            let k = (m - first).unsigned_abs() as u32;
+            if !stipple_bit(pattern, factor, stipple.wrapping_add(k)) {
+                continue;
+            }
+        }
         let center = m as f32 + 0.5;
         let t = (center - a_major) / d_major;
         let minor = a_minor + t * d_minor - (width - 1) as f32 * 0.5;
@@ -112,7 +170,7 @@ mod tests {
             bounds: [0, 0, 10, 3],
             ..RasterOps::default()
         };
-        fb.draw_each(|tg| draw(tg, &ops, &rv(1.0, 1.5), &rv(6.0, 1.5)));
+        fb.draw_each(|tg| draw(tg, &ops, &rv(1.0, 1.5), &rv(6.0, 1.5), 0));
         let lit: Vec<u32> = (0..10).filter(|&x| fb.pixel(x, 1)[0] != 0).collect();
         assert_eq!(lit, vec![1, 2, 3, 4, 5]);
     }
@@ -125,7 +183,7 @@ mod tests {
             line_width: w,
             ..RasterOps::default()
         };
-        fb.draw_each(|tg| draw(tg, &ops, &rv(1.0, y), &rv(6.0, y)));
+        fb.draw_each(|tg| draw(tg, &ops, &rv(1.0, y), &rv(6.0, y), 0));
         (0..12).filter(|&r| fb.pixel(3, r)[0] != 0).collect()
     }
 
@@ -154,7 +212,7 @@ mod tests {
                 bounds: [0, 0, 10, 8],
                 ..RasterOps::default()
             };
-            fb.draw_each(|tg| draw(tg, &ops, &a, &b));
+            fb.draw_each(|tg| draw(tg, &ops, &a, &b, 0));
             assert_ne!(fb.pixel(3, 3)[0], 0);
             assert_eq!(fb.pixel(3, 2)[0], 0);
         }
@@ -164,7 +222,7 @@ mod tests {
             bounds: [0, 0, 10, 8],
             ..RasterOps::default()
         };
-        fb.draw_each(|tg| draw(tg, &ops, &rv(1.5, 5.0), &rv(7.5, 2.0)));
+        fb.draw_each(|tg| draw(tg, &ops, &rv(1.5, 5.0), &rv(7.5, 2.0), 0));
         assert_ne!(fb.pixel(3, 3)[0], 0); // at x = 3.5: y = 4.0, row 3
         assert_eq!(fb.pixel(3, 4)[0], 0);
     }
@@ -176,7 +234,7 @@ mod tests {
             bounds: [0, 0, 10, 10],
             ..RasterOps::default()
         };
-        fb.draw_each(|tg| draw(tg, &ops, &rv(0.5, 0.5), &rv(8.5, 8.5)));
+        fb.draw_each(|tg| draw(tg, &ops, &rv(0.5, 0.5), &rv(8.5, 8.5), 0));
         for i in 0..8 {
             assert_ne!(fb.pixel(i, i)[0], 0, "diagonal pixel {i}");
         }

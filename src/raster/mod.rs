@@ -7,6 +7,7 @@
 pub mod line;
 pub mod point;
 pub mod scene;
+pub mod smooth;
 pub mod triangle;
 
 use crate::framebuffer::DrawPlanes;
@@ -59,10 +60,28 @@ pub struct RasterOps {
     pub logic_op: Option<LogicOp>,
     /// Fog, when on: applied to each fragment's color from its fog coordinate.
     pub fog: Option<Fog>,
+    /// Stippling and antialiasing of points, lines and polygons (all off by default).
+    pub style: Style,
     /// Which validate step made these ops (0: made elsewhere). Two ops of the same
     /// non-zero generation are equal, which saves the scene comparing them field by field
     /// for every primitive ([`RasterOps::same_as`]); a changed copy must set it to 0.
     pub generation: u32,
+}
+
+/// Stippling and antialiasing (GL 1.5 sections 3.3.2, 3.4.2, 3.4.3, 3.5.2, 3.5.6).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Style {
+    /// Line stipple, when on: the pattern (bit 0 first) and the repeat factor (1-256).
+    /// A line command carries the stipple counter its first fragment takes.
+    pub line_stipple: Option<(u16, u32)>,
+    /// Polygon stipple, when on: bit x of row y keeps window pixel (x mod 32, y mod 32).
+    pub polygon_stipple: Option<[u32; 32]>,
+    /// `GL_POINT_SMOOTH`: round points, coverage as alpha.
+    pub point_smooth: bool,
+    /// `GL_LINE_SMOOTH`: the rectangle's coverage as alpha.
+    pub line_smooth: bool,
+    /// `GL_POLYGON_SMOOTH`: edge coverage as alpha.
+    pub polygon_smooth: bool,
 }
 
 /// Fog for the fragment stage (GL 1.5 section 3.10).
@@ -145,6 +164,7 @@ impl Default for RasterOps {
             blend: None,
             logic_op: None,
             fog: None,
+            style: Style::default(),
             generation: 0,
         }
     }

@@ -3,17 +3,28 @@
 //! fragment (floor(x), floor(y)) holding the point, for an even size with its corner at
 //! the pixel corner nearest the point, (floor(x + 1/2), floor(y + 1/2)). (So a point
 //! exactly on a pixel corner goes to the pixel above and right of it, as in Mesa.)
+//! With `GL_POINT_SMOOTH` the point is the circle of diameter `size` instead, each
+//! fragment's alpha multiplied by its square's coverage ([`super::smooth::point`]).
+//!
+//! The size comes with each point (the primitive stage derives it: `glPointSize`, or the
+//! point parameters' attenuated size); it is clamped to [1, 64] here, and rounded when
+//! aliased.
 
 use super::{RasterOps, RasterVertex};
 use crate::fragment;
 use crate::framebuffer::Target;
+use crate::state::raster::MAX_POINT_SIZE;
 
-/// Draws a point.
-pub fn draw(fb: &mut Target, ops: &RasterOps, v: &RasterVertex) {
+/// Draws a point of `size` pixels.
+pub fn draw(fb: &mut Target, ops: &RasterOps, v: &RasterVertex, size: f32) {
     if !(v.x.is_finite() && v.y.is_finite()) {
         return;
     }
-    let size = ops.point_size.round().max(1.0) as i64;
+    if ops.style.point_smooth {
+        super::smooth::point(fb, ops, v, size);
+        return;
+    }
+    let size = size.min(MAX_POINT_SIZE).round().max(1.0) as i64;
     // The first fragment of the square along one axis.
     let first = |c: f32| -> i64 {
         if size % 2 == 1 {
@@ -56,7 +67,7 @@ mod tests {
             color: [1.0; 4],
             fog: 0.0,
         };
-        fb.draw_each(|tg| draw(tg, &ops, &v));
+        fb.draw_each(|tg| draw(tg, &ops, &v, size));
         let lit = |x: u32, y: u32| fb.pixel(x, y)[0] != 0;
         let cols = (0..12).filter(|&c| (0..12).any(|r| lit(c, r))).collect();
         let rows = (0..12).filter(|&r| (0..12).any(|c| lit(c, r))).collect();

@@ -32,10 +32,12 @@ pub const MAX_COMMANDS: usize = 8 * 1024;
 pub enum Command {
     /// A triangle.
     Triangle([RasterVertex; 3]),
-    /// A line segment.
-    Line([RasterVertex; 2]),
-    /// A point.
-    Point(RasterVertex),
+    /// A line segment, and the line stipple counter of its first fragment (primitive
+    /// assembly carries it along strips and loops; 0 when the stipple is off).
+    Line([RasterVertex; 2], u32),
+    /// A point, and its size in pixels (`glPointSize`, or the point parameters' derived
+    /// size).
+    Point(RasterVertex, f32),
     /// A clear of the bounds in its ops: color (through the color mask) and/or depth
     /// (when the ops write depth).
     Clear {
@@ -828,8 +830,8 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
         }
         match &e.command {
             Command::Triangle(v) => triangle::draw(t, o, [&v[0], &v[1], &v[2]]),
-            Command::Line(v) => line::draw(t, o, &v[0], &v[1]),
-            Command::Point(v) => point::draw(t, o, v),
+            Command::Line(v, stipple) => line::draw(t, o, &v[0], &v[1], *stipple),
+            Command::Point(v, size) => point::draw(t, o, v, *size),
             Command::Clear { color, depth } if o.planes == DrawPlanes::Both => {
                 // Each plane's color (the depth is cleared once).
                 let one = RasterOps {
@@ -858,12 +860,12 @@ fn x_extent(command: &Command, o: &RasterOps) -> Option<(i32, i32)> {
             v[0].x.max(v[1].x).max(v[2].x),
             1.0,
         ),
-        Command::Line(v) => (
+        Command::Line(v, _) => (
             v[0].x.min(v[1].x),
             v[0].x.max(v[1].x),
             o.line_width * 0.5 + 1.0,
         ),
-        Command::Point(v) => (v.x, v.x, o.point_size * 0.5 + 1.0),
+        Command::Point(v, size) => (v.x, v.x, size * 0.5 + 1.0),
         Command::Clear { .. } => return None,
     };
     // `as` saturates (NaN becomes 0: such primitives are not drawn at all).
@@ -1097,7 +1099,7 @@ mod tests {
                     color: rgba.map(|c| c as f32 / 255.0),
                     fog: 0.0,
                 };
-                r.record(Command::Point(v), &base, v.y, v.y);
+                r.record(Command::Point(v, base.point_size), &base, v.y, v.y);
             }
         }
         let fb = r.sync();

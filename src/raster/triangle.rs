@@ -98,8 +98,13 @@ impl Plane {
     }
 }
 
-/// Draws one triangle (either winding; culling happened before).
+/// Draws one triangle (either winding; culling happened before). With `GL_POLYGON_SMOOTH`
+/// on, [`super::smooth::triangle`] draws it instead.
 pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
+    if ops.style.polygon_smooth {
+        super::smooth::triangle(fb, ops, v);
+        return;
+    }
     draw_with(fb, ops, v, None, true);
 }
 
@@ -257,7 +262,7 @@ fn draw_with(
             let lo = min_x + bits.trailing_zeros() as i64;
             let hi = min_x + 31 - bits.leading_zeros() as i64;
             let row = (py - fb.y0 as i64) as usize * width;
-            span_fn(fb, ops, &setup, row, py, lo, hi);
+            emit_span(span_fn, fb, ops, &setup, row, py, lo, hi);
         }
         return;
     }
@@ -276,7 +281,68 @@ fn draw_with(
             continue;
         }
         let row = (py - fb.y0 as i64) as usize * width;
-        span_fn(fb, ops, &setup, row, py, lo, hi);
+        emit_span(span_fn, fb, ops, &setup, row, py, lo, hi);
+    }
+}
+
+/// Runs `span_fn` over the covered pixels `lo..=hi` of row `py`, or, with the polygon
+/// stipple on, over each run of them the stipple keeps (GL 1.5 section 3.5.2: bit
+/// (x mod 32) of stipple row (y mod 32)). Span routines start from their `lo`, so a run
+/// gets the same values as in the whole span.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn emit_span(
+    span_fn: SpanFn,
+    fb: &mut Target,
+    ops: &RasterOps,
+    setup: &Setup,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+) {
+    match &ops.style.polygon_stipple {
+        None => span_fn(fb, ops, setup, row, py, lo, hi),
+        Some(mask) => stippled_span(
+            span_fn,
+            fb,
+            ops,
+            setup,
+            row,
+            py,
+            lo,
+            hi,
+            mask[(py & 31) as usize],
+        ),
+    }
+}
+
+/// [`emit_span`] with the stipple row `mask`.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn stippled_span(
+    span_fn: SpanFn,
+    fb: &mut Target,
+    ops: &RasterOps,
+    setup: &Setup,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+    mask: u32,
+) {
+    let kept = |x: i64| mask >> (x & 31) & 1 != 0;
+    let mut x = lo;
+    while x <= hi {
+        if !kept(x) {
+            x += 1;
+            continue;
+        }
+        let start = x;
+        while x <= hi && kept(x) {
+            x += 1;
+        }
+        span_fn(fb, ops, setup, row, py, start, x - 1);
     }
 }
 

@@ -82,6 +82,74 @@ pub struct Derived {
     pub clear_bounds: [i32; 4],
     /// Where vertices take their fog coordinate from, when fog is on.
     pub fog_source: Option<FogSource>,
+    /// How the primitive stage sizes each point (GL 1.5 section 3.3).
+    pub point_sizing: PointSizing,
+}
+
+/// The point size rule: `glPointSize` and the point parameters (GL 1.5 section 3.3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointSizing {
+    /// `GL_POINT_SIZE`
+    pub size: f32,
+    /// `GL_POINT_SIZE_MIN` and `GL_POINT_SIZE_MAX`.
+    pub min: f32,
+    /// See `min`.
+    pub max: f32,
+    /// `GL_POINT_FADE_THRESHOLD_SIZE`
+    pub fade_threshold: f32,
+    /// With a distance attenuation other than (1, 0, 0): its coefficients, and the inverse
+    /// projection that takes clip coordinates back to the eye.
+    pub attenuation: Option<([f32; 3], Mat4)>,
+}
+
+impl Default for PointSizing {
+    fn default() -> PointSizing {
+        PointSizing {
+            size: 1.0,
+            min: 0.0,
+            max: super::raster::MAX_POINT_SIZE,
+            fade_threshold: 1.0,
+            attenuation: None,
+        }
+    }
+}
+
+impl PointSizing {
+    /// The width of a point at clip coordinates `clip`, and the factor its alpha is faded
+    /// by (GL 1.5 section 3.3): derived = clamp(size * sqrt(1 / (a + b d + c d^2)), min,
+    /// max), d the eye distance. The fade applies only with multisampling, which softgl
+    /// does not have (GL_SAMPLE_BUFFERS is 0), so callers pass `multisample` false and the
+    /// width is the derived size; with it, a size below the threshold is drawn at the
+    /// threshold with alpha times (derived / threshold)^2.
+    pub fn width(&self, clip: Vec4, multisample: bool) -> (f32, f32) {
+        let mut derived = self.size;
+        if let Some((k, inv_proj)) = &self.attenuation {
+            let eye = *inv_proj * clip;
+            let d = if eye.w != 0.0 {
+                (eye.truncate() / eye.w).length()
+            } else {
+                f32::INFINITY
+            };
+            let q = k[0] + k[1] * d + k[2] * d * d;
+            derived *= if q > 0.0 { (1.0 / q).sqrt() } else { 1.0 };
+            if !derived.is_finite() {
+                derived = self.max;
+            }
+        }
+        let derived = derived.max(self.min).min(self.max);
+        derived_width(derived, self.fade_threshold, multisample)
+    }
+}
+
+/// The width and alpha fade of a point of derived size `derived` (see
+/// [`PointSizing::width`]).
+pub fn derived_width(derived: f32, threshold: f32, multisample: bool) -> (f32, f32) {
+    if multisample && derived < threshold && threshold > 0.0 {
+        let f = derived / threshold;
+        (threshold, f * f)
+    } else {
+        (derived, 1.0)
+    }
 }
 
 /// Where a vertex's fog coordinate comes from (`GL_FOG_COORD_SRC`).
@@ -109,6 +177,7 @@ impl Default for Derived {
             clip: ClipVolume::new((1.0, 1.0)),
             clear_bounds: [0; 4],
             fog_source: None,
+            point_sizing: PointSizing::default(),
         }
     }
 }
@@ -224,6 +293,31 @@ impl Derived {
         }
         self.clear_bounds = clear_bounds;
         let depth_on = fragment.depth_test && has_depth;
+        let st = &raster.style;
+        self.point_sizing = PointSizing {
+            size: raster.point_size,
+            min: st.point_size_min,
+            max: st.point_size_max,
+            fade_threshold: st.point_fade_threshold,
+            attenuation: (st.point_attenuation != [1.0, 0.0, 0.0]).then(|| {
+                let p = *transform.projection.top();
+                let inv = if p.determinant() != 0.0 {
+                    p.inverse()
+                } else {
+                    Mat4::ZERO
+                };
+                (st.point_attenuation, inv)
+            }),
+        };
+        let style = crate::raster::Style {
+            line_stipple: st
+                .line_stipple
+                .then_some((st.line_stipple_pattern, st.line_stipple_factor as u32)),
+            polygon_stipple: st.polygon_stipple.then_some(st.polygon_stipple_mask),
+            point_smooth: st.point_smooth,
+            line_smooth: st.line_smooth,
+            polygon_smooth: st.polygon_smooth,
+        };
         self.ops = RasterOps {
             depth_func: if depth_on {
                 fragment.depth_func
@@ -241,7 +335,7 @@ impl Derived {
             bounds,
             smooth: raster.smooth,
             point_size: raster.point_size,
-            line_width: raster.line_width,
+            line_width: raster.line_width.min(super::raster::MAX_LINE_WIDTH),
             alpha_test: (fragment.alpha_test && fragment.alpha_func != CompareFunc::Always)
                 .then_some((fragment.alpha_func, fragment.alpha_ref)),
             // The logic op replaces blending (GL 1.5 section 4.1.10).
@@ -261,6 +355,7 @@ impl Derived {
                 end: fog.end,
                 color: [fog.color[0], fog.color[1], fog.color[2]],
             }),
+            style,
             generation: next_generation(),
         };
     }

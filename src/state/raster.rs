@@ -46,6 +46,62 @@ pub struct RasterState {
     pub offset_factor: f32,
     /// `GL_POLYGON_OFFSET_UNITS`
     pub offset_units: f32,
+    /// Stippling, antialiasing and point parameters (sections 3.3-3.5).
+    pub style: StyleState,
+}
+
+/// The largest point size and line width softgl draws (`GL_*_SIZE_RANGE`,
+/// `GL_*_WIDTH_RANGE`, aliased and smooth): larger ones are clamped to it.
+pub const MAX_POINT_SIZE: f32 = 64.0;
+/// See [`MAX_POINT_SIZE`].
+pub const MAX_LINE_WIDTH: f32 = 64.0;
+
+/// Stippling, antialiasing and point parameters (GL 1.5 sections 3.3-3.5).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StyleState {
+    /// `GL_LINE_STIPPLE`
+    pub line_stipple: bool,
+    /// `GL_LINE_STIPPLE_REPEAT`, 1 to 256.
+    pub line_stipple_factor: i32,
+    /// `GL_LINE_STIPPLE_PATTERN`
+    pub line_stipple_pattern: u16,
+    /// `GL_POLYGON_STIPPLE`
+    pub polygon_stipple: bool,
+    /// The polygon stipple: bit x of row y for window pixel (x mod 32, y mod 32).
+    pub polygon_stipple_mask: [u32; 32],
+    /// `GL_POINT_SMOOTH`
+    pub point_smooth: bool,
+    /// `GL_LINE_SMOOTH`
+    pub line_smooth: bool,
+    /// `GL_POLYGON_SMOOTH`
+    pub polygon_smooth: bool,
+    /// `GL_POINT_SIZE_MIN`
+    pub point_size_min: f32,
+    /// `GL_POINT_SIZE_MAX`
+    pub point_size_max: f32,
+    /// `GL_POINT_FADE_THRESHOLD_SIZE`
+    pub point_fade_threshold: f32,
+    /// `GL_POINT_DISTANCE_ATTENUATION`: a, b, c of 1 / (a + b d + c d^2).
+    pub point_attenuation: [f32; 3],
+}
+
+impl Default for StyleState {
+    fn default() -> StyleState {
+        StyleState {
+            line_stipple: false,
+            line_stipple_factor: 1,
+            line_stipple_pattern: 0xFFFF,
+            polygon_stipple: false,
+            polygon_stipple_mask: [u32::MAX; 32],
+            point_smooth: false,
+            line_smooth: false,
+            polygon_smooth: false,
+            point_size_min: 0.0,
+            point_size_max: MAX_POINT_SIZE,
+            point_fade_threshold: 1.0,
+            point_attenuation: [1.0, 0.0, 0.0],
+        }
+    }
 }
 
 impl RasterState {
@@ -68,6 +124,7 @@ impl Default for RasterState {
             offset_enabled: [false; 3],
             offset_factor: 0.0,
             offset_units: 0.0,
+            style: StyleState::default(),
         }
     }
 }
