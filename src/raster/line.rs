@@ -60,7 +60,7 @@ pub fn stipple_advance(ops: &RasterOps, a: &RasterVertex, b: &RasterVertex) -> u
     if ops.style.line_smooth {
         return super::smooth::stipple_length(a, b);
     }
-    major_range(a, b).map_or(0, |(_, lo, hi)| (hi - lo + 1).min(u32::MAX as i64) as u32)
+    major_range(&snapped(a), &snapped(b)).map_or(0, |(_, lo, hi)| (hi - lo + 1).min(u32::MAX as i64) as u32)
 }
 
 /// Whether the line stipple keeps the fragment with counter value `s` (GL 1.5 section
@@ -76,9 +76,28 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
     if ops.style.line_smooth {
         super::smooth::line(fb, ops, a, b, stipple);
     } else if ops.style.line_stipple.is_some() {
-        draw_aliased::<true>(fb, ops, a, b, stipple);
+        draw_aliased::<true>(fb, ops, &snapped(a), &snapped(b), stipple);
     } else {
-        draw_aliased::<false>(fb, ops, a, b, 0);
+        draw_aliased::<false>(fb, ops, &snapped(a), &snapped(b), 0);
+    }
+}
+
+/// The vertex with x and y snapped to 1/256 pixel, as triangles' are (and Mesa's): a
+/// vertex meant to be on a pixel center is then exactly on it, whatever rounding the
+/// transform left, which decides whether its fragment is the segment's first.
+#[inline(always)]
+fn snapped(v: &RasterVertex) -> RasterVertex {
+    let snap = |c: f32| {
+        if c.abs() < MAX_COORD {
+            (c * 256.0).round() / 256.0
+        } else {
+            c
+        }
+    };
+    RasterVertex {
+        x: snap(v.x),
+        y: snap(v.y),
+        ..*v
     }
 }
 
