@@ -51,7 +51,9 @@ const EXAMPLES: &[&str] = &[
     "primitives",
     "scissor_colormask",
     "single_buffer",
+    "smooth",
     "spot_attenuation",
+    "stipple",
     "two_sided",
     "wire_shapes",
 ];
@@ -190,7 +192,8 @@ mod ours {
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
         depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        scissor_colormask, single_buffer, smooth, spot_attenuation, stipple, two_sided,
+        wire_shapes,
     );
 }
 
@@ -200,7 +203,8 @@ mod system_headers {
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
         depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        scissor_colormask, single_buffer, smooth, spot_attenuation, stipple, two_sided,
+        wire_shapes,
     );
 }
 
