@@ -47,6 +47,8 @@ const EXAMPLES: &[&str] = &[
     "local_viewer_separate_specular",
     "matrix_stack",
     "normalize",
+    "point_params",
+    "polygon_modes",
     "polygon_offset",
     "primitives",
     "scissor_colormask",
@@ -191,9 +193,9 @@ mod ours {
     example_tests!(super::Headers::Ours;
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
         depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
-        local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, smooth, spot_attenuation, stipple, two_sided,
-        wire_shapes,
+        local_viewer_separate_specular, matrix_stack, normalize, point_params, polygon_modes,
+        polygon_offset, primitives, scissor_colormask, single_buffer, smooth,
+        spot_attenuation, stipple, two_sided, wire_shapes,
     );
 }
 
@@ -202,9 +204,9 @@ mod system_headers {
     example_tests!(super::Headers::System;
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
         depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
-        local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, smooth, spot_attenuation, stipple, two_sided,
-        wire_shapes,
+        local_viewer_separate_specular, matrix_stack, normalize, point_params, polygon_modes,
+        polygon_offset, primitives, scissor_colormask, single_buffer, smooth,
+        spot_attenuation, stipple, two_sided, wire_shapes,
     );
 }
 

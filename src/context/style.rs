@@ -470,4 +470,64 @@ mod tests {
             }
         }
     }
+
+    /// In GL_LINE mode, the pixels lit by `mode` over the vertices given as (x, y, edge flag).
+    fn line_mode_pixels(mode: u32, verts: &[(f32, f32, bool)]) -> usize {
+        let mut c = ctx();
+        c.viewport(0, 0, 64, 64).unwrap();
+        c.matrix_mode(gl::PROJECTION).unwrap();
+        c.ortho(0.0, 64.0, 0.0, 64.0, -1.0, 1.0).unwrap();
+        c.matrix_mode(gl::MODELVIEW).unwrap();
+        c.polygon_mode(gl::FRONT_AND_BACK, gl::LINE).unwrap();
+        c.begin(mode).unwrap();
+        for &(x, y, e) in verts {
+            c.edge_flag(e);
+            c.vertex2f(x, y);
+        }
+        c.end().unwrap();
+        let fb = c.framebuffer();
+        (0..64)
+            .flat_map(|x| (0..64).map(move |y| (x, y)))
+            .filter(|&(x, y)| fb.pixel(x, y)[0] != 0)
+            .count()
+    }
+
+    #[test]
+    fn edge_flags_hide_polygon_edges_but_not_strip_edges() {
+        // A square as a polygon, all flags on: its four 20-pixel edges (80 pixels). With
+        // the flags off from the second vertex on, only the first edge (20).
+        let sq = |f: [bool; 4]| {
+            [
+                (10.5, 10.5, f[0]),
+                (30.5, 10.5, f[1]),
+                (30.5, 30.5, f[2]),
+                (10.5, 30.5, f[3]),
+            ]
+        };
+        assert_eq!(line_mode_pixels(gl::POLYGON, &sq([true; 4])), 80);
+        assert_eq!(
+            line_mode_pixels(gl::POLYGON, &sq([true, false, false, false])),
+            20
+        );
+        assert_eq!(
+            line_mode_pixels(gl::QUADS, &sq([false, true, false, false])),
+            20
+        );
+        // GL 1.5 section 2.6.2: strips and fans have no flagged edges; every edge is drawn
+        // (Mesa's llvmpipe applies the flags to them too).
+        let strip = [
+            (10.5, 10.5, false),
+            (10.5, 30.5, false),
+            (30.5, 10.5, false),
+            (30.5, 30.5, false),
+        ];
+        let all_on: Vec<_> = strip.iter().map(|&(x, y, _)| (x, y, true)).collect();
+        let n = line_mode_pixels(gl::TRIANGLE_STRIP, &all_on);
+        assert!(n > 60, "{n}");
+        assert_eq!(line_mode_pixels(gl::TRIANGLE_STRIP, &strip), n);
+        assert_eq!(
+            line_mode_pixels(gl::TRIANGLE_FAN, &strip),
+            line_mode_pixels(gl::TRIANGLE_FAN, &all_on)
+        );
+    }
 }
