@@ -60,7 +60,8 @@ pub fn stipple_advance(ops: &RasterOps, a: &RasterVertex, b: &RasterVertex) -> u
     if ops.style.line_smooth {
         return super::smooth::stipple_length(a, b);
     }
-    major_range(&snapped(a), &snapped(b)).map_or(0, |(_, lo, hi)| (hi - lo + 1).min(u32::MAX as i64) as u32)
+    major_range(&snapped(a), &snapped(b))
+        .map_or(0, |(_, lo, hi)| (hi - lo + 1).min(u32::MAX as i64) as u32)
 }
 
 /// Whether the line stipple keeps the fragment with counter value `s` (GL 1.5 section

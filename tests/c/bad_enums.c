@@ -4,6 +4,8 @@
  * with glGet). Each state is first set to a non-default value, so "unchanged" cannot be
  * confused with "reset".
  */
+/* glPointParameter* is GL 1.4: declared by glext.h with GL_GLEXT_PROTOTYPES (Mesa headers). */
+#define GL_GLEXT_PROTOTYPES
 #include "check.h"
 
 #define BAD 0xDEADu /* no GL enum has this value */
@@ -196,6 +198,34 @@ static void check_simple_state(void)
         CHECK_INT(pm[1], GL_LINE);
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    EXPECT_ERR(GL_NO_ERROR);
+
+    /* Point parameters: an unknown name, and the three-valued attenuation through the
+       one-value forms. */
+    glPointParameterf(GL_POINT_SIZE_MIN, 1.5f);
+    EXPECT_ERR(GL_NO_ERROR);
+    glPointParameterf(BAD, 1.0f);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glPointParameteri(GL_POINT_SIZE, 1);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 2.0f);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glPointParameteri(GL_POINT_DISTANCE_ATTENUATION, 2);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    {
+        GLfloat f[3] = {3.0f, 3.0f, 3.0f};
+        GLint n[3] = {3, 3, 3};
+        glPointParameterfv(BAD, f);
+        EXPECT_ERR(GL_INVALID_ENUM);
+        glPointParameteriv(BAD, n);
+        EXPECT_ERR(GL_INVALID_ENUM);
+        glGetFloatv(GL_POINT_DISTANCE_ATTENUATION, f);
+        CHECK_FLOAT(f[0], 1.0f);
+        CHECK_FLOAT(f[1], 0.0f);
+        CHECK_FLOAT(f[2], 0.0f);
+    }
+    CHECK_FLOAT(getf(GL_POINT_SIZE_MIN), 1.5f);
+    glPointParameterf(GL_POINT_SIZE_MIN, 0.0f);
     EXPECT_ERR(GL_NO_ERROR);
 }
 

@@ -4,6 +4,8 @@
  * the stack and its top matrix unchanged. Values the spec clamps rather than rejects
  * (glDepthRange, glClearColor, glClearDepth, viewport sizes) are clamped with no error.
  */
+/* glPointParameter* is GL 1.4: declared by glext.h with GL_GLEXT_PROTOTYPES (Mesa headers). */
+#define GL_GLEXT_PROTOTYPES
 #include "check.h"
 
 static void check_viewport_scissor(void)
@@ -82,6 +84,69 @@ static void check_point_line(void)
     CHECK_FLOAT(getf(GL_LINE_WIDTH), 2.0f);
     glPointSize(1.0f);
     glLineWidth(1.0f);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
+/* Stipples and point parameters (GL 1.5 sections 3.3, 3.4.2, 3.5.2). */
+static void check_stipple_point_parameters(void)
+{
+    GLfloat v[3] = {-1.0f, -1.0f, -1.0f};
+    GLubyte mask[128];
+    int i;
+    /* The stipple repeat factor is clamped to [1, 256]. */
+    glLineStipple(0, 0x00FF);
+    EXPECT_ERR(GL_NO_ERROR);
+    CHECK_INT(geti(GL_LINE_STIPPLE_REPEAT), 1);
+    glLineStipple(1000, 0xF0F0);
+    CHECK_INT(geti(GL_LINE_STIPPLE_REPEAT), 256);
+    CHECK_INT(geti(GL_LINE_STIPPLE_PATTERN), 0xF0F0);
+    glLineStipple(1, 0xFFFF);
+    /* Negative sizes and thresholds: GL_INVALID_VALUE, nothing changes. */
+    glPointParameterf(GL_POINT_SIZE_MIN, 2.0f);
+    glPointParameterf(GL_POINT_SIZE_MAX, 20.0f);
+    glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 3.0f);
+    EXPECT_ERR(GL_NO_ERROR);
+    glPointParameterf(GL_POINT_SIZE_MIN, -1.0f);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPointParameteri(GL_POINT_SIZE_MAX, -5);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPointParameterfv(GL_POINT_FADE_THRESHOLD_SIZE, v);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPointParameterf(GL_POINT_SIZE_MIN, NAN);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    CHECK_FLOAT(getf(GL_POINT_SIZE_MIN), 2.0f);
+    CHECK_FLOAT(getf(GL_POINT_SIZE_MAX), 20.0f);
+    CHECK_FLOAT(getf(GL_POINT_FADE_THRESHOLD_SIZE), 3.0f);
+    /* Any attenuation is accepted. */
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, v);
+    EXPECT_ERR(GL_NO_ERROR);
+    {
+        GLfloat got[3] = {0, 0, 0};
+        glGetFloatv(GL_POINT_DISTANCE_ATTENUATION, got);
+        CHECK_FV(got, v, 3);
+    }
+    v[0] = 1.0f;
+    v[1] = v[2] = 0.0f;
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, v);
+    glPointParameterf(GL_POINT_SIZE_MIN, 0.0f);
+    glPointParameterf(GL_POINT_SIZE_MAX, 64.0f);
+    glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 1.0f);
+    EXPECT_ERR(GL_NO_ERROR);
+    /* The polygon stipple reads and writes 32 rows of 4 bytes by default. */
+    for (i = 0; i < 128; i++)
+        mask[i] = (GLubyte)(i * 37);
+    glPolygonStipple(mask);
+    for (i = 0; i < 128; i++)
+        mask[i] = 0;
+    glGetPolygonStipple(mask);
+    EXPECT_ERR(GL_NO_ERROR);
+    for (i = 0; i < 128; i++)
+        if (mask[i] != (GLubyte)(i * 37))
+            break;
+    CHECK_INT(i, 128);
+    for (i = 0; i < 128; i++)
+        mask[i] = 0xFF;
+    glPolygonStipple(mask);
     EXPECT_ERR(GL_NO_ERROR);
 }
 
@@ -362,6 +427,7 @@ int main(int argc, char **argv)
     check_viewport_scissor();
     check_read_pixels();
     check_point_line();
+    check_stipple_point_parameters();
     check_light_values();
     check_material_values();
     check_frustum_ortho();

@@ -5,6 +5,8 @@
  * GL_INVALID_OPERATION there and is ignored; glGetError itself returns 0 inside and
  * records GL_INVALID_OPERATION; the first error recorded sticks until it is read.
  */
+/* glPointParameter* is GL 1.4: declared by glext.h with GL_GLEXT_PROTOTYPES (Mesa headers). */
+#define GL_GLEXT_PROTOTYPES
 #include "check.h"
 
 /* Runs `stmt` inside glBegin/glEnd: afterwards the error must be GL_INVALID_OPERATION. */
@@ -27,6 +29,7 @@ static void forbidden_calls(void)
     GLboolean bv[16];
     static const float v4[4] = {0.5f, 0.5f, 0.5f, 1.0f};
     static const GLint i4[4] = {1, 1, 1, 1};
+    static GLubyte stipple[128];
     static const float r1[2] = {-0.5f, -0.5f}, r2[2] = {0.5f, 0.5f};
     static const double d1[2] = {-0.5, -0.5}, d2[2] = {0.5, 0.5};
     static const GLint ri1[2] = {0, 0}, ri2[2] = {1, 1};
@@ -88,6 +91,13 @@ static void forbidden_calls(void)
     INSIDE(glLineWidth(4));
     INSIDE(glPolygonMode(GL_FRONT_AND_BACK, GL_LINE));
     INSIDE(glHint(GL_FOG_HINT, GL_NICEST));
+    INSIDE(glLineStipple(3, 0x0F0F));
+    INSIDE(glPolygonStipple(stipple));
+    INSIDE(glGetPolygonStipple(stipple));
+    INSIDE(glPointParameterf(GL_POINT_SIZE_MIN, 2));
+    INSIDE(glPointParameteri(GL_POINT_SIZE_MAX, 9));
+    INSIDE(glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, v4));
+    INSIDE(glPointParameteriv(GL_POINT_FADE_THRESHOLD_SIZE, i4));
     INSIDE(glDrawBuffer(GL_FRONT));
     INSIDE(glReadBuffer(GL_FRONT));
 

@@ -5,6 +5,8 @@
  * (GL_INVALID_VALUE); a query given NULL writes nothing and still returns normally.
  * glutCreateWindow(NULL) makes a window with an empty title.
  */
+/* glPointParameter* is GL 1.4: declared by glext.h with GL_GLEXT_PROTOTYPES (Mesa headers). */
+#define GL_GLEXT_PROTOTYPES
 #include "check.h"
 
 /* After a call given NULL: no error, or GL_INVALID_VALUE (nothing else). */
@@ -160,6 +162,12 @@ static void queries_and_pixels(void)
     EXPECT_ERR(GL_INVALID_ENUM);
     glReadPixels(0, 0, -4, 4, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
     EXPECT_ERR(GL_INVALID_VALUE);
+    NULL_OK(glPolygonStipple(NULL));
+    NULL_OK(glGetPolygonStipple(NULL));
+    NULL_OK(glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, NULL));
+    NULL_OK(glPointParameteriv(GL_POINT_SIZE_MIN, NULL));
+    glPointParameterfv(0xDEAD, NULL);
+    EXPECT_ERR(GL_INVALID_ENUM);
 }
 
 static void glu(void)
