@@ -1,8 +1,12 @@
 //! Primitive assembly: the ten `glBegin` modes as a streaming state machine over processed
 //! vertices (GL 1.5 section 2.6.1). Quads, quad strips and polygons are split into
 //! triangles; every triangle carries its provoking vertex (table 2.2: the last vertex of the
-//! primitive, the first for polygons) and its edge flags. Incomplete primitives at `glEnd`
-//! are dropped, as the spec says.
+//! primitive, the first for polygons) and its edge flags (strips and fans have none: all
+//! their edges are boundary edges, section 2.6.2). Incomplete primitives at `glEnd` are
+//! dropped, as the spec says. The sink is told where the line stipple restarts
+//! ([`PrimitiveSink::reset_line_stipple`]): before each `GL_LINES` segment, the first segment
+//! of a strip or loop, and each polygon (triangle, quad, `GL_POLYGON`; for its edges in
+//! `GL_LINE` mode).
 
 use super::PrimitiveSink;
 use crate::gl_enums as gl;

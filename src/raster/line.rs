@@ -10,7 +10,15 @@
 //! edge). Wide lines are the
 //! spec's: the segment offset by -(w - 1) / 2 in the minor direction, rasterized as a
 //! width-1 segment, each fragment the lowest of a column (row) of w. Color is interpolated
-//! perspective-correctly, depth linearly.
+//! perspective-correctly, depth linearly. Endpoints are first snapped to 1/256 pixel, as
+//! triangles' vertices (and Mesa's) are.
+//!
+//! The line stipple (section 3.4.2) counts the fragments along the major axis from the
+//! segment's first: fragment k is kept when bit ((s + k) / factor) mod 16 of the pattern is
+//! set, s the counter the command carries (primitive assembly computes it: 0 for each
+//! `GL_LINES` segment and the first of a strip or loop, the previous segment's s plus its
+//! [`stipple_advance`] otherwise). A wide line keeps or drops whole columns (rows). With
+//! `GL_LINE_SMOOTH` [`super::smooth::line`] draws the segment instead.
 
 use super::{RasterOps, RasterVertex};
 use crate::fragment;

@@ -2,7 +2,10 @@
 //! become fragments, which [`crate::fragment`] tests and writes.
 //!
 //! This stage never sees a GLenum: its whole input is [`RasterVertex`] and [`RasterOps`],
-//! prepared by the validate step.
+//! prepared by the validate step, and what each command carries (a point's size, a line's
+//! stipple counter: [`scene::Command`]). Stippling and antialiasing ([`Style`]) are decided
+//! per primitive: off, the fast paths run as before; antialiased primitives take the
+//! general paths of [`smooth`].
 
 pub mod line;
 pub mod point;

@@ -149,6 +149,8 @@ fn with_coverage(color: [f32; 4], coverage: f32) -> [f32; 4] {
 }
 
 /// An antialiased point of diameter `size`.
+#[cold]
+#[inline(never)]
 pub fn point(fb: &mut Target, ops: &RasterOps, v: &RasterVertex, size: f32) {
     if !(v.x.abs() < MAX_COORD && v.y.abs() < MAX_COORD) {
         return;
@@ -182,6 +184,8 @@ pub fn stipple_length(a: &RasterVertex, b: &RasterVertex) -> u32 {
 }
 
 /// An antialiased segment from `a` to `b`; `stipple` is the stipple counter at `a`.
+#[cold]
+#[inline(never)]
 pub fn line(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex, stipple: u32) {
     for p in [a, b] {
         if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
@@ -243,6 +247,8 @@ pub fn line(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
 }
 
 /// An antialiased triangle.
+#[cold]
+#[inline(never)]
 pub fn triangle(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
     for p in v {
         if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
