@@ -457,4 +457,25 @@ mod tests {
         let total: f32 = a.iter().sum();
         assert!((total - 18.0).abs() < 0.05, "{total}");
     }
+
+    #[test]
+    fn smooth_triangles_sharing_an_edge_cover_its_pixels_once() {
+        // A square split along its diagonal: the two coverages of each pixel sum to 1
+        // (so GL_SRC_ALPHA_SATURATE blending, front to back, fills it without seams).
+        let (a, b, c, d) = (rv(2.0, 2.0), rv(9.0, 2.5), rv(9.5, 9.0), rv(2.5, 9.5));
+        let one = alphas(12, 12, smooth_ops(), |tg, ops| {
+            triangle(tg, ops, [&a, &b, &c])
+        });
+        let two = alphas(12, 12, smooth_ops(), |tg, ops| {
+            triangle(tg, ops, [&a, &c, &d])
+        });
+        for y in 3..9 {
+            for x in 3..9 {
+                let i = y * 12 + x;
+                assert!((one[i] + two[i] - 1.0).abs() <= 2.0 / 255.0, "({x}, {y})");
+            }
+        }
+        // Pixels on the diagonal got a part from each.
+        assert!(one[5 * 12 + 5] > 0.2 && two[5 * 12 + 5] > 0.2);
+    }
 }
