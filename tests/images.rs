@@ -49,11 +49,15 @@ const EXAMPLES: &[&str] = &[
     "matrix_stack",
     "multitex",
     "normalize",
+    "point_params",
+    "polygon_modes",
     "polygon_offset",
     "primitives",
     "scissor_colormask",
     "single_buffer",
+    "smooth",
     "spot_attenuation",
+    "stipple",
     "tex_cube_3d",
     "tex_env",
     "tex_filters",
@@ -197,8 +201,9 @@ mod ours {
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, color_sum,
         culling, depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes,
         light_sphere, local_viewer_separate_specular, matrix_stack, multitex, normalize,
-        polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation,
-        tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
+        point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
+        single_buffer, smooth, spot_attenuation, stipple, tex_cube_3d, tex_env, tex_filters,
+        tex_mipmap, texgen, two_sided, wire_shapes,
     );
 }
 
@@ -208,8 +213,9 @@ mod system_headers {
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, color_sum,
         culling, depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes,
         light_sphere, local_viewer_separate_specular, matrix_stack, multitex, normalize,
-        polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation,
-        tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
+        point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
+        single_buffer, smooth, spot_attenuation, stipple, tex_cube_3d, tex_env, tex_filters,
+        tex_mipmap, texgen, two_sided, wire_shapes,
     );
 }
 

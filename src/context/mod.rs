@@ -7,7 +7,8 @@
 //!
 //! The methods live in files by GL area: `begin_end.rs` (vertices and primitives),
 //! `matrix.rs`, `lighting.rs`, `enable.rs` (capabilities and fragment/raster state),
-//! `get.rs` (queries), `pixels.rs` (clear, readback, pixel storage).
+//! `get.rs` (queries), `pixels.rs` (clear, readback, pixel storage), `style.rs` (stipples and
+//! point parameters).
 
 mod begin_end;
 mod enable;
@@ -18,12 +19,14 @@ mod matrix;
 mod pixels;
 mod teximage;
 mod texture;
+mod style;
 
 pub use fog::fog_param_count;
 pub use get::GetValue;
 pub(crate) use texture::units as texture_units;
 pub use texture::{is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
+pub use style::{BitmapLayout, point_parameter_count};
 
 use std::collections::BTreeSet;
 

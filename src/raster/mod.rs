@@ -2,11 +2,15 @@
 //! become fragments, which [`crate::fragment`] tests and writes.
 //!
 //! This stage never sees a GLenum: its whole input is [`RasterVertex`] and [`RasterOps`],
-//! prepared by the validate step.
+//! prepared by the validate step, and what each command carries (a point's size, a line's
+//! stipple counter: [`scene::Command`]). Stippling and antialiasing ([`Style`]) are decided
+//! per primitive: off, the fast paths run as before; antialiased primitives take the
+//! general paths of [`smooth`].
 
 pub mod line;
 pub mod point;
 pub mod scene;
+pub mod smooth;
 pub mod triangle;
 
 use crate::framebuffer::DrawPlanes;
@@ -82,10 +86,28 @@ pub struct RasterOps {
     pub fog: Option<Fog>,
     /// Texturing, when some unit has an enabled, complete texture (GL 1.5 section 3.8).
     pub texture: Option<crate::texture::Texturing>,
+    /// Stippling and antialiasing of points, lines and polygons (all off by default).
+    pub style: Style,
     /// Which validate step made these ops (0: made elsewhere). Two ops of the same
     /// non-zero generation are equal, which saves the scene comparing them field by field
     /// for every primitive ([`RasterOps::same_as`]); a changed copy must set it to 0.
     pub generation: u32,
+}
+
+/// Stippling and antialiasing (GL 1.5 sections 3.3.2, 3.4.2, 3.4.3, 3.5.2, 3.5.6).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Style {
+    /// Line stipple, when on: the pattern (bit 0 first) and the repeat factor (1-256).
+    /// A line command carries the stipple counter its first fragment takes.
+    pub line_stipple: Option<(u16, u32)>,
+    /// Polygon stipple, when on: bit x of row y keeps window pixel (x mod 32, y mod 32).
+    pub polygon_stipple: Option<[u32; 32]>,
+    /// `GL_POINT_SMOOTH`: round points, coverage as alpha.
+    pub point_smooth: bool,
+    /// `GL_LINE_SMOOTH`: the rectangle's coverage as alpha.
+    pub line_smooth: bool,
+    /// `GL_POLYGON_SMOOTH`: edge coverage as alpha.
+    pub polygon_smooth: bool,
 }
 
 /// Fog for the fragment stage (GL 1.5 section 3.10).
@@ -203,6 +225,7 @@ impl Default for RasterOps {
             logic_op: None,
             fog: None,
             texture: None,
+            style: Style::default(),
             generation: 0,
         }
     }

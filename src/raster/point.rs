@@ -3,26 +3,50 @@
 //! fragment (floor(x), floor(y)) holding the point, for an even size with its corner at
 //! the pixel corner nearest the point, (floor(x + 1/2), floor(y + 1/2)). (So a point
 //! exactly on a pixel corner goes to the pixel above and right of it, as in Mesa.)
+//! With `GL_POINT_SMOOTH` the point is the circle of diameter `size` instead, each
+//! fragment's alpha multiplied by its square's coverage ([`super::smooth::point`]).
+//!
+//! The size comes with each point (the primitive stage derives it: `glPointSize`, or the
+//! point parameters' attenuated size); it is clamped to [1, 64] here, and rounded when
+//! aliased.
 
 use super::{RasterOps, RasterVarying, RasterVertex};
 use crate::fragment;
 use crate::framebuffer::Target;
+use crate::state::raster::MAX_POINT_SIZE;
 
-/// Draws a point.
-pub fn draw(fb: &mut Target, ops: &RasterOps, v: &RasterVertex) {
-    draw_textured(fb, ops, v, None);
+/// Draws a point of `size` pixels.
+pub fn draw(fb: &mut Target, ops: &RasterOps, v: &RasterVertex, size: f32) {
+    draw_textured(fb, ops, v, size, None);
 }
 
 /// [`draw`], textured when `var` holds the point's varyings (and the ops texture).
-pub fn draw_textured(fb: &mut Target, ops: &RasterOps, v: &RasterVertex, var: Option<&RasterVarying>) {
-    let color = match (var, &ops.texture) {
-        (Some(var), Some(t)) => super::texture_color(&t.0, v.color, var, None),
-        _ => v.color,
-    };
+pub fn draw_textured(
+    fb: &mut Target,
+    ops: &RasterOps,
+    v: &RasterVertex,
+    size: f32,
+    var: Option<&RasterVarying>,
+) {
     if !(v.x.is_finite() && v.y.is_finite()) {
         return;
     }
-    let size = ops.point_size.round().max(1.0) as i64;
+    let textured;
+    let v = match (var, &ops.texture) {
+        (Some(var), Some(t)) => {
+            textured = RasterVertex {
+                color: super::texture_color(&t.0, v.color, var, None),
+                ..*v
+            };
+            &textured
+        }
+        _ => v,
+    };
+    if ops.style.point_smooth {
+        super::smooth::point(fb, ops, v, size);
+        return;
+    }
+    let size = size.min(MAX_POINT_SIZE).round().max(1.0) as i64;
     // The first fragment of the square along one axis.
     let first = |c: f32| -> i64 {
         if size % 2 == 1 {
@@ -39,7 +63,7 @@ pub fn draw_textured(fb: &mut Target, ops: &RasterOps, v: &RasterVertex, var: Op
     let y1 = (fy + size).min(b[3] as i64);
     for y in y0..y1 {
         for x in x0..x1 {
-            fragment::fragment(fb, ops, x as i32, y as i32, v.z as f64, color, v.fog);
+            fragment::fragment(fb, ops, x as i32, y as i32, v.z as f64, v.color, v.fog);
         }
     }
 }
@@ -65,7 +89,7 @@ mod tests {
             color: [1.0; 4],
             fog: 0.0,
         };
-        fb.draw_each(|tg| draw(tg, &ops, &v));
+        fb.draw_each(|tg| draw(tg, &ops, &v, size));
         let lit = |x: u32, y: u32| fb.pixel(x, y)[0] != 0;
         let cols = (0..12).filter(|&c| (0..12).any(|r| lit(c, r))).collect();
         let rows = (0..12).filter(|&r| (0..12).any(|c| lit(c, r))).collect();
