@@ -1,7 +1,40 @@
 //! GLU entry points over [`crate::glu`].
 
-use super::{call, entry, read_array};
+use super::{call, entry, read_array, slice, slice_mut, with_ctx};
 use crate::glu;
+use crate::glu::mipmap;
+use crate::state::PixelStore;
+
+/// The bytes of a client image GLU reads or writes under `st`: the GL's count
+/// ([`crate::pixel::image_size`]), or GLU's own where the GL refuses the format and type
+/// (GLU takes GL_BITMAP with any format).
+fn image_bytes(st: &PixelStore, w: i32, h: i32, d: i32, format: u32, ty: u32) -> usize {
+    match crate::pixel::image_size(st, w, h, d, format, ty) {
+        Ok(n) => n,
+        Err(_) => mipmap::client_span(st, w, h, d, format, ty),
+    }
+}
+
+/// The pixel unpack modes of the current context (the defaults without one).
+fn unpack_modes() -> PixelStore {
+    with_ctx(|c| Some(c.unpack)).unwrap_or_default()
+}
+
+/// Runs a mipmap builder on the current context with the caller's image as a slice of
+/// the bytes it spans under the unpack modes; 0 (nothing done) without a context.
+fn build(
+    data: *const std::ffi::c_void,
+    size: [i32; 3],
+    format: u32,
+    ty: u32,
+    f: impl FnOnce(&mut crate::context::Context, &[u8]) -> i32,
+) -> i32 {
+    let n = image_bytes(&unpack_modes(), size[0], size[1], size[2], format, ty);
+    // SAFETY: GLU requires `data` to point at the image the unpack modes describe, which
+    // spans n bytes; it is only read during the call.
+    let bytes = unsafe { slice(data.cast::<u8>(), n) };
+    with_ctx(|c| f(c, bytes))
+}
 
 /// A NUL-terminated copy of one of GLU's static strings.
 fn c_string(s: Option<&'static str>) -> *const u8 {
@@ -75,5 +108,67 @@ entry! {
             }
             None => 0,
         }
+    }
+    fn gluScaleImage(
+        format: u32, win: i32, hin: i32, tin: u32, din: *const std::ffi::c_void,
+        wout: i32, hout: i32, tout: u32, dout: *mut std::ffi::c_void,
+    ) -> i32 {
+        let (unpack, pack) = with_ctx(|c| Some((c.unpack, c.pack))).unwrap_or_default();
+        let n_in = image_bytes(&unpack, win, hin, 1, format, tin);
+        let n_out = image_bytes(&pack, wout, hout, 1, format, tout);
+        // SAFETY: GLU requires dataIn to point at the input image the unpack modes
+        // describe (n_in bytes) and dataOut at writable memory for the output image the
+        // pack modes describe (n_out bytes), not overlapping; both only during the call.
+        let (input, output) = unsafe { (slice(din.cast::<u8>(), n_in), slice_mut(dout.cast::<u8>(), n_out)) };
+        let mut empty: [u8; 0] = [];
+        let output = output.unwrap_or(&mut empty);
+        mipmap::scale_image_with(&unpack, &pack, format, win, hin, tin, input, wout, hout, tout, output)
+    }
+    fn gluBuild1DMipmapLevels(
+        target: u32, internal: i32, width: i32, format: u32, ty: u32, level: i32, base: i32,
+        max: i32, data: *const std::ffi::c_void,
+    ) -> i32 {
+        build(data, [width, 1, 1], format, ty, |c, d| {
+            mipmap::build_1d_mipmap_levels(c, target, internal, width, format, ty, level, base, max, d)
+        })
+    }
+    fn gluBuild1DMipmaps(
+        target: u32, internal: i32, width: i32, format: u32, ty: u32, data: *const std::ffi::c_void,
+    ) -> i32 {
+        build(data, [width, 1, 1], format, ty, |c, d| {
+            mipmap::build_1d_mipmaps(c, target, internal, width, format, ty, d)
+        })
+    }
+    fn gluBuild2DMipmapLevels(
+        target: u32, internal: i32, width: i32, height: i32, format: u32, ty: u32, level: i32,
+        base: i32, max: i32, data: *const std::ffi::c_void,
+    ) -> i32 {
+        build(data, [width, height, 1], format, ty, |c, d| {
+            mipmap::build_2d_mipmap_levels(c, target, internal, width, height, format, ty, level, base, max, d)
+        })
+    }
+    fn gluBuild2DMipmaps(
+        target: u32, internal: i32, width: i32, height: i32, format: u32, ty: u32,
+        data: *const std::ffi::c_void,
+    ) -> i32 {
+        build(data, [width, height, 1], format, ty, |c, d| {
+            mipmap::build_2d_mipmaps(c, target, internal, width, height, format, ty, d)
+        })
+    }
+    fn gluBuild3DMipmapLevels(
+        target: u32, internal: i32, width: i32, height: i32, depth: i32, format: u32, ty: u32,
+        level: i32, base: i32, max: i32, data: *const std::ffi::c_void,
+    ) -> i32 {
+        build(data, [width, height, depth], format, ty, |c, d| {
+            mipmap::build_3d_mipmap_levels(c, target, internal, width, height, depth, format, ty, level, base, max, d)
+        })
+    }
+    fn gluBuild3DMipmaps(
+        target: u32, internal: i32, width: i32, height: i32, depth: i32, format: u32, ty: u32,
+        data: *const std::ffi::c_void,
+    ) -> i32 {
+        build(data, [width, height, depth], format, ty, |c, d| {
+            mipmap::build_3d_mipmaps(c, target, internal, width, height, depth, format, ty, d)
+        })
     }
 }

@@ -2,6 +2,8 @@
 //! follows the reference GLU (SGI's, as Mesa ships it) step for step, in the same
 //! precision, so matrices match bit for bit.
 
+pub mod mipmap;
+
 use glam::{DMat4, DVec4, Mat4};
 
 use crate::context::Context;
