@@ -46,6 +46,7 @@ const EXAMPLES: &[&str] = &[
     "light_sphere",
     "local_viewer_separate_specular",
     "matrix_stack",
+    "mipmaps_glu",
     "normalize",
     "polygon_offset",
     "primitives",
@@ -189,8 +190,8 @@ mod ours {
     example_tests!(super::Headers::Ours;
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
         depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
-        local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        local_viewer_separate_specular, matrix_stack, mipmaps_glu, normalize, polygon_offset,
+        primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
     );
 }
 
@@ -199,8 +200,8 @@ mod system_headers {
     example_tests!(super::Headers::System;
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
         depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
-        local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        local_viewer_separate_specular, matrix_stack, mipmaps_glu, normalize, polygon_offset,
+        primitives, scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
     );
 }
 
