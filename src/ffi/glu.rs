@@ -113,6 +113,9 @@ entry! {
         format: u32, win: i32, hin: i32, tin: u32, din: *const std::ffi::c_void,
         wout: i32, hout: i32, tout: u32, dout: *mut std::ffi::c_void,
     ) -> i32 {
+        if let Some(r) = mipmap::scale_image_check(format, win, hin, tin, wout, hout, tout) {
+            return r;
+        }
         let (unpack, pack) = with_ctx(|c| Some((c.unpack, c.pack))).unwrap_or_default();
         let n_in = image_bytes(&unpack, win, hin, 1, format, tin);
         let n_out = image_bytes(&pack, wout, hout, 1, format, tout);

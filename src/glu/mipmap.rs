@@ -19,7 +19,7 @@
 //! Bytes GLU would read outside the caller's image (where the C reads past its buffers)
 //! read as 0 here; scratch memory GLU leaves uninitialized is 0 here.
 
-use super::{GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE};
+use super::{GLU_INVALID_ENUM, GLU_INVALID_OPERATION, GLU_INVALID_VALUE, GLU_OUT_OF_MEMORY};
 use crate::context::Context;
 use crate::context::GetValue;
 use crate::gl_enums as gl;
@@ -692,7 +692,7 @@ fn scale_u16_3d(
         }
         v
     };
-    let mut out = vec![0u16; (wout * hout * dout) as usize * comps];
+    let mut out = vec![0u16; wout as usize * hout as usize * dout as usize * comps];
     for d in 0..dout {
         let (lowz, highz) = edges(convz, d, din, dout);
         let zs = pieces(lowz, highz, din);
@@ -861,7 +861,7 @@ fn box_filter(
     let convx_int = (convx as f64).floor() as i32;
     let convx_float = convx - convx_int as f32;
     let area = convx * convy;
-    let mut out = Vec::with_capacity((wout * hout).max(0) as usize);
+    let mut out = Vec::with_capacity(wout.max(0) as usize * hout.max(0) as usize);
     let (mut lowy_int, mut lowy_float) = (0i32, 0.0f32);
     let (mut highy_int, mut highy_float) = (convy_int, convy_float);
     for _ in 0..hout {
@@ -1293,6 +1293,44 @@ fn halve_3d(
 // ---------------------------------------------------------------------------------------------
 // gluScaleImage
 
+/// What `gluScaleImage` returns before touching any pixel, if it returns early: 0 for an
+/// empty image, its error codes (see [`scale_image_with`]), GLU_OUT_OF_MEMORY when the
+/// working images cannot be allocated. None when the images are to be scaled.
+pub fn scale_image_check(
+    format: u32,
+    width_in: i32,
+    height_in: i32,
+    type_in: u32,
+    width_out: i32,
+    height_out: i32,
+    type_out: u32,
+) -> Option<i32> {
+    if width_in == 0 || height_in == 0 || width_out == 0 || height_out == 0 {
+        return Some(0);
+    }
+    if width_in < 0 || height_in < 0 || width_out < 0 || height_out < 0 {
+        return Some(GLU_INVALID_VALUE as i32);
+    }
+    if glu_type(type_in).is_none() || glu_type(type_out).is_none() || !legal_format(format) {
+        return Some(GLU_INVALID_ENUM as i32);
+    }
+    if !legal_packed(format, type_in) || !legal_packed(format, type_out) {
+        return Some(GLU_INVALID_OPERATION as i32);
+    }
+    // GLU's mallocs: GLU_OUT_OF_MEMORY rather than an abort for sizes memory cannot hold.
+    let comps = format_components(format);
+    let fits = |w: i32, h: i32| {
+        let n = (w as usize)
+            .checked_mul(h as usize)
+            .and_then(|n| n.checked_mul(comps));
+        n.is_some_and(|n| Vec::<u16>::new().try_reserve_exact(n).is_ok())
+    };
+    if !fits(width_in, height_in) || !fits(width_out, height_out) {
+        return Some(GLU_OUT_OF_MEMORY as i32);
+    }
+    None
+}
+
 /// `gluScaleImage` with the pixel store modes given: `data_in` laid out by `unpack`,
 /// `data_out` by `pack`. Returns 0 or a GLU error code, as GLU checks: sizes 0 do nothing,
 /// negative sizes are GLU_INVALID_VALUE, an unknown format or type GLU_INVALID_ENUM, a
@@ -1311,23 +1349,16 @@ pub fn scale_image_with(
     type_out: u32,
     data_out: &mut [u8],
 ) -> i32 {
-    if width_in == 0 || height_in == 0 || width_out == 0 || height_out == 0 {
-        return 0;
-    }
-    if width_in < 0 || height_in < 0 || width_out < 0 || height_out < 0 {
-        return GLU_INVALID_VALUE as i32;
+    if let Some(r) = scale_image_check(
+        format, width_in, height_in, type_in, width_out, height_out, type_out,
+    ) {
+        return r;
     }
     let (Some(tin), Some(tout)) = (glu_type(type_in), glu_type(type_out)) else {
         return GLU_INVALID_ENUM as i32;
     };
-    if !legal_format(format) {
-        return GLU_INVALID_ENUM as i32;
-    }
-    if !legal_packed(format, type_in) || !legal_packed(format, type_out) {
-        return GLU_INVALID_OPERATION as i32;
-    }
-    let before = fill(unpack, width_in, height_in, 1, false, format, tin, data_in);
     let comps = format_components(format);
+    let before = fill(unpack, width_in, height_in, 1, false, format, tin, data_in);
     let after = scale_u16(comps, width_in, height_in, &before, width_out, height_out);
     empty(
         pack, width_out, height_out, 1, false, format, tout, &after, data_out,

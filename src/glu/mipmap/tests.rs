@@ -150,6 +150,22 @@ fn scale_errors_as_glu() {
         .0,
         GLU_INVALID_OPERATION as i32
     );
+    // Working images memory cannot hold: GLU_OUT_OF_MEMORY, not an abort.
+    assert_eq!(
+        scale(
+            gl::RGB,
+            1,
+            1,
+            gl::UNSIGNED_BYTE,
+            &d,
+            1 << 30,
+            1 << 30,
+            gl::UNSIGNED_BYTE,
+            4
+        )
+        .0,
+        GLU_OUT_OF_MEMORY as i32
+    );
 }
 
 #[test]
