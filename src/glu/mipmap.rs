@@ -259,17 +259,18 @@ fn word_swapped(d: &[u8], off: isize, size: usize, swap: bool) -> u32 {
 /// Writes the low `size` bytes of `v` at `off`, native order (reversed when `swap`);
 /// writes outside `d` are dropped.
 fn put(d: &mut [u8], off: usize, size: usize, v: u32, swap: bool) {
-    let b = v.to_ne_bytes();
-    let mut w: Vec<u8> = match size {
-        1 => vec![v as u8],
-        2 => (v as u16).to_ne_bytes().to_vec(),
-        _ => b.to_vec(),
-    };
+    let mut w = [0u8; 4];
+    match size {
+        1 => w[0] = v as u8,
+        2 => w[..2].copy_from_slice(&(v as u16).to_ne_bytes()),
+        _ => w = v.to_ne_bytes(),
+    }
+    let w = &mut w[..size.min(4)];
     if swap {
         w.reverse();
     }
-    if let Some(s) = off.checked_add(size).and_then(|end| d.get_mut(off..end)) {
-        s.copy_from_slice(&w);
+    if let Some(s) = off.checked_add(w.len()).and_then(|end| d.get_mut(off..end)) {
+        s.copy_from_slice(w);
     }
 }
 

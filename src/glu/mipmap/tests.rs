@@ -352,3 +352,71 @@ fn client_span_counts_skips_and_padding() {
         30 + 48 + 12
     );
 }
+
+#[test]
+fn missing_images_read_as_zero_and_never_panic() {
+    // What the C layer passes for NULL pointers: empty slices.
+    let mut ctx = Context::new(ContextConfig::new(8, 8));
+    let r = build_2d_mipmaps(
+        &mut ctx,
+        gl::TEXTURE_2D,
+        gl::RGBA as i32,
+        5,
+        3,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        &[],
+    );
+    assert_eq!(r, 0);
+    let r = build_3d_mipmaps(
+        &mut ctx,
+        gl::TEXTURE_3D,
+        gl::RGBA as i32,
+        3,
+        3,
+        3,
+        gl::RGBA,
+        gl::FLOAT,
+        &[],
+    );
+    assert_eq!(r, 0);
+    let r = build_1d_mipmaps(
+        &mut ctx,
+        gl::TEXTURE_1D,
+        gl::RGB as i32,
+        7,
+        gl::RGB,
+        gl::UNSIGNED_SHORT_5_6_5,
+        &[],
+    );
+    assert_eq!(r, 0);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    let r = scale_image_with(
+        &tight(),
+        &tight(),
+        gl::RGB,
+        3,
+        3,
+        gl::FLOAT,
+        &[],
+        5,
+        2,
+        gl::UNSIGNED_INT_8_8_8_8,
+        &mut [],
+    );
+    assert_eq!(r, GLU_INVALID_OPERATION as i32);
+    let r = scale_image_with(
+        &tight(),
+        &tight(),
+        gl::RGBA,
+        3,
+        3,
+        gl::FLOAT,
+        &[],
+        5,
+        2,
+        gl::UNSIGNED_INT_8_8_8_8,
+        &mut [],
+    );
+    assert_eq!(r, 0);
+}
