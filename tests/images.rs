@@ -47,6 +47,7 @@ const EXAMPLES: &[&str] = &[
     "light_sphere",
     "local_viewer_separate_specular",
     "matrix_stack",
+    "mipmaps_glu",
     "multitex",
     "normalize",
     "point_params",
@@ -200,8 +201,8 @@ mod ours {
     example_tests!(super::Headers::Ours;
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, color_sum,
         culling, depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes,
-        light_sphere, local_viewer_separate_specular, matrix_stack, multitex, normalize,
-        point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
+        light_sphere, local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex,
+        normalize, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stipple, tex_cube_3d, tex_env, tex_filters,
         tex_mipmap, texgen, two_sided, wire_shapes,
     );
@@ -212,8 +213,8 @@ mod system_headers {
     example_tests!(super::Headers::System;
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, color_sum,
         culling, depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes,
-        light_sphere, local_viewer_separate_specular, matrix_stack, multitex, normalize,
-        point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
+        light_sphere, local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex,
+        normalize, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stipple, tex_cube_3d, tex_env, tex_filters,
         tex_mipmap, texgen, two_sided, wire_shapes,
     );
