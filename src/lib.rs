@@ -43,6 +43,7 @@ pub mod fragment;
 pub mod framebuffer;
 pub mod glu;
 pub mod glut;
+pub mod pixel;
 pub mod primitive;
 pub mod raster;
 pub mod state;

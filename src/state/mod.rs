@@ -15,6 +15,6 @@ pub mod transform;
 pub use fog::FogState;
 pub use fragment::FragmentState;
 pub use lighting::{Light, LightingState, Material};
-pub use pixel::PixelStore;
+pub use pixel::{PixelMap, PixelStore, PixelTransfer};
 pub use raster::RasterState;
 pub use transform::{MatrixStack, TransformState, Viewport};
