@@ -293,6 +293,9 @@ impl Context {
             gl::DRAW_BUFFER => e(self.draw_buffer),
             gl::READ_BUFFER => e(self.read_buffer),
             _ => {
+                if let Some(v) = self.get_pixel_state(pname) {
+                    return Ok(v);
+                }
                 if let Some(k) = HINT_TARGETS.iter().position(|&h| h == pname) {
                     return Ok(e(self.hints[k]));
                 }

@@ -7,19 +7,26 @@
 //!
 //! The methods live in files by GL area: `begin_end.rs` (vertices and primitives),
 //! `matrix.rs`, `lighting.rs`, `enable.rs` (capabilities and fragment/raster state),
-//! `get.rs` (queries), `pixels.rs` (clear, readback, pixel storage).
+//! `get.rs` (queries), `pixels.rs` (clear, pixel storage), `pixel_transfer.rs`
+//! (glPixelTransfer, glPixelMap, glPixelZoom), `raster_pos.rs` (glRasterPos, glWindowPos),
+//! `draw_pixels.rs` (glBitmap, glDrawPixels, glCopyPixels, glReadPixels).
 
 mod begin_end;
+mod draw_pixels;
 mod enable;
 mod fog;
 mod get;
 mod lighting;
 mod matrix;
+mod pixel_transfer;
 mod pixels;
+mod raster_pos;
 
 pub use fog::fog_param_count;
 pub use get::GetValue;
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
+pub use pixel_transfer::MapType;
+pub use raster_pos::RasterPos;
 
 use std::collections::BTreeSet;
 
@@ -89,6 +96,10 @@ pub struct Context {
     pub(crate) fragment: FragmentState,
     pub(crate) pack: PixelStore,
     pub(crate) unpack: PixelStore,
+    /// Pixel transfer state and the pixel zoom.
+    pub(crate) transfer: crate::state::PixelTransfer,
+    /// The current raster position.
+    pub(crate) raster_pos: RasterPos,
     pub(crate) derived: Derived,
     pub(crate) current: CurrentAttribs,
     /// The framebuffer and the primitives recorded for it (see [`Context::sync`]).
@@ -148,6 +159,8 @@ impl Context {
             fragment: FragmentState::new(w, h),
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
+            transfer: crate::state::PixelTransfer::default(),
+            raster_pos: RasterPos::default(),
             derived: Derived::default(),
             current: CurrentAttribs {
                 color: Vec4::ONE,

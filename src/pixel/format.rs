@@ -183,8 +183,6 @@ pub(crate) fn check(format_enum: u32, ty_enum: u32) -> GlResult<(Format, Type)> 
 /// Where the groups of an image are in memory, in bytes (bits for GL_BITMAP).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Layout {
-    /// Bytes of one element (1 for GL_BITMAP).
-    pub elem: usize,
     /// Bytes of one group (0 for GL_BITMAP, whose groups are bits).
     pub group: usize,
     /// Bytes from a row to the next.
@@ -242,7 +240,6 @@ impl Layout {
                 offset + (d - 1) * image + (h - 1) * row + (bit_offset + w).div_ceil(8)
             };
             return Layout {
-                elem: 1,
                 group: 0,
                 row,
                 image,
@@ -271,7 +268,6 @@ impl Layout {
             offset + (d - 1) * image + (h - 1) * row + w * group
         };
         Layout {
-            elem,
             group,
             row,
             image,

@@ -324,7 +324,7 @@ pub fn pack(
     let swap = store.swap_bytes;
     let mut i = 0;
     // Writes component k (value v in [0, 1]) of the group at `at`.
-    let mut put = |out: &mut [u8], at: usize, k: usize, v: f32| match t {
+    let put = |out: &mut [u8], at: usize, k: usize, v: f32| match t {
         Type::Int { size, signed } => {
             write_elem(out, at + k * size, size, encode_int(v, size, signed), swap)
         }

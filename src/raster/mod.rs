@@ -5,6 +5,7 @@
 //! prepared by the validate step.
 
 pub mod line;
+pub mod pixels;
 pub mod point;
 pub mod scene;
 pub mod triangle;

@@ -17,7 +17,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use super::{RasterOps, RasterVertex, line, point, triangle};
+use super::{RasterOps, RasterVertex, line, pixels, point, triangle};
 use crate::fragment;
 use crate::framebuffer::{Band, DrawPlanes, Frame, Framebuffer, Plane, Target, band_target};
 
@@ -28,7 +28,7 @@ pub use crate::framebuffer::BAND_ROWS;
 pub const MAX_COMMANDS: usize = 8 * 1024;
 
 /// One recorded drawing operation.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Command {
     /// A triangle.
     Triangle([RasterVertex; 3]),
@@ -44,9 +44,13 @@ pub enum Command {
         /// The 24-bit clear depth, if the depth buffer is cleared.
         depth: Option<u32>,
     },
+    /// A glBitmap (see [`pixels`]).
+    Bitmap(pixels::BitmapCommand),
+    /// A glDrawPixels or glCopyPixels rectangle (see [`pixels`]).
+    Rect(Arc<pixels::RectCommand>),
 }
 
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 struct Entry {
     command: Command,
     ops: u32,
@@ -843,6 +847,8 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
                 }
             }
             Command::Clear { color, depth } => fragment::clear(t, o, *color, *depth),
+            Command::Bitmap(b) => b.draw(t, o),
+            Command::Rect(r) => r.draw(t, o),
         }
     }
 }
@@ -865,11 +871,18 @@ fn x_extent(command: &Command, o: &RasterOps) -> Option<(i32, i32)> {
         ),
         Command::Point(v) => (v.x, v.x, o.point_size * 0.5 + 1.0),
         Command::Clear { .. } => return None,
+        Command::Bitmap(b) => return Some(clamp_columns(b.columns(), o)),
+        Command::Rect(r) => return Some(clamp_columns(r.columns(), o)),
     };
     // `as` saturates (NaN becomes 0: such primitives are not drawn at all).
     let x0 = ((lo - margin) as i32).max(o.bounds[0]);
     let x1 = ((hi + margin) as i32).min(o.bounds[2] - 1);
     Some((x0, x1))
+}
+
+/// Columns `x0..=x1` limited to the bounds.
+fn clamp_columns((x0, x1): (i32, i32), o: &RasterOps) -> (i32, i32) {
+    (x0.max(o.bounds[0]), x1.min(o.bounds[2] - 1))
 }
 
 #[cfg(test)]

@@ -145,3 +145,15 @@ impl PixelTransfer {
         self.scale == [1.0; 4] && self.bias == [0.0; 4] && !self.map_color
     }
 }
+
+impl PixelStore {
+    /// The store for a 1D or 2D image: SKIP_IMAGES and IMAGE_HEIGHT apply to 3D images
+    /// only (GL 1.5 section 3.8.1), so they are zeroed.
+    pub fn without_images(&self) -> PixelStore {
+        PixelStore {
+            skip_images: 0,
+            image_height: 0,
+            ..*self
+        }
+    }
+}
