@@ -82,3 +82,11 @@ impl Context {
         Ok(())
     }
 }
+
+impl Context {
+    /// The unpack store modes (`glPixelStore`'s GL_UNPACK_*), for the C layer to size
+    /// client images.
+    pub fn unpack_store(&self) -> &crate::state::PixelStore {
+        &self.unpack
+    }
+}
