@@ -421,4 +421,6 @@ impl Context {
 #[cfg(test)]
 mod buffer_tests;
 #[cfg(test)]
+mod pixel_tests;
+#[cfg(test)]
 mod tests;
