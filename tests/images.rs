@@ -32,12 +32,15 @@ const TESTED_ELSEWHERE: &[&str] = &["animated", "interactive"];
 const EXAMPLES: &[&str] = &[
     "aligned",
     "attribute_forms",
+    "bitmaps",
     "blending",
     "clip_planes",
     "clipping",
     "color_material",
+    "copy_pixels",
     "culling",
     "depth_funcs",
+    "draw_pixels",
     "flat_provoking",
     "fog",
     "four_spheres",
@@ -173,6 +176,48 @@ fn aligned_geometry_equals_mesa_pixel_for_pixel() {
     );
 }
 
+/// Builds `name` against softgl's headers and checks that it equals Mesa's picture pixel
+/// for pixel (within 2 counts), no edge shift forgiven.
+fn assert_equals_mesa_exactly(name: &str) {
+    let dir = common::scratch(&format!("{name}-exact"));
+    let exe = dir.join(name);
+    common::compile_c(&source(name), &exe, &[]);
+    let out = dir.join("out.png");
+    let run = common::run_headless(&exe, &dir, &[("SOFTGL_CAPTURE", out.to_str().unwrap())]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let ours = Image::read_png(&out).unwrap();
+    let reference = load_ref(name);
+    assert_eq!((ours.width, ours.height), (reference.width, reference.height));
+    let mut wrong = Vec::new();
+    for y in 0..ours.height {
+        for x in 0..ours.width {
+            let (a, b) = (ours.pixel(x, y), reference.pixel(x, y));
+            if (0..3).any(|i| a[i].abs_diff(b[i]) > 2) {
+                wrong.push((x, ours.height - 1 - y, a, b));
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{name}: {} pixels differ from Mesa's (x, GL y, ours, Mesa's), first: {:?}",
+        wrong.len(),
+        &wrong[..wrong.len().min(16)]
+    );
+}
+
+/// Bitmaps at raster positions on pixel corners, centers and quarters, with origins and
+/// fractional moves: where each glyph lands is floor(x - xorig), exactly Mesa's.
+#[test]
+fn bitmaps_equal_mesa_pixel_for_pixel() {
+    assert_equals_mesa_exactly("bitmaps");
+}
+
+/// glCopyPixels lands where Mesa's does, zoomed, flipped and clipped.
+#[test]
+fn copy_pixels_equal_mesa_pixel_for_pixel() {
+    assert_equals_mesa_exactly("copy_pixels");
+}
+
 macro_rules! example_tests {
     ($headers:expr; $($name:ident),* $(,)?) => {
         $(
@@ -187,8 +232,8 @@ macro_rules! example_tests {
 /// Built against softgl's own headers.
 mod ours {
     example_tests!(super::Headers::Ours;
-        aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
-        depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
+        aligned, attribute_forms, bitmaps, blending, clip_planes, clipping, color_material,
+        copy_pixels, culling, depth_funcs, draw_pixels, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
         scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
     );
@@ -197,8 +242,8 @@ mod ours {
 /// Built against the system's (freeglut/Mesa) headers, linked to softgl only.
 mod system_headers {
     example_tests!(super::Headers::System;
-        aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
-        depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
+        aligned, attribute_forms, bitmaps, blending, clip_planes, clipping, color_material,
+        copy_pixels, culling, depth_funcs, draw_pixels, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
         scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
     );
