@@ -342,6 +342,7 @@ const EXTREME_SECTIONS: &[&str] = &[
     "attributes",
     "shapes",
     "glu",
+    "pixels",
 ];
 
 #[test]

@@ -151,11 +151,13 @@ impl Context {
     fn draw_rect(&mut self, data: RectData, width: usize, height: usize, x: f32, y: f32) {
         let [zx, zy] = self.transfer.zoom;
         let r = self.raster_pos;
+        let ops = self.pixel_ops();
+        let b = ops.bounds;
         let cmd = RectCommand {
             width,
             data,
-            cols: ZoomMap::new(x, zx, width),
-            rows: ZoomMap::new(y, zy, height),
+            cols: ZoomMap::new(x, zx, width, (b[0], b[2])),
+            rows: ZoomMap::new(y, zy, height, (b[1], b[3])),
             z: r.window.z,
             color: r.color.to_array(),
             fog: r.distance,
@@ -163,7 +165,6 @@ impl Context {
         if cmd.cols.source.is_empty() || cmd.rows.source.is_empty() {
             return;
         }
-        let ops = self.pixel_ops();
         let (y0, y1) = cmd.rows();
         self.render
             .record(Command::Rect(Arc::new(cmd)), &ops, y0, y1);

@@ -198,8 +198,8 @@ pub(crate) struct Layout {
 }
 
 impl Layout {
-    /// The layout of a `width` x `height` x `depth` image under `store`. Sizes must not
-    /// be negative.
+    /// The layout of a `width` x `height` x `depth` image under `store` (sizes must not be
+    /// negative); GL_OUT_OF_MEMORY if it spans more bytes than an address space holds.
     pub fn new(
         store: &PixelStore,
         width: i32,
@@ -207,74 +207,79 @@ impl Layout {
         depth: i32,
         f: Format,
         t: Type,
-    ) -> Layout {
+    ) -> GlResult<Layout> {
+        // In u128: no product of these i32s overflows it.
         let (w, h, d) = (
-            width.max(0) as usize,
-            height.max(0) as usize,
-            depth.max(0) as usize,
+            width.max(0) as u128,
+            height.max(0) as u128,
+            depth.max(0) as u128,
         );
+        if w == 0 || h == 0 || d == 0 {
+            return Ok(Layout {
+                group: 0,
+                row: 0,
+                image: 0,
+                offset: 0,
+                bit_offset: 0,
+                total: 0,
+            });
+        }
         let l = if store.row_length > 0 {
-            store.row_length as usize
+            store.row_length as u128
         } else {
             w
         };
         let rows = if store.image_height > 0 {
-            store.image_height as usize
+            store.image_height as u128
         } else {
             h
         };
-        let a = store.alignment.max(1) as usize;
+        let a = store.alignment.max(1) as u128;
         let (skip_p, skip_r, skip_i) = (
-            store.skip_pixels.max(0) as usize,
-            store.skip_rows.max(0) as usize,
-            store.skip_images.max(0) as usize,
+            store.skip_pixels.max(0) as u128,
+            store.skip_rows.max(0) as u128,
+            store.skip_images.max(0) as u128,
         );
-        if t == Type::Bitmap {
+        let (group, row, offset, bit_offset, last) = if t == Type::Bitmap {
             let row = l.div_ceil(8 * a) * a;
-            let image = rows * row;
-            let offset = skip_i * image + skip_r * row + skip_p / 8;
             let bit_offset = skip_p % 8;
-            let total = if w == 0 || h == 0 || d == 0 {
-                0
-            } else {
-                offset + (d - 1) * image + (h - 1) * row + (bit_offset + w).div_ceil(8)
-            };
-            return Layout {
-                group: 0,
+            (
+                0,
                 row,
-                image,
-                offset,
+                skip_r * row + skip_p / 8,
                 bit_offset,
-                total,
-            };
-        }
-        let (elem, n) = match t {
-            Type::Int { size, .. } => (size, f.components()),
-            Type::Float => (4, f.components()),
-            Type::Packed { size, .. } => (size, 1),
-            Type::Bitmap => unreachable!(),
-        };
-        let group = elem * n;
-        let row = if elem >= a {
-            group * l
+                (bit_offset + w).div_ceil(8),
+            )
         } else {
-            (group * l).div_ceil(a) * a
+            let (elem, n) = match t {
+                Type::Int { size, .. } => (size as u128, f.components() as u128),
+                Type::Float => (4, f.components() as u128),
+                Type::Packed { size, .. } => (size as u128, 1),
+                Type::Bitmap => unreachable!(),
+            };
+            let group = elem * n;
+            let row = if elem >= a {
+                group * l
+            } else {
+                (group * l).div_ceil(a) * a
+            };
+            (group, row, skip_r * row + skip_p * group, 0, w * group)
         };
         let image = rows * row;
-        let offset = skip_i * image + skip_r * row + skip_p * group;
-        let total = if w == 0 || h == 0 || d == 0 {
-            0
-        } else {
-            offset + (d - 1) * image + (h - 1) * row + w * group
-        };
-        Layout {
-            group,
-            row,
-            image,
-            offset,
-            bit_offset: 0,
-            total,
+        let offset = offset + skip_i * image;
+        let total = offset + (d - 1) * image + (h - 1) * row + last;
+        if total > isize::MAX as u128 {
+            return Err(GlError::OutOfMemory);
         }
+        // Every value is at most `total`.
+        Ok(Layout {
+            group: group as usize,
+            row: row as usize,
+            image: image as usize,
+            offset: offset as usize,
+            bit_offset: bit_offset as usize,
+            total: total as usize,
+        })
     }
 }
 

@@ -77,7 +77,7 @@ pub fn image_size(
 ) -> GlResult<usize> {
     let (f, t) = format::check(format, ty)?;
     check_size(width, height, depth)?;
-    Ok(Layout::new(store, width, height, depth, f, t).total)
+    Ok(Layout::new(store, width, height, depth, f, t)?.total)
 }
 
 /// Calls `each(byte, bit)` for every group of the image in order: the byte offset of the
@@ -154,7 +154,7 @@ pub fn unpack(
 ) -> GlResult<Pixels> {
     let (f, t) = format::check(format, ty)?;
     check_size(width, height, depth)?;
-    let l = Layout::new(store, width, height, depth, f, t);
+    let l = Layout::new(store, width, height, depth, f, t)?;
     if data.len() < l.total {
         return Err(GlError::InvalidValue);
     }
@@ -261,7 +261,7 @@ pub fn unpack_bitmap(
         skip_images: 0,
         ..*store
     };
-    let l = Layout::new(&store, width, height, 1, f, Type::Bitmap);
+    let l = Layout::new(&store, width, height, 1, f, Type::Bitmap)?;
     if data.len() < l.total {
         return Err(GlError::InvalidValue);
     }
@@ -316,7 +316,7 @@ pub fn pack(
     if !matches {
         return Err(GlError::InvalidOperation);
     }
-    let l = Layout::new(store, width, height, depth, f, t);
+    let l = Layout::new(store, width, height, depth, f, t)?;
     let (w, h, d) = (width as usize, height as usize, depth as usize);
     if out.len() < l.total || pixels.len() != w * h * d {
         return Err(GlError::InvalidValue);

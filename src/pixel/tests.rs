@@ -304,6 +304,23 @@ fn store_modes_select_the_groups() {
         Err(GlError::InvalidValue)
     );
     assert_eq!(image_size(&store(), 0, 5, 1, gl::RGBA, gl::FLOAT), Ok(0));
+    // More than an address space holds.
+    let m = i32::MAX;
+    assert_eq!(
+        image_size(&store(), m, m, m, gl::RGBA, gl::FLOAT),
+        Err(GlError::OutOfMemory)
+    );
+    let huge = PixelStore {
+        skip_rows: m,
+        row_length: m,
+        skip_images: m,
+        image_height: m,
+        ..store()
+    };
+    assert_eq!(
+        image_size(&huge, 1, 1, 1, gl::RGBA, gl::FLOAT),
+        Err(GlError::OutOfMemory)
+    );
 }
 
 #[test]

@@ -87,8 +87,10 @@ impl ZoomMap {
     /// The zoom of `n` groups from window coordinate `origin` by `zoom` (section 3.6.5,
     /// "Final Conversion" and the zoom rule): group i covers the fragments whose centers
     /// lie in the interval between origin + zoom i and origin + zoom (i + 1), its lower
-    /// end included. A negative zoom goes the other way; zero covers nothing.
-    pub fn new(origin: f32, zoom: f32, n: usize) -> ZoomMap {
+    /// end included. A negative zoom goes the other way; zero covers nothing. Only the
+    /// window coordinates in `clip` (lo..hi, the pixels that may be drawn) are mapped, so
+    /// a huge zoom costs no more than the window.
+    pub fn new(origin: f32, zoom: f32, n: usize, clip: (i32, i32)) -> ZoomMap {
         if n == 0 || zoom == 0.0 || !origin.is_finite() || !zoom.is_finite() {
             return ZoomMap {
                 first: 0,
@@ -101,7 +103,7 @@ impl ZoomMap {
         let end = o + z * n as f64;
         let (lo, hi) = if z > 0.0 { (o, end) } else { (end, o) };
         let (p0, p1) = (first_at(lo), first_at(hi));
-        let clamp = |v: f64| v.clamp(-(1i64 << 30) as f64, (1i64 << 30) as f64) as i64;
+        let clamp = |v: f64| v.clamp(clip.0 as f64, clip.1.max(clip.0) as f64) as i64;
         let (p0, p1) = (clamp(p0), clamp(p1));
         let mut source = Vec::with_capacity((p1 - p0).max(0) as usize);
         for p in p0..p1 {
@@ -183,7 +185,7 @@ mod tests {
     use super::*;
 
     fn cover(origin: f32, zoom: f32, n: usize) -> (i32, Vec<u32>) {
-        let m = ZoomMap::new(origin, zoom, n);
+        let m = ZoomMap::new(origin, zoom, n, (-100, 100));
         (m.first, m.source)
     }
 
@@ -211,5 +213,12 @@ mod tests {
         // Zero zoom, or no groups: nothing.
         assert_eq!(cover(4.0, 0.0, 3), (0, vec![]));
         assert_eq!(cover(4.0, 2.0, 0), (0, vec![]));
+        // Only the window is mapped: a huge zoom, or a rectangle starting outside.
+        let m = ZoomMap::new(-5.0, 1e30, 2, (0, 4));
+        assert_eq!((m.first, m.source), (0, vec![0, 0, 0, 0]));
+        let m = ZoomMap::new(-2.0, 1.0, 4, (0, 10));
+        assert_eq!((m.first, m.source), (0, vec![2, 3]));
+        let m = ZoomMap::new(20.0, 1.0, 4, (0, 10));
+        assert!(m.source.is_empty());
     }
 }

@@ -500,6 +500,37 @@ static void check_pixels(void)
     EXPECT_ERR(GL_NO_ERROR);
 }
 
+static void pixel_path(void)
+{
+    static const GLubyte img[64] = {0};
+    GLfloat f[4];
+    glPixelTransferf(BAD, 1.0f);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glPixelTransferi(GL_ZOOM_X, 1);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glPixelMapfv(BAD, 1, f);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glGetPixelMapfv(BAD, f);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glGetPixelMapuiv(GL_RED_SCALE, NULL);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glRasterPos2i(1, 1);
+    glDrawPixels(1, 1, BAD, GL_UNSIGNED_BYTE, img);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glDrawPixels(1, 1, GL_RGB, BAD, img);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glDrawPixels(1, 1, GL_RGB, GL_BITMAP, img); /* bitmap needs an index format */
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, img); /* 5_6_5 needs RGB */
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glCopyPixels(0, 0, 1, 1, BAD);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glCopyPixels(0, 0, 1, 1, GL_RGBA);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    CHECK_FLOAT(getf(GL_ZOOM_X), 1.0);
+    CHECK_INT(geti(GL_PIXEL_MAP_I_TO_I_SIZE), 1);
+}
+
 int main(int argc, char **argv)
 {
     open_window(argc, argv, 64, 64);
@@ -515,6 +546,7 @@ int main(int argc, char **argv)
     check_material();
     check_get();
     check_pixels();
+    pixel_path();
     EXPECT_ERR(GL_NO_ERROR);
     return finish();
 }

@@ -59,6 +59,41 @@ static void check_read_pixels(void)
     EXPECT_ERR(GL_NO_ERROR);
 }
 
+static void check_pixel_path(void)
+{
+    static const GLubyte img[64] = {0};
+    GLfloat f[300] = {0};
+    GLfloat pos[4];
+    glRasterPos2i(3, 4);
+    glBitmap(-1, 1, 0, 0, 5, 5, img);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+    CHECK(pos[0] != 8.0f); /* not moved */
+    glDrawPixels(-1, 1, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glDrawPixels(1, -1, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glCopyPixels(0, 0, -1, 1, GL_COLOR);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    /* Map sizes: 1..GL_MAX_PIXEL_MAP_TABLE, powers of two for the maps looked up by index. */
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, f);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 0, f);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, geti(GL_MAX_PIXEL_MAP_TABLE) + 1, f);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, -1, f);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    CHECK_INT(geti(GL_PIXEL_MAP_I_TO_R_SIZE), 1);
+    CHECK_INT(geti(GL_PIXEL_MAP_R_TO_R_SIZE), 1);
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 3, f);
+    EXPECT_ERR(GL_NO_ERROR);
+    CHECK_INT(geti(GL_PIXEL_MAP_R_TO_R_SIZE), 3);
+    f[0] = 1.0f;
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 1, f);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
 static void check_point_line(void)
 {
     glPointSize(3.0f);
@@ -361,6 +396,7 @@ int main(int argc, char **argv)
     EXPECT_ERR(GL_NO_ERROR);
     check_viewport_scissor();
     check_read_pixels();
+    check_pixel_path();
     check_point_line();
     check_light_values();
     check_material_values();

@@ -115,6 +115,23 @@ static void forbidden_calls(void)
     INSIDE(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px));
     INSIDE(glPixelStorei(GL_PACK_ALIGNMENT, 1));
     INSIDE(glPixelStoref(GL_UNPACK_ALIGNMENT, 1));
+    INSIDE(glRasterPos2f(1, 1));
+    INSIDE(glRasterPos3iv(i4));
+    INSIDE(glRasterPos4d(0, 0, 0, 1));
+    INSIDE(glWindowPos2i(5, 5));
+    INSIDE(glWindowPos3fv(v4));
+    INSIDE(glBitmap(1, 1, 0, 0, 7, 7, px));
+    INSIDE(glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    INSIDE(glCopyPixels(0, 0, 1, 1, GL_COLOR));
+    INSIDE(glPixelZoom(2, 2));
+    INSIDE(glPixelTransferf(GL_RED_SCALE, 2));
+    INSIDE(glPixelTransferi(GL_MAP_COLOR, 1));
+    INSIDE(glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 1, v4));
+    INSIDE(glPixelMapuiv(GL_PIXEL_MAP_I_TO_I, 1, (const GLuint *)i4));
+    INSIDE(glPixelMapusv(GL_PIXEL_MAP_A_TO_A, 1, (const GLushort *)i4));
+    INSIDE(glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, fv));
+    INSIDE(glGetPixelMapuiv(GL_PIXEL_MAP_R_TO_R, (GLuint *)iv));
+    INSIDE(glGetPixelMapusv(GL_PIXEL_MAP_R_TO_R, (GLushort *)iv));
 }
 
 /* After all of the above, the state is what it was: each forbidden call was ignored. */
@@ -133,6 +150,13 @@ static void state_unchanged(void)
     glGetFloatv(GL_DEPTH_RANGE, f);
     CHECK_FLOAT(f[0], 0.0);
     CHECK_FLOAT(f[1], 1.0);
+    CHECK_FLOAT(getf(GL_ZOOM_X), 1.0);
+    CHECK_FLOAT(getf(GL_RED_SCALE), 1.0);
+    CHECK_INT(geti(GL_MAP_COLOR), 0);
+    CHECK_INT(geti(GL_PIXEL_MAP_R_TO_R_SIZE), 1);
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, f);
+    CHECK_FLOAT(f[0], 0.0);
+    CHECK_FLOAT(f[1], 0.0);
     glGetFloatv(GL_COLOR_CLEAR_VALUE, f);
     CHECK_FLOAT(f[0], 0.0);
     CHECK_FLOAT(getf(GL_DEPTH_CLEAR_VALUE), 1.0);

@@ -506,6 +506,55 @@ static void section_glu(void)
     EXPECT_ERR(GL_NO_ERROR);
 }
 
+/* Raster positions, zooms, pixel transfer values and bitmap moves at NaN, infinity and
+ * 1e30: nothing crashes, hangs or allocates without bound. */
+static void section_pixels(void)
+{
+    static const float bad[] = {NAN, INFINITY, -INFINITY, 1e30f, -1e30f, 1e-30f};
+    static const GLubyte img[16 * 16 * 4] = {255};
+    GLubyte px[4];
+    unsigned i;
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        float b = bad[i];
+        glRasterPos2f(0, 0);
+        glPixelZoom(b, b);
+        glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glCopyPixels(0, 0, W, H, GL_COLOR);
+        glPixelZoom(b, 1);
+        glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glPixelZoom(1, 1);
+        glBitmap(8, 8, b, b, b, b, img);
+        glBitmap(8, 8, 0, 0, 0, 0, img);
+        glRasterPos4f(b, 0, 0, 1);
+        glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glRasterPos4f(0, 0, 0, b);
+        glBitmap(8, 8, 0, 0, 0, 0, img);
+        glWindowPos3f(b, b, b);
+        glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glBitmap(8, 8, 0, 0, 0, 0, img);
+        glCopyPixels(0, 0, W, H, GL_DEPTH);
+        glPixelTransferf(GL_RED_SCALE, b);
+        glPixelTransferf(GL_DEPTH_BIAS, b);
+        glPixelTransferf(GL_INDEX_SHIFT, b);
+        glPixelTransferf(GL_INDEX_OFFSET, b);
+        glRasterPos2f(0, 0);
+        glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glDrawPixels(16, 16, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, img);
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        glPixelTransferf(GL_RED_SCALE, 1);
+        glPixelTransferf(GL_DEPTH_BIAS, 0);
+        glPixelTransferi(GL_INDEX_SHIFT, 0);
+        glPixelTransferi(GL_INDEX_OFFSET, 0);
+        EXPECT_ERR(GL_NO_ERROR);
+    }
+    glWindowPos2i(INT_MAX, INT_MIN);
+    glBitmap(8, 8, 0, 0, 0, 0, img);
+    glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glCopyPixels(INT_MAX - 4, INT_MIN, 64, 64, GL_COLOR);
+    glWindowPos2i(0, 0);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
 struct section {
     const char *name;
     void (*run)(void);
@@ -515,7 +564,7 @@ static const struct section k_sections[] = {
     {"vertices", section_vertices}, {"matrices", section_matrices},
     {"viewport", section_viewport}, {"wide", section_wide},
     {"attributes", section_attributes}, {"shapes", section_shapes},
-    {"glu", section_glu},
+    {"glu", section_glu}, {"pixels", section_pixels},
 };
 #define N_SECTIONS (sizeof k_sections / sizeof k_sections[0])
 

@@ -160,6 +160,29 @@ static void queries_and_pixels(void)
     EXPECT_ERR(GL_INVALID_ENUM);
     glReadPixels(0, 0, -4, 4, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
     EXPECT_ERR(GL_INVALID_VALUE);
+    {
+        GLfloat pos[4];
+        glRasterPos2i(3, 4);
+        NULL_OK(glRasterPos2fv(NULL));
+        NULL_OK(glRasterPos3dv(NULL));
+        NULL_OK(glRasterPos4sv(NULL));
+        NULL_OK(glWindowPos2iv(NULL));
+        NULL_OK(glWindowPos3fv(NULL));
+        /* A NULL bitmap is allowed: it only moves the raster position. */
+        glBitmap(8, 8, 0, 0, 5, 0, NULL);
+        EXPECT_ERR(GL_NO_ERROR);
+        glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+        CHECK(pos[0] != 3.0f);
+        NULL_OK(glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
+        NULL_OK(glDrawPixels(0, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
+        NULL_OK(glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 4, NULL));
+        NULL_OK(glPixelMapuiv(GL_PIXEL_MAP_I_TO_I, 2, NULL));
+        NULL_OK(glPixelMapusv(GL_PIXEL_MAP_A_TO_A, 1, NULL));
+        NULL_OK(glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, NULL));
+        NULL_OK(glGetPixelMapuiv(GL_PIXEL_MAP_I_TO_G, NULL));
+        NULL_OK(glGetPixelMapusv(GL_PIXEL_MAP_S_TO_S, NULL));
+        CHECK_INT(geti(GL_PIXEL_MAP_R_TO_R_SIZE), 1);
+    }
 }
 
 static void glu(void)
