@@ -1,4 +1,5 @@
 //! The pixel path through the context: raster position, glBitmap, glDrawPixels,
+#![allow(clippy::unusual_byte_groupings, clippy::identity_op)] // bit fields written as the packed types lay them out
 //! glCopyPixels, glReadPixels and pixel transfer state, with hand-computed values.
 
 use super::*;

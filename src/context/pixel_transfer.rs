@@ -81,7 +81,7 @@ impl Context {
         self.outside_begin_end()?;
         let m = PixelMap::from_enum(map).ok_or(GlError::InvalidEnum)?;
         let n = values.len();
-        if n < 1 || n > MAX_PIXEL_MAP_TABLE || (m.from_index() && !n.is_power_of_two()) {
+        if !(1..=MAX_PIXEL_MAP_TABLE).contains(&n) || (m.from_index() && !n.is_power_of_two()) {
             return Err(GlError::InvalidValue);
         }
         self.transfer.maps[m as usize] = values

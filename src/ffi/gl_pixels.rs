@@ -2,6 +2,10 @@
 //! glDrawPixels, glCopyPixels, pixel transfer (glPixelTransfer, glPixelMap, glPixelZoom).
 //! C pointers to images become slices of the length [`crate::pixel::image_size`] gives.
 
+// The entry points are written uniformly over every C type, so some casts are from a type
+// to itself.
+#![allow(clippy::unnecessary_cast)]
+
 use std::ffi::c_void;
 
 use super::{call, entry, read_array, slice, slice_mut, with_ctx};

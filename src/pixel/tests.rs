@@ -1,4 +1,5 @@
 //! Unpack and pack with hand-computed values.
+#![allow(clippy::unusual_byte_groupings, clippy::identity_op)] // bit fields written as the packed types lay them out
 
 use super::*;
 use crate::gl_enums as gl;
