@@ -13,7 +13,8 @@
 //! | GL state by area, derived state and its validate step | [`state`] |
 //! | per-vertex transform and lighting | [`vertex`] (`vertex/lighting.rs`) |
 //! | primitive assembly, culling, clipping | [`primitive`] |
-//! | rasterization of triangles, lines, points | [`raster`] |
+//! | rasterization of triangles, lines, points, bitmaps and pixel rectangles | [`raster`] |
+//! | pixel transfer: unpacking, packing, conversions, scale/bias and maps | [`pixel`] |
 //! | per-fragment operations (depth test, masks) | [`fragment`] |
 //! | color and depth buffers, readback, image files | [`framebuffer`] |
 //! | GLU and GLUT in safe Rust | [`glu`], [`glut`] |
