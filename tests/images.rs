@@ -37,6 +37,7 @@ const EXAMPLES: &[&str] = &[
     "clip_planes",
     "clipping",
     "color_material",
+    "color_sum",
     "copy_pixels",
     "culling",
     "depth_funcs",
@@ -49,12 +50,18 @@ const EXAMPLES: &[&str] = &[
     "light_sphere",
     "local_viewer_separate_specular",
     "matrix_stack",
+    "multitex",
     "normalize",
     "polygon_offset",
     "primitives",
     "scissor_colormask",
     "single_buffer",
     "spot_attenuation",
+    "tex_cube_3d",
+    "tex_env",
+    "tex_filters",
+    "tex_mipmap",
+    "texgen",
     "two_sided",
     "wire_shapes",
 ];
@@ -233,9 +240,11 @@ macro_rules! example_tests {
 mod ours {
     example_tests!(super::Headers::Ours;
         aligned, attribute_forms, bitmaps, blending, clip_planes, clipping, color_material,
-        copy_pixels, culling, depth_funcs, draw_pixels, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
-        local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        color_sum, copy_pixels, culling, depth_funcs, draw_pixels, flat_provoking, fog,
+        four_spheres, front_back, glut_shapes, light_sphere, local_viewer_separate_specular,
+        matrix_stack, multitex, normalize, polygon_offset, primitives, scissor_colormask,
+        single_buffer, spot_attenuation, tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen,
+        two_sided, wire_shapes,
     );
 }
 
@@ -243,9 +252,11 @@ mod ours {
 mod system_headers {
     example_tests!(super::Headers::System;
         aligned, attribute_forms, bitmaps, blending, clip_planes, clipping, color_material,
-        copy_pixels, culling, depth_funcs, draw_pixels, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
-        local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        color_sum, copy_pixels, culling, depth_funcs, draw_pixels, flat_provoking, fog,
+        four_spheres, front_back, glut_shapes, light_sphere, local_viewer_separate_specular,
+        matrix_stack, multitex, normalize, polygon_offset, primitives, scissor_colormask,
+        single_buffer, spot_attenuation, tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen,
+        two_sided, wire_shapes,
     );
 }
 

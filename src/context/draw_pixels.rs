@@ -34,7 +34,7 @@ impl Context {
         RasterOps {
             bounds: self.derived.clear_bounds,
             generation: 0,
-            ..self.derived.ops
+            ..self.derived.ops.clone()
         }
     }
 
@@ -173,7 +173,7 @@ impl Context {
     /// Reads the part of the `width` x `height` rectangle at (x, y) that lies in the
     /// framebuffer, from the read buffer (colors) or the depth buffer, after drawing what
     /// is recorded: its offset in the rectangle, its size, and its values (in [0, 1]).
-    fn read_rect(
+    fn read_framebuffer_rect(
         &mut self,
         kind: ReadKind,
         x: i32,
@@ -240,7 +240,7 @@ impl Context {
         if !self.raster_pos.valid || width == 0 || height == 0 {
             return Ok(());
         }
-        let ((dx, dy), (cw, ch), pixels) = self.read_rect(kind, x, y, width, height);
+        let ((dx, dy), (cw, ch), pixels) = self.read_framebuffer_rect(kind, x, y, width, height);
         if cw == 0 || ch == 0 {
             return Ok(());
         }
@@ -310,7 +310,7 @@ impl Context {
         if out.len() < size {
             return Err(GlError::InvalidValue);
         }
-        let ((dx, dy), (cw, ch), pixels) = self.read_rect(kind, x, y, width, height);
+        let ((dx, dy), (cw, ch), pixels) = self.read_framebuffer_rect(kind, x, y, width, height);
         if cw == 0 || ch == 0 {
             return Ok(());
         }

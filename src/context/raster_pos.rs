@@ -53,6 +53,7 @@ impl Context {
             normal: self.current.normal,
             color: self.current.color,
             tex: self.current.tex,
+            secondary: self.current.secondary,
             edge: true,
             fog_coord: self.current.fog_coord,
         };
@@ -69,12 +70,19 @@ impl Context {
         } else {
             Vec3::new(eye.x, eye.y, eye.z).length()
         };
+        // Texture coordinates as the vertex stage makes them (texgen, the texture matrix)
+        // when texturing needs them; otherwise the current ones as they are.
+        let tex = if self.derived.tex_coords.is_some() {
+            v.var.tex[0]
+        } else {
+            self.current.tex[0]
+        };
         self.raster_pos = RasterPos {
             window: Vec4::new(v.win.x, v.win.y, v.win.z, v.clip.w),
             valid: true,
             distance,
             color: v.colors[0],
-            tex: v.tex,
+            tex,
         };
         Ok(())
     }
@@ -98,7 +106,7 @@ impl Context {
                 0.0
             },
             color: self.current.color.clamp(Vec4::ZERO, Vec4::ONE),
-            tex: self.current.tex,
+            tex: self.current.tex[0],
         };
         Ok(())
     }
