@@ -7,16 +7,21 @@
 //!
 //! The methods live in files by GL area: `begin_end.rs` (vertices and primitives),
 //! `matrix.rs`, `lighting.rs`, `enable.rs` (capabilities and fragment/raster state),
-//! `get.rs` (queries), `pixels.rs` (clear, readback, pixel storage), `style.rs` (stipples and
-//! point parameters).
+//! `get.rs` (queries), `pixels.rs` (clear, pixel storage), `pixel_transfer.rs`
+//! (glPixelTransfer, glPixelMap, glPixelZoom), `raster_pos.rs` (glRasterPos, glWindowPos),
+//! `draw_pixels.rs` (glBitmap, glDrawPixels, glCopyPixels, glReadPixels), `style.rs`
+//! (stipples and point parameters), `texture.rs` and `teximage.rs` (texturing).
 
 mod begin_end;
+mod draw_pixels;
 mod enable;
 mod fog;
 mod get;
 mod lighting;
 mod matrix;
+mod pixel_transfer;
 mod pixels;
+mod raster_pos;
 mod teximage;
 mod texture;
 mod style;
@@ -26,6 +31,8 @@ pub use get::GetValue;
 pub(crate) use texture::units as texture_units;
 pub use texture::{is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
+pub use pixel_transfer::MapType;
+pub use raster_pos::RasterPos;
 pub use style::{BitmapLayout, point_parameter_count};
 
 use std::collections::BTreeSet;
@@ -99,7 +106,10 @@ pub struct Context {
     pub(crate) fragment: FragmentState,
     pub(crate) pack: PixelStore,
     pub(crate) unpack: PixelStore,
+    /// Pixel transfer state and the pixel zoom.
     pub(crate) transfer: crate::state::PixelTransfer,
+    /// The current raster position.
+    pub(crate) raster_pos: RasterPos,
     pub(crate) derived: Derived,
     pub(crate) current: CurrentAttribs,
     /// The framebuffer and the primitives recorded for it (see [`Context::sync`]).
@@ -160,7 +170,8 @@ impl Context {
             fragment: FragmentState::new(w, h),
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
-            transfer: Default::default(),
+            transfer: crate::state::PixelTransfer::default(),
+            raster_pos: RasterPos::default(),
             derived: Derived::default(),
             current: CurrentAttribs {
                 color: Vec4::ONE,
@@ -422,5 +433,7 @@ impl Context {
 
 #[cfg(test)]
 mod buffer_tests;
+#[cfg(test)]
+mod pixel_tests;
 #[cfg(test)]
 mod tests;

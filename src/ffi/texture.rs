@@ -872,7 +872,7 @@ fn tex_image(
         let data = if pixels.is_null() {
             None
         } else {
-            let n = c.unpack_size(size, format, ty)?;
+            let n = c.unpack_size(dims, size, format, ty)?;
             // SAFETY: GL requires pixels to hold the image the unpack modes describe,
             // n bytes (computed by the same rules).
             Some(unsafe { slice(pixels.cast::<u8>(), n) })
@@ -895,7 +895,7 @@ fn tex_sub_image(
     pixels: *const c_void,
 ) {
     call(|c| {
-        let n = c.unpack_size(size, format, ty)?;
+        let n = c.unpack_size(dims, size, format, ty)?;
         if pixels.is_null() && n > 0 {
             return Err(crate::error::GlError::InvalidValue);
         }

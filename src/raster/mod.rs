@@ -8,6 +8,7 @@
 //! general paths of [`smooth`].
 
 pub mod line;
+pub mod pixels;
 pub mod point;
 pub mod scene;
 pub mod smooth;
