@@ -37,7 +37,8 @@ fn vertices(n: usize) -> Vec<VertexIn> {
                 obj: n.extend(1.0),
                 normal: n,
                 color: Vec4::ONE,
-                tex: Vec4::W,
+                tex: [Vec4::W; softgl::texture::MAX_UNITS],
+                secondary: Vec4::W,
                 edge: true,
                 fog_coord: 0.0,
             }
@@ -142,7 +143,7 @@ fn bench_raster(c: &mut Criterion) {
     let sphere_ops = RasterOps {
         bounds: [0, 0, 500, 64],
         depth_func: CompareFunc::LessEqual,
-        ..ops
+        ..ops.clone()
     };
     let sphere = sphere_mesh(250.0, 32.0, 38.0, 16);
     c.bench_function("triangle: a 16x16 sphere, 38 px radius (lecture)", |b| {
@@ -162,7 +163,7 @@ fn bench_raster(c: &mut Criterion) {
     let ops_nodepth = RasterOps {
         depth_test: false,
         depth_write: false,
-        ..ops
+        ..ops.clone()
     };
     c.bench_function("triangle: span fill of 393k pixels, no depth", |b| {
         b.iter(|| {

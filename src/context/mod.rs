@@ -400,15 +400,15 @@ impl Context {
             depth: self.render.has_depth(),
             alpha: self.config.alpha,
         };
-        self.derived.validate(
-            &self.transform,
-            &self.lighting,
-            &self.raster,
-            &self.fragment,
-            &self.fog,
-            &self.texture,
-            surface,
-        );
+        let state = crate::state::derived::Sources {
+            transform: &self.transform,
+            lighting: &self.lighting,
+            raster: &self.raster,
+            fragment: &self.fragment,
+            fog: &self.fog,
+            texture: &self.texture,
+        };
+        self.derived.validate(state, surface);
     }
 
     /// Prints a warning once per key (for accepted but unimplemented features).

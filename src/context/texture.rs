@@ -814,7 +814,7 @@ mod tests {
         c.tex_gen(gl::R, gl::TEXTURE_GEN_MODE, &[gl::REFLECTION_MAP as f64]).unwrap();
         // Eye planes are stored times the inverse modelview: a translation by 2 in x
         // makes (1, 0, 0, 0) into (1, 0, 0, -2).
-        c.translate(2.0, 0.0, 0.0);
+        c.translate(2.0, 0.0, 0.0).unwrap();
         c.tex_gen(gl::S, gl::EYE_PLANE, &[1.0, 0.0, 0.0, 0.0]).unwrap();
         assert_eq!(
             c.get_tex_gen(gl::S, gl::EYE_PLANE).unwrap().to_doubles(),

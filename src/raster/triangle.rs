@@ -807,7 +807,7 @@ fn span_textured<const PERSP: bool>(
                 // Derivatives as differences across the 2x2 quad of pixels this one is
                 // in (the same for its four pixels), as Mesa's llvmpipe takes them; the
                 // spec allows such approximations of the exact derivatives.
-                let px = (lo as usize + k) as i64;
+                let px = (lo + k) as i64;
                 let qx = (px & !1) as f64 + 0.5 - s.x0;
                 let qy = (py & !1) as f64 + 0.5 - s.y0;
                 let at = |fx: f32, fy: f32| -> [f32; 3] {

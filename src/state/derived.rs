@@ -251,18 +251,34 @@ pub struct Surface {
     pub alpha: bool,
 }
 
+/// The GL state the derived state is computed from, by area.
+#[derive(Clone, Copy)]
+pub struct Sources<'a> {
+    /// Matrices, viewport, clip planes.
+    pub transform: &'a TransformState,
+    /// Lighting.
+    pub lighting: &'a LightingState,
+    /// Rasterization.
+    pub raster: &'a RasterState,
+    /// Per-fragment operations.
+    pub fragment: &'a FragmentState,
+    /// Fog.
+    pub fog: &'a FogState,
+    /// Texturing and the color sum.
+    pub texture: &'a TextureState,
+}
+
 impl Derived {
     /// Recomputes everything from the state, if dirty.
-    pub fn validate(
-        &mut self,
-        transform: &TransformState,
-        lighting: &LightingState,
-        raster: &RasterState,
-        fragment: &FragmentState,
-        fog: &FogState,
-        texture: &TextureState,
-        surface: Surface,
-    ) {
+    pub fn validate(&mut self, state: Sources<'_>, surface: Surface) {
+        let Sources {
+            transform,
+            lighting,
+            raster,
+            fragment,
+            fog,
+            texture,
+        } = state;
         let Surface {
             size: fb_size,
             depth: has_depth,

@@ -107,8 +107,8 @@ pub fn apply(
             };
             let n = args(c.rgb);
             let mut a = [[0.0f32; 3]; 3];
-            for k in 0..n {
-                a[k] = rgb_operand(source(c.src_rgb[k]), c.op_rgb[k]);
+            for (k, arg) in a.iter_mut().enumerate().take(n) {
+                *arg = rgb_operand(source(c.src_rgb[k]), c.op_rgb[k]);
             }
             let mut out = [0.0f32; 4];
             match c.rgb {
@@ -134,8 +134,8 @@ pub fn apply(
             } else {
                 let n = args(c.alpha);
                 let mut a = [0.0f32; 3];
-                for k in 0..n {
-                    a[k] = alpha_operand(source(c.src_alpha[k]), c.op_alpha[k]);
+                for (k, arg) in a.iter_mut().enumerate().take(n) {
+                    *arg = alpha_operand(source(c.src_alpha[k]), c.op_alpha[k]);
                 }
                 clamp01(combine(c.alpha, a[0], a[1], a[2]) * c.scale_alpha)
             };

@@ -502,10 +502,11 @@ fn sample_with<const FAST: bool>(tex: &BoundTexture, coord: [f32; 3], lambda: f3
     // One level's value: color in [0, 1], depth (or the comparison's result).
     let at = |level: usize, filter: Filter| {
         let img = &levels[level];
-        if FAST && axes == 2 {
-            if let Some(f) = Fast2d::level(img, sp.wrap, filter) {
-                return f.sample(c[0], c[1]);
-            }
+        if FAST
+            && axes == 2
+            && let Some(f) = Fast2d::level(img, sp.wrap, filter)
+        {
+            return f.sample(c[0], c[1]);
         }
         let lv = Level::new(img, axes, sp, coord[2]);
         let v = sample_level(&lv, sp.wrap, c, filter);

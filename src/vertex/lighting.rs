@@ -421,13 +421,16 @@ mod tests {
     /// The lighting stage's setup for `state`.
     fn prepared(state: &crate::state::LightingState) -> LightSetup {
         let mut derived = crate::state::derived::Derived::default();
+        let sources = crate::state::derived::Sources {
+            transform: &crate::state::TransformState::new(1, 1),
+            lighting: state,
+            raster: &crate::state::RasterState::default(),
+            fragment: &crate::state::FragmentState::new(1, 1),
+            fog: &crate::state::FogState::default(),
+            texture: &Default::default(),
+        };
         derived.validate(
-            &crate::state::TransformState::new(1, 1),
-            state,
-            &crate::state::RasterState::default(),
-            &crate::state::FragmentState::new(1, 1),
-            &crate::state::FogState::default(),
-            &Default::default(),
+            sources,
             crate::state::derived::Surface {
                 size: (1, 1),
                 depth: true,

@@ -10,6 +10,7 @@ fn tight() -> PixelStore {
     }
 }
 
+#[allow(clippy::too_many_arguments)] // gluScaleImage's own argument list, plus the size
 fn scale(
     format: u32,
     win: i32,
