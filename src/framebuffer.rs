@@ -1,4 +1,5 @@
-//! The framebuffer: an RGBA8 color buffer and an optional 24-bit depth buffer, stored
+//! The framebuffer: an RGBA8 color buffer, an optional 24-bit depth buffer and an optional
+//! 8-bit stencil buffer, stored
 //! bottom row first (GL's window coordinates: row 0 is the bottom of the window) in bands
 //! of [`BAND_ROWS`] rows, each band owning its rows, so that bands can be drawn on
 //! different threads.
@@ -59,8 +60,32 @@ pub struct Band {
     pub(crate) front: Vec<[u8; 4]>,
     /// 24-bit depth in the low bits of a `u32`; empty when there is no depth buffer.
     pub(crate) depth: Vec<u32>,
+    /// 8-bit stencil values; empty when there is no stencil buffer.
+    pub(crate) stencil: Vec<u8>,
+    /// Samples counted for occlusion queries in this band (see [`SampleCounts`]).
+    pub(crate) samples: SampleCounts,
     /// Clears not yet written.
     deferred: DeferredClears,
+}
+
+/// Fragments that passed the depth and stencil tests while an occlusion query counted
+/// them, per counter (`RasterOps::sample_counter`), in one band. Each band counts its
+/// own; the context sums them (integers: the same total for any thread count).
+#[derive(Clone, Debug, Default)]
+pub struct SampleCounts(Vec<(u32, u64)>);
+
+impl SampleCounts {
+    /// Adds `n` samples to `counter` (non-zero).
+    #[inline(always)]
+    pub fn add(&mut self, counter: u32, n: u64) {
+        match self.0.last_mut() {
+            Some((c, total)) if *c == counter => *total += n,
+            _ => match self.0.iter_mut().find(|(c, _)| *c == counter) {
+                Some((_, total)) => *total += n,
+                None => self.0.push((counter, n)),
+            },
+        }
+    }
 }
 
 /// A band's clears not yet written, per buffer.
@@ -69,6 +94,7 @@ struct DeferredClears {
     color: Deferred<[u8; 4]>,
     front: Deferred<[u8; 4]>,
     depth: Deferred<u32>,
+    stencil: Deferred<u8>,
 }
 
 /// A clear value and the columns of a band (bit c: pixels `c * col_width(width)` up to the
@@ -141,6 +167,7 @@ pub struct Framebuffer {
     width: usize,
     height: usize,
     has_depth: bool,
+    has_stencil: bool,
     /// Whether the bands hold a front plane.
     has_front: bool,
     bands: Vec<Band>,
@@ -149,6 +176,16 @@ pub struct Framebuffer {
 impl Framebuffer {
     /// A framebuffer of `width` x `height` pixels, black, depth cleared to 1.0 when `has_depth`.
     pub fn new(width: u32, height: u32, has_depth: bool) -> Framebuffer {
+        Framebuffer::with_buffers(width, height, has_depth, false)
+    }
+
+    /// [`Framebuffer::new`], with an 8-bit stencil buffer (cleared to 0) when `has_stencil`.
+    pub fn with_buffers(
+        width: u32,
+        height: u32,
+        has_depth: bool,
+        has_stencil: bool,
+    ) -> Framebuffer {
         let (w, h) = (width.max(1) as usize, height.max(1) as usize);
         let bands = (0..h.div_ceil(BAND_ROWS))
             .map(|b| {
@@ -161,6 +198,12 @@ impl Framebuffer {
                     } else {
                         Vec::new()
                     },
+                    stencil: if has_stencil {
+                        vec![0; w * rows]
+                    } else {
+                        Vec::new()
+                    },
+                    samples: SampleCounts::default(),
                     deferred: DeferredClears::default(),
                 }
             })
@@ -169,6 +212,7 @@ impl Framebuffer {
             width: w,
             height: h,
             has_depth,
+            has_stencil,
             has_front: false,
             bands,
         }
@@ -263,6 +307,24 @@ impl Framebuffer {
         self.has_depth
     }
 
+    /// Whether there is a stencil buffer.
+    pub fn has_stencil(&self) -> bool {
+        self.has_stencil
+    }
+
+    /// Takes the samples every band counted for occlusion queries since the last call:
+    /// (counter, total) pairs, summed over the bands, in no particular order. Only what
+    /// was drawn counts: call it after the scenes are drawn.
+    pub fn take_samples(&mut self) -> Vec<(u32, u64)> {
+        let mut all = SampleCounts::default();
+        for b in &mut self.bands {
+            for (c, n) in std::mem::take(&mut b.samples).0 {
+                all.add(c, n);
+            }
+        }
+        all.0
+    }
+
     /// Resizes, keeping nothing (the contents become black, depth 1.0; a front plane stays,
     /// black too). No-op if unchanged.
     pub fn resize(&mut self, width: u32, height: u32) {
@@ -271,7 +333,12 @@ impl Framebuffer {
             return;
         }
         let has_front = self.has_front;
-        *self = Framebuffer::new(w as u32, h as u32, self.has_depth);
+        let samples = self.take_samples();
+        *self = Framebuffer::with_buffers(w as u32, h as u32, self.has_depth, self.has_stencil);
+        // Samples counted before the resize still count.
+        for (c, n) in samples {
+            self.bands[0].samples.add(c, n);
+        }
         if has_front {
             self.copy_main_to_front();
         }
@@ -336,7 +403,10 @@ impl Framebuffer {
     /// Whether no clear is deferred (the slices the accessors return are what was drawn).
     fn settled(&self) -> bool {
         self.bands.iter().all(|b| {
-            b.deferred.color.cols == 0 && b.deferred.front.cols == 0 && b.deferred.depth.cols == 0
+            b.deferred.color.cols == 0
+                && b.deferred.front.cols == 0
+                && b.deferred.depth.cols == 0
+                && b.deferred.stencil.cols == 0
         })
     }
 
@@ -402,6 +472,63 @@ impl Framebuffer {
         }
         let (band, range) = self.row(y);
         &band.depth[range]
+    }
+
+    /// Row `y` of the stencil buffer (empty without one). Panics if outside.
+    pub fn stencil_row(&self, y: usize) -> &[u8] {
+        if !self.has_stencil {
+            return &[];
+        }
+        let (band, range) = self.row(y);
+        &band.stencil[range]
+    }
+
+    /// The stencil values of the rectangle at (x, y) (window coordinates, y up) of
+    /// `width` x `height` pixels, bottom row first, for glReadPixels(GL_STENCIL_INDEX):
+    /// None without a stencil buffer; pixels outside the framebuffer read as 0.
+    pub fn read_stencil(&self, x: i32, y: i32, width: u32, height: u32) -> Option<Vec<u8>> {
+        if !self.has_stencil {
+            return None;
+        }
+        let (w, h) = (width as usize, height as usize);
+        let mut out = vec![0; w * h];
+        for (r, dst) in out.chunks_exact_mut(w.max(1)).enumerate().take(h) {
+            let sy = y as i64 + r as i64;
+            if sy < 0 || sy >= self.height as i64 {
+                continue;
+            }
+            let row = self.stencil_row(sy as usize);
+            for (c, d) in dst.iter_mut().enumerate() {
+                let sx = x as i64 + c as i64;
+                if sx >= 0 && sx < self.width as i64 {
+                    *d = row[sx as usize];
+                }
+            }
+        }
+        Some(out)
+    }
+
+    /// The whole stencil buffer, bottom row first (a copy; empty without one).
+    pub fn stencil_values(&self) -> Vec<u8> {
+        debug_assert!(self.settled(), "pixels read with clears deferred");
+        self.bands
+            .iter()
+            .flat_map(|b| b.stencil.iter().copied())
+            .collect()
+    }
+
+    /// Row `y` of a color plane for writing (the main one when there is no front plane),
+    /// in a settled framebuffer (glAccum's GL_RETURN writes this way). Panics if outside.
+    pub fn plane_row_mut(&mut self, plane: Plane, y: usize) -> &mut [[u8; 4]] {
+        debug_assert!(self.settled(), "pixels written with clears deferred");
+        let plane = self.readable(plane);
+        let start = (y % BAND_ROWS) * self.width;
+        let band = &mut self.bands[y / BAND_ROWS];
+        let row = match plane {
+            Plane::Main => &mut band.color,
+            Plane::Front => &mut band.front,
+        };
+        &mut row[start..start + self.width]
     }
 
     /// The whole color buffer, bottom row first (a copy).
@@ -564,6 +691,8 @@ pub(crate) fn band_target(width: usize, height: usize, i: usize, b: &mut Band) -
         color: &mut b.color,
         other: &mut b.front,
         depth: &mut b.depth,
+        stencil: &mut b.stencil,
+        samples: &mut b.samples,
         deferred: &mut b.deferred,
         front_selected: false,
     }
@@ -585,6 +714,10 @@ pub struct Target<'a> {
     pub other: &'a mut [[u8; 4]],
     /// Depth of the rows (empty without a depth buffer).
     pub depth: &'a mut [u32],
+    /// Stencil values of the rows (empty without a stencil buffer).
+    pub stencil: &'a mut [u8],
+    /// The band's occlusion query counts.
+    pub samples: &'a mut SampleCounts,
     /// The band's clears not yet written: whatever draws must call
     /// [`Target::prepare`] for its pixels first.
     deferred: &'a mut DeferredClears,
@@ -615,8 +748,10 @@ impl Target<'_> {
     /// the row), so that those pixels can be drawn: the whole band's rows in them.
     #[inline]
     pub fn prepare(&mut self, x0: i32, x1: i32) {
-        let pending =
-            self.deferred.color.cols | self.deferred.front.cols | self.deferred.depth.cols;
+        let pending = self.deferred.color.cols
+            | self.deferred.front.cols
+            | self.deferred.depth.cols
+            | self.deferred.stencil.cols;
         if pending == 0 {
             return;
         }
@@ -649,6 +784,7 @@ impl Target<'_> {
         }
         // (Without a depth buffer there is no depth clear to write.)
         self.deferred.depth.write(self.depth, mask, width);
+        self.deferred.stencil.write(self.stencil, mask, width);
     }
 
     /// Clears the whole band's color to `rgba` in the plane `color` is, deferred.
@@ -667,5 +803,14 @@ impl Target<'_> {
             return;
         }
         self.deferred.depth = Deferred::whole(depth, self.width);
+    }
+
+    /// Clears the whole band's stencil to `value`, deferred (nothing without a stencil
+    /// buffer).
+    pub fn defer_stencil_clear(&mut self, value: u8) {
+        if self.stencil.is_empty() {
+            return;
+        }
+        self.deferred.stencil = Deferred::whole(value, self.width);
     }
 }

@@ -1227,6 +1227,23 @@ GLAPI void GLAPIENTRY glHint (GLenum target, GLenum mode);
 GLAPI void GLAPIENTRY glDrawBuffer (GLenum mode);
 GLAPI void GLAPIENTRY glReadBuffer (GLenum mode);
 
+/* Stencil, accumulation buffer, occlusion queries */
+GLAPI void GLAPIENTRY glStencilFunc (GLenum func, GLint ref, GLuint mask);
+GLAPI void GLAPIENTRY glStencilMask (GLuint mask);
+GLAPI void GLAPIENTRY glStencilOp (GLenum fail, GLenum zfail, GLenum zpass);
+GLAPI void GLAPIENTRY glClearStencil (GLint s);
+GLAPI void GLAPIENTRY glIndexMask (GLuint mask);
+GLAPI void GLAPIENTRY glClearAccum (GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
+GLAPI void GLAPIENTRY glAccum (GLenum op, GLfloat value);
+GLAPI void GLAPIENTRY glGenQueries (GLsizei n, GLuint *ids);
+GLAPI void GLAPIENTRY glDeleteQueries (GLsizei n, const GLuint *ids);
+GLAPI GLboolean GLAPIENTRY glIsQuery (GLuint id);
+GLAPI void GLAPIENTRY glBeginQuery (GLenum target, GLuint id);
+GLAPI void GLAPIENTRY glEndQuery (GLenum target);
+GLAPI void GLAPIENTRY glGetQueryiv (GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetQueryObjectiv (GLuint id, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetQueryObjectuiv (GLuint id, GLenum pname, GLuint *params);
+
 /* Lighting */
 GLAPI void GLAPIENTRY glLightf (GLenum light, GLenum pname, GLfloat param);
 GLAPI void GLAPIENTRY glLighti (GLenum light, GLenum pname, GLint param);

@@ -15,7 +15,6 @@ pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
         gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {
             "texture coordinate generation"
         }
-        gl::STENCIL_TEST => "the stencil test",
         gl::INDEX_LOGIC_OP => "color-index logic ops",
         gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => "antialiasing",
         gl::LINE_STIPPLE | gl::POLYGON_STIPPLE => "stippling",
@@ -28,7 +27,7 @@ pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
     })
 }
 
-fn compare_func(func: u32) -> GlResult<CompareFunc> {
+pub(super) fn compare_func(func: u32) -> GlResult<CompareFunc> {
     Ok(match func {
         gl::NEVER => CompareFunc::Never,
         gl::LESS => CompareFunc::Less,
@@ -163,6 +162,7 @@ impl Context {
             }
             gl::FOG => self.fog.enabled = on,
             gl::ALPHA_TEST => self.fragment.alpha_test = on,
+            gl::STENCIL_TEST => self.fragment.stencil.enabled = on,
             gl::BLEND => self.fragment.blend = on,
             gl::COLOR_LOGIC_OP => self.fragment.color_logic_op = on,
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0] = on,
@@ -213,6 +213,7 @@ impl Context {
             }
             gl::FOG => self.fog.enabled,
             gl::ALPHA_TEST => self.fragment.alpha_test,
+            gl::STENCIL_TEST => self.fragment.stencil.enabled,
             gl::BLEND => self.fragment.blend,
             gl::COLOR_LOGIC_OP => self.fragment.color_logic_op,
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0],

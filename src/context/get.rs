@@ -95,7 +95,7 @@ fn b(v: bool) -> GetValue {
     GetValue::Bool(vec![v])
 }
 
-fn compare_enum(c: CompareFunc) -> u32 {
+pub(super) fn compare_enum(c: CompareFunc) -> u32 {
     match c {
         CompareFunc::Never => gl::NEVER,
         CompareFunc::Less => gl::LESS,
@@ -281,11 +281,7 @@ impl Context {
             gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS => i(8),
             gl::ALPHA_BITS => i(if self.config.alpha { 8 } else { 0 }),
             gl::DEPTH_BITS => i(if self.render.has_depth() { 24 } else { 0 }),
-            gl::STENCIL_BITS | gl::INDEX_BITS | gl::AUX_BUFFERS => i(0),
-            gl::ACCUM_RED_BITS
-            | gl::ACCUM_GREEN_BITS
-            | gl::ACCUM_BLUE_BITS
-            | gl::ACCUM_ALPHA_BITS => i(0),
+            gl::INDEX_BITS | gl::AUX_BUFFERS => i(0),
             gl::SUBPIXEL_BITS => i(8),
             gl::RGBA_MODE => b(true),
             gl::INDEX_MODE | gl::STEREO => b(false),
@@ -293,6 +289,9 @@ impl Context {
             gl::DRAW_BUFFER => e(self.draw_buffer),
             gl::READ_BUFFER => e(self.read_buffer),
             _ => {
+                if let Some(v) = self.query_fragment_ops(pname) {
+                    return Ok(v);
+                }
                 if let Some(k) = HINT_TARGETS.iter().position(|&h| h == pname) {
                     return Ok(e(self.hints[k]));
                 }

@@ -9,6 +9,7 @@
 //! `matrix.rs`, `lighting.rs`, `enable.rs` (capabilities and fragment/raster state),
 //! `get.rs` (queries), `pixels.rs` (clear, readback, pixel storage).
 
+mod accum;
 mod begin_end;
 mod enable;
 mod fog;
@@ -16,6 +17,8 @@ mod get;
 mod lighting;
 mod matrix;
 mod pixels;
+mod query;
+mod stencil;
 
 pub use fog::fog_param_count;
 pub use get::GetValue;
@@ -46,6 +49,10 @@ pub struct ContextConfig {
     pub double_buffered: bool,
     /// Has destination alpha (`GLUT_ALPHA`); the buffer stores alpha either way.
     pub alpha: bool,
+    /// Has an 8-bit stencil buffer (`GLUT_STENCIL`).
+    pub stencil: bool,
+    /// Has an accumulation buffer (`GLUT_ACCUM`).
+    pub accum: bool,
 }
 
 impl ContextConfig {
@@ -57,6 +64,8 @@ impl ContextConfig {
             depth: true,
             double_buffered: true,
             alpha: false,
+            stencil: false,
+            accum: false,
         }
     }
 }
@@ -112,6 +121,12 @@ pub struct Context {
     pub(crate) read_plane: Plane,
     /// Where a double-buffered context's front buffer is.
     front: Front,
+    /// The accumulation buffer (`GLUT_ACCUM`), when the context has one.
+    pub(crate) accum: Option<crate::fragment::accum::AccumBuffer>,
+    /// `GL_ACCUM_CLEAR_VALUE`, clamped to [-1, 1].
+    pub(crate) accum_clear: [f32; 4],
+    /// Occlusion query objects (GL 1.5 section 4.1.6).
+    pub(crate) queries: query::Queries,
 }
 
 /// Where the front buffer of a double-buffered context is. A context that never selects
@@ -156,7 +171,13 @@ impl Context {
                 edge: true,
                 fog_coord: 0.0,
             },
-            render: Renderer::new(w, h, config.depth, crate::raster::scene::default_threads()),
+            render: Renderer::with_buffers(
+                w,
+                h,
+                config.depth,
+                config.stencil,
+                crate::raster::scene::default_threads(),
+            ),
             assembler: None,
             pending: Vec::with_capacity(VERTEX_BATCH),
             processed: Vec::with_capacity(VERTEX_BATCH),
@@ -169,6 +190,9 @@ impl Context {
             read_buffer: buffer,
             read_plane: Plane::Main,
             front: Front::Shared { swapped_at: None },
+            accum: Context::new_accum_buffer(&config),
+            accum_clear: [0.0; 4],
+            queries: query::Queries::default(),
         }
     }
 
@@ -311,6 +335,15 @@ impl Context {
         self.config.width = width.max(1);
         self.config.height = height.max(1);
         self.render.resize(width, height);
+        // The accumulation buffer follows (its contents become undefined: zero).
+        if let Some(a) = &self.accum
+            && a.size() != (self.render.width(), self.render.height())
+        {
+            self.accum = Some(crate::fragment::accum::AccumBuffer::new(
+                self.render.width(),
+                self.render.height(),
+            ));
+        }
         // Both buffers are black now: a front plane kept stays (exact), or the front is
         // as before any swap.
         self.front = match self.front {
@@ -374,6 +407,7 @@ impl Context {
             size: (self.render.width(), self.render.height()),
             depth: self.render.has_depth(),
             alpha: self.config.alpha,
+            stencil: self.render.has_stencil(),
         };
         self.derived.validate(
             &self.transform,
@@ -407,5 +441,7 @@ impl Context {
 
 #[cfg(test)]
 mod buffer_tests;
+#[cfg(test)]
+mod fragops_tests;
 #[cfg(test)]
 mod tests;

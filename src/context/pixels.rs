@@ -242,6 +242,12 @@ impl Context {
             .then(|| fragment::to_unorm8x4(glam::Vec4::from_array(self.fragment.clear_color)));
         let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.render.has_depth())
             .then(|| fragment::to_depth24(self.fragment.clear_depth));
+        if mask & gl::ACCUM_BUFFER_BIT != 0 {
+            self.clear_accum_buffer();
+        }
+        if mask & gl::STENCIL_BUFFER_BIT != 0 {
+            self.record_stencil_clear();
+        }
         if color.is_none() && depth.is_none() {
             return Ok(());
         }

@@ -426,6 +426,7 @@ fn polygon_offset_moves_fill_depth_by_slope_and_units() {
             depth: true,
             double_buffered: false,
             alpha: false,
+            ..ContextConfig::new(64, 4)
         });
         c.ortho(0.0, 64.0, 0.0, 4.0, 0.0, -1.0).unwrap(); // window z = eye z
         c.enable(gl::DEPTH_TEST).unwrap();
@@ -567,6 +568,7 @@ fn fragments_failing_the_alpha_test_write_no_depth() {
         depth: true,
         double_buffered: false,
         alpha: false,
+        ..ContextConfig::new(8, 8)
     });
     c.ortho(0.0, 8.0, 0.0, 8.0, -1.0, 1.0).unwrap();
     c.enable(gl::DEPTH_TEST).unwrap();

@@ -31,8 +31,8 @@
 //!   Depth: as Mesa decides (a depth buffer for depthBits >= 16, or any depthBits > 0 with
 //!   stencilBits > 0; OSMesaCreateContext asks for 24 and 8, OSMesaCreateContextAttribs for
 //!   none by default), always 24 bits (Mesa's is 16 bits for 16 <= depthBits < 24 without
-//!   stencil). softgl has no stencil or accumulation buffer yet: GL_STENCIL_BITS is 0
-//!   whatever was asked for.
+//!   stencil). Stencil: 8 bits for any stencilBits > 0 (as Mesa); an accumulation buffer
+//!   (16 bits a channel, as Mesa's) for any accumBits > 0.
 //! - OSMesaGetDepthBuffer gives, as Mesa's does, a copy of the depth buffer made at that
 //!   first call and refreshed at every later copy of the frame: 4 bytes a value, the depth
 //!   in the low 24 bits (the high byte 0), bottom row first whatever OSMESA_Y_UP says.
@@ -357,6 +357,7 @@ struct Request {
     format: u32,
     depth_bits: c_int,
     stencil_bits: c_int,
+    accum_bits: c_int,
 }
 
 fn create(req: Request, sharelist: OSMesaContext) -> Result<usize, String> {
@@ -383,6 +384,10 @@ fn create(req: Request, sharelist: OSMesaContext) -> Result<usize, String> {
         depth: has_depth,
         double_buffered: false,
         alpha: matches!(req.format, OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB),
+        // 8 bits for any stencilBits > 0, as Mesa; an accumulation buffer for any
+        // accumBits > 0.
+        stencil: req.stencil_bits > 0,
+        accum: req.accum_bits > 0,
     });
     contexts().insert(
         id,
@@ -418,6 +423,7 @@ fn parse_attribs(list: *const c_int) -> Result<Request, String> {
         format: OSMESA_RGBA,
         depth_bits: 0,
         stencil_bits: 0,
+        accum_bits: 0,
     };
     let (mut accum, mut profile, mut major, mut minor) = (0, OSMESA_COMPAT_PROFILE, 1, 0);
     let mut i = 0;
@@ -445,6 +451,7 @@ fn parse_attribs(list: *const c_int) -> Result<Request, String> {
     if accum < 0 {
         return Err(format!("negative accumulation bits ({accum})"));
     }
+    req.accum_bits = accum;
     match profile {
         OSMESA_COMPAT_PROFILE => {}
         OSMESA_CORE_PROFILE => {
@@ -579,12 +586,13 @@ entry! {
     /// or COLOR_INDEX, which no buffer can be bound to), as OSMesaCreateContextExt with 24
     /// depth bits and 8 stencil bits (as Mesa). NULL (with a message) for a bad format.
     fn OSMesaCreateContext(format: u32, sharelist: OSMesaContext) -> OSMesaContext {
-        let req = Request { format, depth_bits: 24, stencil_bits: 8 };
+        let req = Request { format, depth_bits: 24, stencil_bits: 8, accum_bits: 0 };
         create_reporting("OSMesaCreateContext", Ok(req), sharelist)
     }
 
     /// Creates a context with a depth buffer if `depth_bits` >= 16, or > 0 with
-    /// `stencil_bits` > 0 (24 bits either way); no stencil or accumulation buffer.
+    /// `stencil_bits` > 0 (24 bits either way), an 8-bit stencil buffer if `stencil_bits`
+    /// > 0, an accumulation buffer if `accum_bits` > 0.
     fn OSMesaCreateContextExt(
         format: u32,
         depth_bits: c_int,
@@ -595,7 +603,7 @@ entry! {
         let req = if accum_bits < 0 {
             Err(format!("negative accumulation bits ({accum_bits})"))
         } else {
-            Ok(Request { format, depth_bits, stencil_bits })
+            Ok(Request { format, depth_bits, stencil_bits, accum_bits })
         };
         create_reporting("OSMesaCreateContextExt", req, sharelist)
     }

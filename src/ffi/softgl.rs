@@ -171,6 +171,8 @@ fn create(width: c_int, height: c_int, flags: c_uint) -> Result<usize, String> {
         depth: flags & SOFTGL_DEPTH != 0,
         double_buffered: flags & SOFTGL_DOUBLE != 0,
         alpha: flags & SOFTGL_ALPHA != 0,
+        stencil: false,
+        accum: false,
     }))
 }
 

@@ -1,7 +1,11 @@
 //! Per-fragment operations (GL 1.5 chapter 4, in order): scissor (folded into the raster
-//! bounds), the alpha test, the depth test, then blending or the logic op and the masked
+//! bounds), the alpha test, the stencil test ([`stencil`]), the depth test (counted for
+//! an active occlusion query), then blending or the logic op and the masked
 //! write of the color, after the color sum's clamp. Which of them run is decided once per
 //! state change ([`RasterOps`]); fragments that need none take the rasterizer's fast spans.
+
+pub mod accum;
+pub mod stencil;
 
 use glam::Vec4;
 
@@ -116,10 +120,27 @@ pub fn fragment(
     if !alpha_passes(ops, color.w) {
         return;
     }
-    if ops.depth_test && !depth_test(fb, ops, idx, to_depth24(z)) {
+    if !tests_pass(fb, ops, idx, || to_depth24(z)) {
         return;
     }
     write_fragment(fb, ops, idx, color);
+}
+
+/// The stencil and depth tests of pixel `idx` for a fragment of depth `z()`, with their
+/// buffer updates, and the count of an active occlusion query: true when the fragment
+/// survives. (Nothing to do, and true, when none of them is on.)
+#[inline(always)]
+pub fn tests_pass(fb: &mut Target, ops: &RasterOps, idx: usize, z: impl FnOnce() -> u32) -> bool {
+    if !ops.depth_test && ops.stencil.is_none() && ops.sample_counter == 0 {
+        return true;
+    }
+    if !stencil::stencil_depth_test(fb, ops, idx, z()) {
+        return false;
+    }
+    if ops.sample_counter != 0 {
+        fb.samples.add(ops.sample_counter, 1);
+    }
+    true
 }
 
 /// Fog (GL 1.5 section 3.10): the color's RGB blended towards the fog color by the fog

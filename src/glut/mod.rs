@@ -692,6 +692,8 @@ impl<W: WindowCallbacks> Glut<W> {
             depth: mode & GLUT_DEPTH != 0,
             double_buffered: mode & GLUT_DOUBLE != 0,
             alpha: mode & GLUT_ALPHA != 0,
+            stencil: mode & GLUT_STENCIL != 0,
+            accum: mode & GLUT_ACCUM != 0,
         };
         self.windows.push(Some(Window {
             id,

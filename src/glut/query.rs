@@ -29,7 +29,13 @@ impl<W: WindowCallbacks> Glut<W> {
                     24
                 }
             }
-            get::WINDOW_STENCIL_SIZE => 0,
+            get::WINDOW_STENCIL_SIZE => {
+                if w.is_some() && mode & GLUT_STENCIL != 0 {
+                    8
+                } else {
+                    0
+                }
+            }
             get::WINDOW_DEPTH_SIZE => {
                 if w.is_some() && mode & GLUT_DEPTH != 0 {
                     24
@@ -47,7 +53,13 @@ impl<W: WindowCallbacks> Glut<W> {
                     0
                 }
             }
-            get::WINDOW_ACCUM_RED_SIZE..=get::WINDOW_ACCUM_ALPHA_SIZE => 0,
+            get::WINDOW_ACCUM_RED_SIZE..=get::WINDOW_ACCUM_ALPHA_SIZE => {
+                if w.is_some() && mode & GLUT_ACCUM != 0 {
+                    16
+                } else {
+                    0
+                }
+            }
             get::WINDOW_DOUBLEBUFFER => {
                 if w.is_some() {
                     bit(GLUT_DOUBLE)
@@ -68,10 +80,9 @@ impl<W: WindowCallbacks> Glut<W> {
             get::MENU_NUM_ITEMS => self
                 .menu(self.current_menu)
                 .map_or(0, |m| m.items.len() as i32),
-            get::DISPLAY_MODE_POSSIBLE => i32::from(
-                mode & (GLUT_INDEX | GLUT_STENCIL | GLUT_ACCUM | GLUT_STEREO | GLUT_MULTISAMPLE)
-                    == 0,
-            ),
+            get::DISPLAY_MODE_POSSIBLE => {
+                i32::from(mode & (GLUT_INDEX | GLUT_STEREO | GLUT_MULTISAMPLE) == 0)
+            }
             get::INIT_WINDOW_X => self.init_pos.0,
             get::INIT_WINDOW_Y => self.init_pos.1,
             get::INIT_WINDOW_WIDTH => self.init_size.0,

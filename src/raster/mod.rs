@@ -59,6 +59,12 @@ pub struct RasterOps {
     pub logic_op: Option<LogicOp>,
     /// Fog, when on: applied to each fragment's color from its fog coordinate.
     pub fog: Option<Fog>,
+    /// The stencil test, when it runs (enabled and a stencil buffer exists).
+    pub stencil: Option<crate::fragment::stencil::Stencil>,
+    /// The occlusion query counter fragments passing the depth and stencil tests add to
+    /// (0: no query is active). A number, so that the ops stay `Copy`: each band counts
+    /// into its own table ([`crate::framebuffer::SampleCounts`]).
+    pub sample_counter: u32,
     /// Which validate step made these ops (0: made elsewhere). Two ops of the same
     /// non-zero generation are equal, which saves the scene comparing them field by field
     /// for every primitive ([`RasterOps::same_as`]); a changed copy must set it to 0.
@@ -108,7 +114,8 @@ impl RasterOps {
     }
 
     /// Whether fragments need the general per-fragment path: a color mask, both color
-    /// planes, the alpha test, blending or a logic op.
+    /// planes, the alpha test, the stencil test, an occlusion query, blending or a logic
+    /// op.
     #[inline]
     pub fn needs_general_fragments(&self) -> bool {
         self.color_mask != [true; 4]
@@ -117,6 +124,8 @@ impl RasterOps {
             || self.alpha_test.is_some()
             || self.blend.is_some()
             || self.logic_op.is_some()
+            || self.stencil.is_some()
+            || self.sample_counter != 0
     }
 }
 
@@ -145,6 +154,8 @@ impl Default for RasterOps {
             blend: None,
             logic_op: None,
             fog: None,
+            stencil: None,
+            sample_counter: 0,
             generation: 0,
         }
     }

@@ -44,6 +44,13 @@ pub enum Command {
         /// The 24-bit clear depth, if the depth buffer is cleared.
         depth: Option<u32>,
     },
+    /// A clear of the stencil values in the bounds of its ops, through a write mask.
+    ClearStencil {
+        /// The clear value.
+        value: u8,
+        /// The bits written.
+        mask: u8,
+    },
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -219,6 +226,7 @@ pub struct Renderer {
     width: u32,
     height: u32,
     has_depth: bool,
+    has_stencil: bool,
     /// None while the worker has it.
     fb: Option<Framebuffer>,
     scene: Scene,
@@ -401,12 +409,24 @@ struct Worker {
 impl Renderer {
     /// A framebuffer of the given size, drawn by `threads` threads (1: all on the caller's).
     pub fn new(width: u32, height: u32, has_depth: bool, threads: usize) -> Renderer {
-        let fb = Framebuffer::new(width, height, has_depth);
+        Renderer::with_buffers(width, height, has_depth, false, threads)
+    }
+
+    /// [`Renderer::new`] with a stencil buffer when `has_stencil`.
+    pub fn with_buffers(
+        width: u32,
+        height: u32,
+        has_depth: bool,
+        has_stencil: bool,
+        threads: usize,
+    ) -> Renderer {
+        let fb = Framebuffer::with_buffers(width, height, has_depth, has_stencil);
         let threads = threads.max(1);
         Renderer {
             width: fb.width(),
             height: fb.height(),
             has_depth,
+            has_stencil,
             scene: Scene::new(fb.height(), threads),
             fb: Some(fb),
             spare: Vec::new(),
@@ -434,6 +454,11 @@ impl Renderer {
         self.has_depth
     }
 
+    /// Whether there is a stencil buffer.
+    pub fn has_stencil(&self) -> bool {
+        self.has_stencil
+    }
+
     /// The number of rasterizing threads.
     pub fn threads(&self) -> usize {
         self.threads
@@ -457,6 +482,12 @@ impl Renderer {
     /// context makes its front buffer exactly from the back only then).
     pub fn recorded(&self) -> u64 {
         self.recorded
+    }
+
+    /// Counts a change of the pixels made outside the recorded commands (glAccum's
+    /// GL_RETURN writes the synced framebuffer): [`Renderer::recorded`] changes.
+    pub fn mark_drawn(&mut self) {
+        self.recorded += 1;
     }
 
     /// Records a command (see [`Scene::push`]); a full scene goes to the worker first.
@@ -561,7 +592,12 @@ impl Renderer {
         self.worker = None;
         if self.fb.is_none() {
             eprintln!("softgl: internal error: the rasterizer thread stopped; the frame is lost");
-            self.fb = Some(Framebuffer::new(self.width, self.height, self.has_depth));
+            self.fb = Some(Framebuffer::with_buffers(
+                self.width,
+                self.height,
+                self.has_depth,
+                self.has_stencil,
+            ));
         }
     }
 
@@ -594,9 +630,9 @@ impl Renderer {
     pub(crate) fn drawn(&mut self) -> &mut Framebuffer {
         self.wait();
         self.limit = first_scene(self.threads);
-        let fb = self
-            .fb
-            .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.has_depth));
+        let fb = self.fb.get_or_insert_with(|| {
+            Framebuffer::with_buffers(self.width, self.height, self.has_depth, self.has_stencil)
+        });
         self.scene.draw(fb);
         fb
     }
@@ -843,6 +879,7 @@ fn run_band(t: &mut Target, bin: &[u32], entries: &[Entry], ops: &[RasterOps]) {
                 }
             }
             Command::Clear { color, depth } => fragment::clear(t, o, *color, *depth),
+            Command::ClearStencil { value, mask } => fragment::stencil::clear(t, o, *value, *mask),
         }
     }
 }
@@ -864,7 +901,7 @@ fn x_extent(command: &Command, o: &RasterOps) -> Option<(i32, i32)> {
             o.line_width * 0.5 + 1.0,
         ),
         Command::Point(v) => (v.x, v.x, o.point_size * 0.5 + 1.0),
-        Command::Clear { .. } => return None,
+        Command::Clear { .. } | Command::ClearStencil { .. } => return None,
     };
     // `as` saturates (NaN becomes 0: such primitives are not drawn at all).
     let x0 = ((lo - margin) as i32).max(o.bounds[0]);

@@ -566,7 +566,7 @@ fn span_general<const PERSP: bool>(
         if !fragment::alpha_passes(ops, color.w) {
             continue;
         }
-        if ops.depth_test && !fragment::depth_test(fb, ops, idx, z) {
+        if !fragment::tests_pass(fb, ops, idx, || z) {
             continue;
         }
         fragment::write_fragment(fb, ops, idx, color);

@@ -122,6 +122,8 @@ pub struct Surface {
     pub depth: bool,
     /// Destination alpha.
     pub alpha: bool,
+    /// A stencil buffer.
+    pub stencil: bool,
 }
 
 impl Derived {
@@ -139,6 +141,7 @@ impl Derived {
             size: fb_size,
             depth: has_depth,
             alpha: has_alpha,
+            stencil: has_stencil,
         } = surface;
         if !self.dirty {
             return;
@@ -261,6 +264,17 @@ impl Derived {
                 end: fog.end,
                 color: [fog.color[0], fog.color[1], fog.color[2]],
             }),
+            stencil: (fragment.stencil.enabled && has_stencil).then(|| {
+                let s = &fragment.stencil;
+                crate::fragment::stencil::Stencil {
+                    func: s.func,
+                    reference: s.clamped_reference(),
+                    value_mask: s.value_mask as u8,
+                    write_mask: s.write_mask as u8,
+                    ops: s.ops,
+                }
+            }),
+            sample_counter: fragment.sample_counter,
             generation: next_generation(),
         };
     }

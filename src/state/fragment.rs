@@ -225,6 +225,10 @@ pub struct FragmentState {
     pub clear_depth: f64,
     /// The color planes `GL_DRAW_BUFFER` selects (None: `GL_NONE`, no color is written).
     pub draw_planes: Option<DrawPlanes>,
+    /// The stencil test and clear value.
+    pub stencil: super::stencil::StencilState,
+    /// The counter of the active occlusion query (`GL_SAMPLES_PASSED`), 0 when none is.
+    pub sample_counter: u32,
 }
 
 impl FragmentState {
@@ -256,6 +260,8 @@ impl FragmentState {
             clear_color: [0.0; 4],
             clear_depth: 1.0,
             draw_planes: Some(DrawPlanes::Main),
+            stencil: super::stencil::StencilState::default(),
+            sample_counter: 0,
         }
     }
 }

@@ -10,6 +10,7 @@ pub mod fragment;
 pub mod lighting;
 pub mod pixel;
 pub mod raster;
+pub mod stencil;
 pub mod transform;
 
 pub use fog::FogState;

@@ -423,6 +423,7 @@ mod tests {
                 size: (1, 1),
                 depth: true,
                 alpha: false,
+                stencil: false,
             },
         );
         derived.lighting.expect("lighting on")
