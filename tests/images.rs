@@ -30,6 +30,7 @@ const TESTED_ELSEWHERE: &[&str] = &["animated", "interactive"];
 
 /// Every other program in `c_examples/` (checked by `every_example_has_a_test_and_a_reference`).
 const EXAMPLES: &[&str] = &[
+    "accum",
     "aligned",
     "attribute_forms",
     "blending",
@@ -47,11 +48,13 @@ const EXAMPLES: &[&str] = &[
     "local_viewer_separate_specular",
     "matrix_stack",
     "normalize",
+    "occlusion",
     "polygon_offset",
     "primitives",
     "scissor_colormask",
     "single_buffer",
     "spot_attenuation",
+    "stencil",
     "two_sided",
     "wire_shapes",
 ];
@@ -191,6 +194,7 @@ mod ours {
         depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
         scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        stencil, accum, occlusion,
     );
 }
 
@@ -201,6 +205,7 @@ mod system_headers {
         depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
         scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        stencil, accum, occlusion,
     );
 }
 

@@ -85,6 +85,12 @@ fi
 export LIBGL_ALWAYS_SOFTWARE=1
 export GALLIUM_DRIVER="$driver"
 unset MESA_GL_VERSION_OVERRIDE || true
+# GL 1.x has no sRGB framebuffers. Mesa makes the window's color buffer sRGB-capable when
+# it offers GL_*_framebuffer_sRGB, and its glAccum then converts what it reads and writes
+# (decoding from sRGB, encoding GL_RETURN's colours) even with GL_FRAMEBUFFER_SRGB
+# disabled; without the extensions the buffer is plain RGB, as the GL 1.5 spec's.
+# (Nothing else drawn depends on it: every other reference is the same either way.)
+export MESA_EXTENSION_OVERRIDE="-GL_EXT_framebuffer_sRGB -GL_ARB_framebuffer_sRGB"
 
 fail=0
 for n in "${names[@]}"; do
