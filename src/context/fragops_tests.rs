@@ -374,3 +374,37 @@ fn query_errors() {
     c.validate();
     assert!(!c.derived.ops.needs_general_fragments());
 }
+
+#[test]
+fn read_pixels_of_stencil_indices() {
+    let mut c = ctx(true, false);
+    c.clear_stencil(0xC8).unwrap();
+    c.clear(gl::STENCIL_BUFFER_BIT).unwrap();
+    c.enable(gl::STENCIL_TEST).unwrap();
+    c.stencil_func(gl::ALWAYS, 7, 0xFF).unwrap();
+    c.stencil_op(gl::KEEP, gl::KEEP, gl::REPLACE).unwrap();
+    c.rect(1.0, 0.0, 2.0, 1.0).unwrap(); // pixel (1, 0): 7
+    let mut ub = [0u8; 3];
+    c.read_pixels(0, 0, 3, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &mut ub)
+        .unwrap();
+    assert_eq!(ub, [0xC8, 7, 0xC8]);
+    let mut f = [0u8; 8];
+    c.read_pixels(0, 0, 2, 1, gl::STENCIL_INDEX, gl::FLOAT, &mut f)
+        .unwrap();
+    assert_eq!(f32::from_ne_bytes(f[..4].try_into().unwrap()), 200.0);
+    assert_eq!(f32::from_ne_bytes(f[4..].try_into().unwrap()), 7.0);
+    let mut us = [0u8; 4];
+    c.read_pixels(0, 0, 2, 1, gl::STENCIL_INDEX, gl::UNSIGNED_SHORT, &mut us)
+        .unwrap();
+    assert_eq!(us, [200u16.to_ne_bytes(), 7u16.to_ne_bytes()].concat()[..]);
+    let mut b = [0u8; 1];
+    c.read_pixels(0, 0, 1, 1, gl::STENCIL_INDEX, gl::BYTE, &mut b)
+        .unwrap();
+    assert_eq!(b, [0x48]); // 0xC8's low 7 bits
+    // Without a stencil buffer: GL_INVALID_OPERATION.
+    let mut none = ctx(false, false);
+    assert_eq!(
+        none.read_pixels(0, 0, 1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &mut b),
+        Err(GlError::InvalidOperation)
+    );
+}

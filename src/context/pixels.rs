@@ -15,6 +15,8 @@ enum Source {
     Color(&'static [usize]),
     /// Depth.
     Depth,
+    /// Stencil indices (integers, not normalized).
+    Stencil,
 }
 
 fn source(format: u32) -> GlResult<Source> {
@@ -30,8 +32,9 @@ fn source(format: u32) -> GlResult<Source> {
         gl::LUMINANCE => Source::Color(&[4]),
         gl::LUMINANCE_ALPHA => Source::Color(&[4, 3]),
         gl::DEPTH_COMPONENT => Source::Depth,
-        // Valid formats this context cannot read: no stencil buffer, no color index mode.
-        gl::STENCIL_INDEX | gl::COLOR_INDEX => return Err(GlError::InvalidOperation),
+        gl::STENCIL_INDEX => Source::Stencil,
+        // A valid format this context cannot read: no color index mode.
+        gl::COLOR_INDEX => return Err(GlError::InvalidOperation),
         _ => return Err(GlError::InvalidEnum),
     })
 }
@@ -74,7 +77,7 @@ impl Context {
         }
         let components = match src {
             Source::Color(c) => c.len(),
-            Source::Depth => 1,
+            Source::Depth | Source::Stencil => 1,
         };
         let p = &self.pack;
         let row_len = if p.row_length > 0 {
@@ -138,7 +141,9 @@ impl Context {
     ) -> GlResult {
         self.outside_begin_end()?;
         let (src, l) = self.pack_layout(width, height, format, ty)?;
-        if src == Source::Depth && !self.render.has_depth() {
+        if src == Source::Depth && !self.render.has_depth()
+            || src == Source::Stencil && !self.render.has_stencil()
+        {
             return Err(GlError::InvalidOperation);
         }
         if out.len() < l.total {
@@ -174,6 +179,11 @@ impl Context {
                     }
                     Source::Depth => {
                         values[0] = fb.depth_row(sy as usize)[sx as usize] as f64 / DEPTH_MAX as f64
+                    }
+                    Source::Stencil => {
+                        let s = fb.stencil_row(sy as usize)[sx as usize];
+                        write_index(&mut out[base..base + l.size], ty, s, swap);
+                        continue;
                     }
                 }
                 for (i, &v) in values[..l.components].iter().enumerate() {
@@ -263,6 +273,24 @@ impl Context {
             .record(Command::Clear { color, depth }, &ops, 0.0, h);
         Ok(())
     }
+}
+
+/// Stores a stencil index as type `ty`: the integer itself (as Mesa packs it: into
+/// GL_BYTE only its low 7 bits), not a normalized value.
+fn write_index(dst: &mut [u8], ty: u32, s: u8, swap: bool) {
+    let mut bytes: [u8; 4] = [0; 4];
+    let n = dst.len();
+    match ty {
+        gl::UNSIGNED_BYTE => bytes[0] = s,
+        gl::BYTE => bytes[0] = s & 0x7F,
+        gl::UNSIGNED_SHORT | gl::SHORT => bytes[..2].copy_from_slice(&u16::from(s).to_ne_bytes()),
+        gl::UNSIGNED_INT | gl::INT => bytes.copy_from_slice(&u32::from(s).to_ne_bytes()),
+        _ => bytes.copy_from_slice(&f32::from(s).to_ne_bytes()),
+    }
+    if swap {
+        bytes[..n].reverse();
+    }
+    dst.copy_from_slice(&bytes[..n]);
 }
 
 /// Converts a value in [0, 1] to a component of type `ty` (spec table 4.7) and stores it.
