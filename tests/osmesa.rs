@@ -45,8 +45,7 @@
 //! - Mesa crashes on a NULL context in OSMesaGetDepthBuffer / GetColorBuffer / Postprocess,
 //!   on OSMesaPixelStore and most of OSMesaGetIntegerv with no current context, and on
 //!   OSMesaGetDepthBuffer before the first OSMesaMakeCurrent; softgl fails with a message.
-//! - Not deviations of Mesa's but softgl's limits: no stencil buffer (GL_STENCIL_BITS 0
-//!   where Mesa has 8); always a 24-bit depth buffer (Mesa's is 16-bit, 2 bytes a value, for
+//! - Not deviations of Mesa's but softgl's limits: always a 24-bit depth buffer (Mesa's is 16-bit, 2 bytes a value, for
 //!   16 <= depthBits < 24 without stencil); OpenGL 1.1 (a core profile or version above 1.1
 //!   is refused; Mesa gives up to 4.5).
 mod common;
@@ -401,15 +400,6 @@ const DEVIATIONS: &[(&str, &str, &str, &str)] = &[
         "0",
         "1",
         "gallium OSMesa refuses the BGR its header lists",
-    ),
-    ("ext_8_8_stencil_bits", "8", "0", "no stencil buffer yet"),
-    ("ext_24_8_stencil_bits", "8", "0", "no stencil buffer yet"),
-    ("ext_0_8_stencil_bits", "8", "0", "no stencil buffer yet"),
-    (
-        "stencil_bits",
-        "8 -7 -7 -7",
-        "0 -7 -7 -7",
-        "no stencil buffer yet",
     ),
     (
         "ext_16_0_depth_bits",
