@@ -36,7 +36,8 @@ fn stencil_op_enum(op: StencilOp) -> u32 {
 
 impl Context {
     /// `glStencilFunc`: GL_INVALID_ENUM for a bad function. The reference is kept as given
-    /// and clamped to [0, 255] where it is used (and queried).
+    /// and clamped to [0, 2^s - 1] where it is used (and queried): [0, 255], or 0 without
+    /// a stencil buffer.
     pub fn stencil_func(&mut self, func: u32, reference: i32, mask: u32) -> GlResult {
         self.outside_begin_end()?;
         let func = super::enable::compare_func(func)?;
@@ -80,7 +81,12 @@ impl Context {
         Some(match pname {
             gl::STENCIL_TEST => GetValue::Bool(vec![s.enabled]),
             gl::STENCIL_FUNC => int(super::get::compare_enum(s.func) as i64),
-            gl::STENCIL_REF => int(s.clamped_reference() as i64),
+            // Clamped to [0, 2^s - 1]: 0 without a stencil buffer.
+            gl::STENCIL_REF => int(if self.render.has_stencil() {
+                s.clamped_reference() as i64
+            } else {
+                0
+            }),
             // Masks as set (Mesa returns the 32 bits given, ~0 as -1).
             gl::STENCIL_VALUE_MASK => int(s.value_mask as i32 as i64),
             gl::STENCIL_WRITEMASK => int(s.write_mask as i32 as i64),

@@ -500,6 +500,70 @@ static void check_pixels(void)
     EXPECT_ERR(GL_NO_ERROR);
 }
 
+#ifndef GL_SAMPLES_PASSED
+#define GL_SAMPLES_PASSED 0x8914
+#endif
+
+/* The stencil test, glAccum and occlusion queries (the window has neither a stencil nor
+   an accumulation buffer: their state is still kept and checked). */
+static void check_fragment_ops(void)
+{
+    GLuint q = 0;
+    GLint v = -7;
+    glStencilFunc(GL_GREATER, 3, 0x3F);
+    glStencilOp(GL_INCR_WRAP, GL_DECR_WRAP, GL_INVERT);
+    EXPECT_ERR(GL_NO_ERROR);
+    glStencilFunc(BAD, 5, 0xFF);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glStencilFunc(GL_KEEP, 5, 0xFF);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glStencilOp(BAD, GL_KEEP, GL_KEEP);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glStencilOp(GL_KEEP, GL_LESS, GL_KEEP);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_ADD);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    CHECK_INT(geti(GL_STENCIL_FUNC), GL_GREATER);
+    CHECK_INT(geti(GL_STENCIL_REF), 0); /* clamped to the 0 bits there are */
+    CHECK_INT(geti(GL_STENCIL_VALUE_MASK), 0x3F);
+    CHECK_INT(geti(GL_STENCIL_FAIL), GL_INCR_WRAP);
+    CHECK_INT(geti(GL_STENCIL_PASS_DEPTH_FAIL), GL_DECR_WRAP);
+    CHECK_INT(geti(GL_STENCIL_PASS_DEPTH_PASS), GL_INVERT);
+    glStencilFunc(GL_ALWAYS, 0, ~0u);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+
+    glAccum(BAD, 1.0f); /* the op is checked first */
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glAccum(GL_LOAD, 1.0f); /* no accumulation buffer */
+    EXPECT_ERR(GL_INVALID_OPERATION);
+
+    glGenQueries(1, &q);
+    glBeginQuery(BAD, q);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    CHECK(!glIsQuery(q));
+    glBeginQuery(GL_SAMPLES_PASSED, q);
+    EXPECT_ERR(GL_NO_ERROR);
+    glEndQuery(GL_TEXTURE_2D);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glGetQueryiv(GL_SAMPLES_PASSED, BAD, &v);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glGetQueryiv(BAD, GL_CURRENT_QUERY, &v);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    CHECK_INT(v, -7);
+    glGetQueryiv(GL_SAMPLES_PASSED, GL_CURRENT_QUERY, &v);
+    CHECK_INT(v, (GLint)q);
+    glEndQuery(GL_SAMPLES_PASSED);
+    EXPECT_ERR(GL_NO_ERROR);
+    v = -7;
+    glGetQueryObjectiv(q, BAD, &v);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    CHECK_INT(v, -7);
+    glGetQueryObjectiv(q, GL_QUERY_RESULT, &v);
+    CHECK_INT(v, 0);
+    glDeleteQueries(1, &q);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
 int main(int argc, char **argv)
 {
     open_window(argc, argv, 64, 64);
@@ -515,6 +579,7 @@ int main(int argc, char **argv)
     check_material();
     check_get();
     check_pixels();
+    check_fragment_ops();
     EXPECT_ERR(GL_NO_ERROR);
     return finish();
 }

@@ -355,6 +355,24 @@ static void check_stack(GLenum mode, GLenum depth_name, GLenum max_name, GLenum 
     (void)what;
 }
 
+/* Negative counts for the query name functions: GL_INVALID_VALUE, nothing written. */
+static void check_queries(void)
+{
+    GLuint q[2] = {77, 77};
+    glGenQueries(-1, q);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    CHECK_INT(q[0], 77);
+    glGenQueries(2, q);
+    EXPECT_ERR(GL_NO_ERROR);
+    CHECK(q[0] != 0 && q[1] != 0 && q[0] != q[1]);
+    glDeleteQueries(-1, q);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glBeginQuery(0x8914 /* GL_SAMPLES_PASSED */, 0); /* id 0 */
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glDeleteQueries(2, q);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
 int main(int argc, char **argv)
 {
     open_window(argc, argv, 64, 64);
@@ -368,6 +386,7 @@ int main(int argc, char **argv)
     check_clear();
     check_pixel_store();
     check_clamped();
+    check_queries();
     /* GL 1.5 table 6.31: at least 32 modelview, 2 projection and 2 texture matrices. */
     check_stack(GL_MODELVIEW, GL_MODELVIEW_STACK_DEPTH, GL_MAX_MODELVIEW_STACK_DEPTH,
                 GL_MODELVIEW_MATRIX, 32);
