@@ -1336,4 +1336,38 @@ mod tests {
             })
         );
     }
+
+    #[test]
+    fn stencil_and_accum_modes_give_the_window_those_buffers() {
+        let mut g: Glut<Cb> = Glut {
+            init_mode: GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL | GLUT_ACCUM,
+            ..Glut::default()
+        };
+        assert_eq!(g.get(get::DISPLAY_MODE_POSSIBLE), Some(1));
+        let (id, mut ctx) = g.create_window("t").unwrap();
+        g.current = id;
+        assert_eq!(g.get(get::WINDOW_STENCIL_SIZE), Some(8));
+        assert_eq!(g.get(get::WINDOW_ACCUM_RED_SIZE), Some(16));
+        assert_eq!(g.get(get::WINDOW_ACCUM_ALPHA_SIZE), Some(16));
+        let cfg = ctx.config();
+        assert!(cfg.stencil && cfg.accum);
+        assert_eq!(
+            ctx.get(crate::gl_enums::STENCIL_BITS).unwrap().to_ints(),
+            [8]
+        );
+        assert_eq!(
+            ctx.get(crate::gl_enums::ACCUM_BLUE_BITS).unwrap().to_ints(),
+            [16]
+        );
+        // Without them: none.
+        let mut plain: Glut<Cb> = Glut::default();
+        let (id, mut ctx) = plain.create_window("u").unwrap();
+        plain.current = id;
+        assert_eq!(plain.get(get::WINDOW_STENCIL_SIZE), Some(0));
+        assert_eq!(plain.get(get::WINDOW_ACCUM_ALPHA_SIZE), Some(0));
+        assert_eq!(
+            ctx.get(crate::gl_enums::STENCIL_BITS).unwrap().to_ints(),
+            [0]
+        );
+    }
 }
