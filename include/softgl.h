@@ -14,7 +14,8 @@
  *     softgl_context_destroy(ctx);
  *
  * The framebuffer is RGBA8 (alpha reads as 255 without SOFTGL_ALPHA) with, given
- * SOFTGL_DEPTH, a 24-bit depth buffer. A new context is in GL's initial state, with the
+ * SOFTGL_DEPTH, a 24-bit depth buffer, given SOFTGL_STENCIL an 8-bit stencil buffer and
+ * given SOFTGL_ACCUM an accumulation buffer. A new context is in GL's initial state, with the
  * viewport covering the whole framebuffer.
  *
  * Current context. Each thread has at most one current context, and GL calls go to it.
@@ -69,6 +70,16 @@
 #define SOFTGL_ALPHA 4
 
 /**
+ * Flag: an 8-bit stencil buffer (GL_STENCIL_BITS 8).
+ */
+#define SOFTGL_STENCIL 8
+
+/**
+ * Flag: an accumulation buffer for glAccum (GL_ACCUM_*_BITS 16).
+ */
+#define SOFTGL_ACCUM 16
+
+/**
  * The largest width and height of a context.
  */
 #define SOFTGL_MAX_SIZE 16384
@@ -89,7 +100,8 @@ extern "C" {
 
 /**
  * Creates a context of `width` x `height` pixels (1 to SOFTGL_MAX_SIZE each), black, in
- * GL's initial state; `flags` is 0 or SOFTGL_DEPTH, SOFTGL_DOUBLE, SOFTGL_ALPHA or'ed.
+ * GL's initial state; `flags` is 0 or SOFTGL_DEPTH, SOFTGL_DOUBLE, SOFTGL_ALPHA,
+ * SOFTGL_STENCIL, SOFTGL_ACCUM or'ed.
  * It is not made current. Returns NULL (with a message) for a bad size or flag.
  */
 SoftglContext *softgl_context_create(int width, int height, unsigned int flags);

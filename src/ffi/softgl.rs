@@ -15,7 +15,8 @@
 //! ```
 //!
 //! The framebuffer is RGBA8 (alpha reads as 255 without SOFTGL_ALPHA) with, given
-//! SOFTGL_DEPTH, a 24-bit depth buffer. A new context is in GL's initial state, with the
+//! SOFTGL_DEPTH, a 24-bit depth buffer, given SOFTGL_STENCIL an 8-bit stencil buffer and
+//! given SOFTGL_ACCUM an accumulation buffer. A new context is in GL's initial state, with the
 //! viewport covering the whole framebuffer.
 //!
 //! Current context. Each thread has at most one current context, and GL calls go to it.
@@ -81,13 +82,18 @@ pub const SOFTGL_DEPTH: c_uint = 0x1;
 pub const SOFTGL_DOUBLE: c_uint = 0x2;
 /// Flag: destination alpha (GL_ALPHA_BITS is 8; otherwise 0 and alpha reads as 255).
 pub const SOFTGL_ALPHA: c_uint = 0x4;
+/// Flag: an 8-bit stencil buffer (GL_STENCIL_BITS 8).
+pub const SOFTGL_STENCIL: c_uint = 0x8;
+/// Flag: an accumulation buffer for glAccum (GL_ACCUM_*_BITS 16).
+pub const SOFTGL_ACCUM: c_uint = 0x10;
 /// A function found by softgl_get_proc_address: cast it to the function's real type.
 pub type SoftglProc = Option<unsafe extern "C" fn()>;
 
 /// The largest width and height of a context.
 pub const SOFTGL_MAX_SIZE: c_int = 16384;
 
-const ALL_FLAGS: c_uint = SOFTGL_DEPTH | SOFTGL_DOUBLE | SOFTGL_ALPHA;
+const ALL_FLAGS: c_uint =
+    SOFTGL_DEPTH | SOFTGL_DOUBLE | SOFTGL_ALPHA | SOFTGL_STENCIL | SOFTGL_ACCUM;
 
 /// Where a context is.
 enum Slot {
@@ -171,8 +177,8 @@ fn create(width: c_int, height: c_int, flags: c_uint) -> Result<usize, String> {
         depth: flags & SOFTGL_DEPTH != 0,
         double_buffered: flags & SOFTGL_DOUBLE != 0,
         alpha: flags & SOFTGL_ALPHA != 0,
-        stencil: false,
-        accum: false,
+        stencil: flags & SOFTGL_STENCIL != 0,
+        accum: flags & SOFTGL_ACCUM != 0,
     }))
 }
 
@@ -379,7 +385,8 @@ const VERSION: &CStr =
 
 entry! {
     /// Creates a context of `width` x `height` pixels (1 to SOFTGL_MAX_SIZE each), black, in
-    /// GL's initial state; `flags` is 0 or SOFTGL_DEPTH, SOFTGL_DOUBLE, SOFTGL_ALPHA or'ed.
+    /// GL's initial state; `flags` is 0 or SOFTGL_DEPTH, SOFTGL_DOUBLE, SOFTGL_ALPHA,
+    /// SOFTGL_STENCIL, SOFTGL_ACCUM or'ed.
     /// It is not made current. Returns NULL (with a message) for a bad size or flag.
     fn softgl_context_create(width: c_int, height: c_int, flags: c_uint) -> *mut SoftglContext {
         match create(width, height, flags) {

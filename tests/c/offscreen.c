@@ -227,6 +227,18 @@ int main(void)
     CHECK(a != NULL && b != NULL && a != b);
     CHECK(softgl_get_current() == NULL); /* creating makes nothing current */
 
+    /* stencil and accumulation buffers on request, none otherwise */
+    c = softgl_context_create(8, 8, SOFTGL_STENCIL | SOFTGL_ACCUM);
+    CHECK(c != NULL && softgl_make_current(c) == 1);
+    CHECK(get_int(GL_STENCIL_BITS) == 8);
+    CHECK(get_int(GL_ACCUM_RED_BITS) == 16);
+    CHECK(get_int(GL_DEPTH_BITS) == 0);
+    CHECK(softgl_make_current(b) == 1);
+    CHECK(get_int(GL_STENCIL_BITS) == 0);
+    CHECK(get_int(GL_ACCUM_ALPHA_BITS) == 0);
+    CHECK(softgl_make_current(NULL) == 1);
+    softgl_context_destroy(c);
+
     CHECK(softgl_make_current(a) == 1);
     CHECK(softgl_get_current() == a);
     CHECK_VIEWPORT(0, 0, AW, AH);
