@@ -43,9 +43,11 @@ pub mod fragment;
 pub mod framebuffer;
 pub mod glu;
 pub mod glut;
+pub mod pixel;
 pub mod primitive;
 pub mod raster;
 pub mod state;
+pub mod texture;
 pub mod vertex;
 
 #[allow(unsafe_code)]

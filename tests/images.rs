@@ -37,6 +37,7 @@ const EXAMPLES: &[&str] = &[
     "clip_planes",
     "clipping",
     "color_material",
+    "color_sum",
     "culling",
     "depth_funcs",
     "flat_provoking",
@@ -47,6 +48,7 @@ const EXAMPLES: &[&str] = &[
     "light_sphere",
     "local_viewer_separate_specular",
     "matrix_stack",
+    "multitex",
     "normalize",
     "occlusion",
     "polygon_offset",
@@ -55,6 +57,11 @@ const EXAMPLES: &[&str] = &[
     "single_buffer",
     "spot_attenuation",
     "stencil",
+    "tex_cube_3d",
+    "tex_env",
+    "tex_filters",
+    "tex_mipmap",
+    "texgen",
     "two_sided",
     "wire_shapes",
 ];
@@ -190,10 +197,11 @@ macro_rules! example_tests {
 /// Built against softgl's own headers.
 mod ours {
     example_tests!(super::Headers::Ours;
-        aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
-        depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
-        local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        aligned, attribute_forms, blending, clip_planes, clipping, color_material, color_sum,
+        culling, depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes,
+        light_sphere, local_viewer_separate_specular, matrix_stack, multitex, normalize,
+        polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation,
+        tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
         stencil, accum, occlusion,
     );
 }
@@ -201,10 +209,11 @@ mod ours {
 /// Built against the system's (freeglut/Mesa) headers, linked to softgl only.
 mod system_headers {
     example_tests!(super::Headers::System;
-        aligned, attribute_forms, blending, clip_planes, clipping, color_material, culling,
-        depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
-        local_viewer_separate_specular, matrix_stack, normalize, polygon_offset, primitives,
-        scissor_colormask, single_buffer, spot_attenuation, two_sided, wire_shapes,
+        aligned, attribute_forms, blending, clip_planes, clipping, color_material, color_sum,
+        culling, depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes,
+        light_sphere, local_viewer_separate_specular, matrix_stack, multitex, normalize,
+        polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation,
+        tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
         stencil, accum, occlusion,
     );
 }

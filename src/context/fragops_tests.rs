@@ -408,3 +408,71 @@ fn read_pixels_of_stencil_indices() {
         Err(GlError::InvalidOperation)
     );
 }
+
+/// Textured triangles (the fast textured span with GL_MODULATE, the general one with
+/// GL_DECAL) take the stencil test and count for a query like untextured ones.
+#[test]
+fn textured_spans_take_the_stencil_test_and_count() {
+    for env in [gl::MODULATE, gl::DECAL] {
+        let mut c = ctx(true, false);
+        let tex = c.gen_textures(1).unwrap()[0];
+        c.bind_texture(gl::TEXTURE_2D, tex).unwrap();
+        let texels = [0u8, 255, 0, 255].repeat(4); // 2 x 2 green
+        c.tex_image(
+            2,
+            gl::TEXTURE_2D,
+            0,
+            gl::RGBA as i32,
+            [2, 2, 1],
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&texels),
+        )
+        .unwrap();
+        c.tex_parameter(
+            gl::TEXTURE_2D,
+            gl::TEXTURE_MIN_FILTER,
+            &[gl::NEAREST as f32],
+        )
+        .unwrap();
+        c.tex_env_param(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &[env as f32])
+            .unwrap();
+        c.clear(gl::COLOR_BUFFER_BIT | gl::STENCIL_BUFFER_BIT)
+            .unwrap();
+        c.enable(gl::STENCIL_TEST).unwrap();
+        // Stencil 1 on the left 5 columns.
+        c.stencil_func(gl::ALWAYS, 1, 0xFF).unwrap();
+        c.stencil_op(gl::KEEP, gl::KEEP, gl::REPLACE).unwrap();
+        c.color_mask(false, false, false, false).unwrap();
+        c.rect(0.0, 0.0, 5.0, 10.0).unwrap();
+        c.color_mask(true, true, true, true).unwrap();
+        // A textured full-window quad where the stencil is 1, counted.
+        c.enable(gl::TEXTURE_2D).unwrap();
+        c.stencil_func(gl::EQUAL, 1, 0xFF).unwrap();
+        c.stencil_op(gl::KEEP, gl::KEEP, gl::INCR).unwrap();
+        let q = c.gen_queries(1).unwrap()[0];
+        c.begin_query(gl::SAMPLES_PASSED, q).unwrap();
+        c.color3f(1.0, 1.0, 1.0);
+        c.begin(gl::QUADS).unwrap();
+        for (s, t, x, y) in [
+            (0.0, 0.0, 0.0, 0.0),
+            (1.0, 0.0, 20.0, 0.0),
+            (1.0, 1.0, 20.0, 10.0),
+            (0.0, 1.0, 0.0, 10.0),
+        ] {
+            c.tex_coord4f(s, t, 0.0, 1.0);
+            c.vertex2f(x, y);
+        }
+        c.end().unwrap();
+        c.end_query(gl::SAMPLES_PASSED).unwrap();
+        assert_eq!(
+            c.get_query_object(q, gl::QUERY_RESULT),
+            Ok(50),
+            "env {env:#x}"
+        );
+        assert_eq!(pixel(&mut c, 4, 4)[..3], [0, 255, 0], "env {env:#x}");
+        assert_eq!(pixel(&mut c, 5, 4)[..3], [0, 0, 0], "env {env:#x}");
+        assert_eq!(c.read_stencil(3, 0, 4, 1).unwrap(), [2, 2, 0, 0]);
+    }
+}

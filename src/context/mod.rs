@@ -19,10 +19,14 @@ mod matrix;
 mod pixels;
 mod query;
 mod stencil;
+mod teximage;
+mod texture;
 
 pub use fog::fog_param_count;
 pub use get::GetValue;
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
+pub(crate) use texture::units as texture_units;
+pub use texture::{is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
 
 use std::collections::BTreeSet;
 
@@ -77,8 +81,10 @@ pub struct CurrentAttribs {
     pub color: Vec4,
     /// Current normal.
     pub normal: Vec3,
-    /// Current texture coordinates.
-    pub tex: Vec4,
+    /// Current texture coordinates, per texture unit.
+    pub tex: [Vec4; crate::texture::MAX_UNITS],
+    /// Current secondary color (`glSecondaryColor`, GL 1.4).
+    pub secondary: Vec4,
     /// Current edge flag.
     pub edge: bool,
     /// Current fog coordinate (`glFogCoord`, GL 1.4).
@@ -94,10 +100,12 @@ pub struct Context {
     pub(crate) transform: TransformState,
     pub(crate) lighting: LightingState,
     pub(crate) fog: crate::state::FogState,
+    pub(crate) texture: crate::state::texture::TextureState,
     pub(crate) raster: RasterState,
     pub(crate) fragment: FragmentState,
     pub(crate) pack: PixelStore,
     pub(crate) unpack: PixelStore,
+    pub(crate) transfer: crate::state::PixelTransfer,
     pub(crate) derived: Derived,
     pub(crate) current: CurrentAttribs,
     /// The framebuffer and the primitives recorded for it (see [`Context::sync`]).
@@ -159,15 +167,18 @@ impl Context {
             transform: TransformState::new(w, h),
             lighting: LightingState::default(),
             fog: crate::state::FogState::default(),
+            texture: Default::default(),
             raster: RasterState::default(),
             fragment: FragmentState::new(w, h),
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
+            transfer: Default::default(),
             derived: Derived::default(),
             current: CurrentAttribs {
                 color: Vec4::ONE,
                 normal: Vec3::Z,
-                tex: Vec4::new(0.0, 0.0, 0.0, 1.0),
+                tex: [Vec4::new(0.0, 0.0, 0.0, 1.0); crate::texture::MAX_UNITS],
+                secondary: Vec4::new(0.0, 0.0, 0.0, 1.0),
                 edge: true,
                 fog_coord: 0.0,
             },
@@ -415,6 +426,7 @@ impl Context {
             &self.raster,
             &self.fragment,
             &self.fog,
+            &self.texture,
             surface,
         );
     }

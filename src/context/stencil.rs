@@ -131,7 +131,8 @@ impl Context {
         let ops = crate::raster::RasterOps {
             bounds: self.derived.clear_bounds,
             generation: 0,
-            ..self.derived.ops
+            texture: None,
+            ..self.derived.ops.clone()
         };
         let h = self.render.height() as f32;
         self.render.record(

@@ -202,7 +202,7 @@ mod tests {
                     ops: [Op::Keep, Op::Keep, Op::Zero],
                     ..stencil
                 }),
-                ..ops
+                ..ops.clone()
             };
             assert!(stencil_depth_test(t, &no_depth, 3, 500));
             assert_eq!(t.stencil, &[1, 2, 0xFF, 0]);

@@ -11,11 +11,12 @@ pub mod lighting;
 pub mod pixel;
 pub mod raster;
 pub mod stencil;
+pub mod texture;
 pub mod transform;
 
 pub use fog::FogState;
 pub use fragment::FragmentState;
 pub use lighting::{Light, LightingState, Material};
-pub use pixel::PixelStore;
+pub use pixel::{PixelMap, PixelStore, PixelTransfer};
 pub use raster::RasterState;
 pub use transform::{MatrixStack, TransformState, Viewport};
