@@ -48,15 +48,20 @@ const EXAMPLES: &[&str] = &[
     "light_sphere",
     "local_viewer_separate_specular",
     "matrix_stack",
+    "mipmaps_glu",
     "multitex",
     "normalize",
     "occlusion",
+    "point_params",
+    "polygon_modes",
     "polygon_offset",
     "primitives",
     "scissor_colormask",
     "single_buffer",
+    "smooth",
     "spot_attenuation",
     "stencil",
+    "stipple",
     "tex_cube_3d",
     "tex_env",
     "tex_filters",
@@ -199,9 +204,10 @@ mod ours {
     example_tests!(super::Headers::Ours;
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, color_sum,
         culling, depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes,
-        light_sphere, local_viewer_separate_specular, matrix_stack, multitex, normalize,
-        polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation,
-        tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
+        light_sphere, local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex,
+        normalize, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
+        single_buffer, smooth, spot_attenuation, stipple, tex_cube_3d, tex_env, tex_filters,
+        tex_mipmap, texgen, two_sided, wire_shapes,
         stencil, accum, occlusion,
     );
 }
@@ -211,9 +217,10 @@ mod system_headers {
     example_tests!(super::Headers::System;
         aligned, attribute_forms, blending, clip_planes, clipping, color_material, color_sum,
         culling, depth_funcs, flat_provoking, fog, four_spheres, front_back, glut_shapes,
-        light_sphere, local_viewer_separate_specular, matrix_stack, multitex, normalize,
-        polygon_offset, primitives, scissor_colormask, single_buffer, spot_attenuation,
-        tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
+        light_sphere, local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex,
+        normalize, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
+        single_buffer, smooth, spot_attenuation, stipple, tex_cube_3d, tex_env, tex_filters,
+        tex_mipmap, texgen, two_sided, wire_shapes,
         stencil, accum, occlusion,
     );
 }

@@ -119,11 +119,7 @@ fn next_level(img: &Image, dim: Dim) -> Image {
     );
     let at = |i: u32, j: u32, k: u32| ((k + bd) * img.height + j + bh) * img.width + i + b;
     let blocks = |n: u32, full: u32| -> Vec<u32> {
-        if full > 1 {
-            vec![2 * n, 2 * n + 1]
-        } else {
-            vec![n.min(full - 1)]
-        }
+        if full > 1 { vec![2 * n, 2 * n + 1] } else { vec![n.min(full - 1)] }
     };
     let _ = dim;
     let mut sources = Vec::with_capacity((nw * nh * nd) as usize);
@@ -525,10 +521,7 @@ impl Context {
         if matches!(format, gl::STENCIL_INDEX | gl::COLOR_INDEX) {
             return Err(GlError::InvalidEnum);
         }
-        let Some(img) = self
-            .texture
-            .bound(self.texture.active, dim)
-            .image(face, level as usize)
+        let Some(img) = self.texture.bound(self.texture.active, dim).image(face, level as usize)
         else {
             // No image: nothing is returned.
             return pixel::image_size(&self.pack, 0, 0, 0, format, ty).map(|_| ());

@@ -471,9 +471,7 @@ impl Context {
             gl::TEXTURE_ENV_COLOR => env.color = std::array::from_fn(|i| v[i]),
             gl::COMBINE_RGB if lookup(&COMBINE_FUNCS, e).is_some() => env.combine_rgb = e,
             gl::COMBINE_ALPHA
-                if lookup(&COMBINE_FUNCS, e).is_some()
-                    && e != gl::DOT3_RGB
-                    && e != gl::DOT3_RGBA =>
+                if lookup(&COMBINE_FUNCS, e).is_some() && e != gl::DOT3_RGB && e != gl::DOT3_RGBA =>
             {
                 env.combine_alpha = e
             }
@@ -529,9 +527,7 @@ impl Context {
             gl::SOURCE0_ALPHA..=gl::SOURCE2_ALPHA => {
                 e(env.src_alpha[(pname - gl::SOURCE0_ALPHA) as usize])
             }
-            gl::OPERAND0_RGB..=gl::OPERAND2_RGB => {
-                e(env.op_rgb[(pname - gl::OPERAND0_RGB) as usize])
-            }
+            gl::OPERAND0_RGB..=gl::OPERAND2_RGB => e(env.op_rgb[(pname - gl::OPERAND0_RGB) as usize]),
             gl::OPERAND0_ALPHA..=gl::OPERAND2_ALPHA => {
                 e(env.op_alpha[(pname - gl::OPERAND0_ALPHA) as usize])
             }
@@ -570,9 +566,7 @@ impl Context {
                 }
                 self.texture.units[self.texture.active].texgen[c].mode = mode;
             }
-            gl::OBJECT_PLANE => {
-                self.texture.units[self.texture.active].texgen[c].object_plane = plane()
-            }
+            gl::OBJECT_PLANE => self.texture.units[self.texture.active].texgen[c].object_plane = plane(),
             _ => {
                 // p_eye = (p1 p2 p3 p4) M^-1, M the modelview matrix now (2.11.4).
                 let m = self.transform.modelview.top().as_dmat4();
@@ -692,14 +686,11 @@ impl Context {
             gl::MAX_TEXTURE_LOD_BIAS => GetValue::Float(vec![MAX_TEXTURE_LOD_BIAS as f64]),
             gl::NUM_COMPRESSED_TEXTURE_FORMATS => i(0),
             gl::COMPRESSED_TEXTURE_FORMATS => GetValue::Int(vec![]),
-            gl::CURRENT_SECONDARY_COLOR => {
-                GetValue::Normalized(self.current.secondary.to_array().map(f64::from).to_vec())
-            }
+            gl::CURRENT_SECONDARY_COLOR => GetValue::Normalized(
+                self.current.secondary.to_array().map(f64::from).to_vec(),
+            ),
             gl::CURRENT_TEXTURE_COORDS => GetValue::Float(
-                self.current.tex[t.active]
-                    .to_array()
-                    .map(f64::from)
-                    .to_vec(),
+                self.current.tex[t.active].to_array().map(f64::from).to_vec(),
             ),
             _ => return None,
         })

@@ -2,11 +2,15 @@
 //! become fragments, which [`crate::fragment`] tests and writes.
 //!
 //! This stage never sees a GLenum: its whole input is [`RasterVertex`] and [`RasterOps`],
-//! prepared by the validate step.
+//! prepared by the validate step, and what each command carries (a point's size, a line's
+//! stipple counter: [`scene::Command`]). Stippling and antialiasing ([`Style`]) are decided
+//! per primitive: off, the fast paths run as before; antialiased primitives take the
+//! general paths of [`smooth`].
 
 pub mod line;
 pub mod point;
 pub mod scene;
+pub mod smooth;
 pub mod triangle;
 
 use crate::framebuffer::DrawPlanes;
@@ -83,15 +87,33 @@ pub struct RasterOps {
     /// The stencil test, when it runs (enabled and a stencil buffer exists).
     pub stencil: Option<crate::fragment::stencil::Stencil>,
     /// The occlusion query counter fragments passing the depth and stencil tests add to
-    /// (0: no query is active). A number, so that the ops stay cheap to clone: each band counts
-    /// into its own table ([`crate::framebuffer::SampleCounts`]).
+    /// (0: no query is active). A number, so that the ops stay cheap to clone: each band
+    /// counts into its own table ([`crate::framebuffer::SampleCounts`]).
     pub sample_counter: u32,
     /// Texturing, when some unit has an enabled, complete texture (GL 1.5 section 3.8).
     pub texture: Option<crate::texture::Texturing>,
+    /// Stippling and antialiasing of points, lines and polygons (all off by default).
+    pub style: Style,
     /// Which validate step made these ops (0: made elsewhere). Two ops of the same
     /// non-zero generation are equal, which saves the scene comparing them field by field
     /// for every primitive ([`RasterOps::same_as`]); a changed copy must set it to 0.
     pub generation: u32,
+}
+
+/// Stippling and antialiasing (GL 1.5 sections 3.3.2, 3.4.2, 3.4.3, 3.5.2, 3.5.6).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Style {
+    /// Line stipple, when on: the pattern (bit 0 first) and the repeat factor (1-256).
+    /// A line command carries the stipple counter its first fragment takes.
+    pub line_stipple: Option<(u16, u32)>,
+    /// Polygon stipple, when on: bit x of row y keeps window pixel (x mod 32, y mod 32).
+    pub polygon_stipple: Option<[u32; 32]>,
+    /// `GL_POINT_SMOOTH`: round points, coverage as alpha.
+    pub point_smooth: bool,
+    /// `GL_LINE_SMOOTH`: the rectangle's coverage as alpha.
+    pub line_smooth: bool,
+    /// `GL_POLYGON_SMOOTH`: edge coverage as alpha.
+    pub polygon_smooth: bool,
 }
 
 /// Fog for the fragment stage (GL 1.5 section 3.10).
@@ -178,22 +200,12 @@ pub(crate) fn texture_color(
         {
             let c1 = div(n.tex[u.index]);
             let d: [f32; 3] = std::array::from_fn(|i| c1[i] - c[i]);
-            let (dx, dy) = if x_major {
-                (d, [0.0; 3])
-            } else {
-                ([0.0; 3], d)
-            };
+            let (dx, dy) = if x_major { (d, [0.0; 3]) } else { ([0.0; 3], d) };
             lambda[u.index] = texture::lambda(&u.texture, c, dx, dy);
         }
     }
-    texture::shade_fragment(
-        t,
-        glam::Vec4::from_array(color),
-        &coords,
-        &lambda,
-        v.secondary,
-    )
-    .to_array()
+    texture::shade_fragment(t, glam::Vec4::from_array(color), &coords, &lambda, v.secondary)
+        .to_array()
 }
 
 impl RasterOps {
@@ -224,6 +236,7 @@ impl Default for RasterOps {
             stencil: None,
             sample_counter: 0,
             texture: None,
+            style: Style::default(),
             generation: 0,
         }
     }

@@ -32,16 +32,19 @@ pub const MAX_COMMANDS: usize = 8 * 1024;
 pub enum Command {
     /// A triangle.
     Triangle([RasterVertex; 3]),
-    /// A line segment.
-    Line([RasterVertex; 2]),
-    /// A point.
-    Point(RasterVertex),
+    /// A line segment, and the line stipple counter of its first fragment (primitive
+    /// assembly carries it along strips and loops; 0 when the stipple is off).
+    Line([RasterVertex; 2], u32),
+    /// A point, and its size in pixels (`glPointSize`, or the point parameters' derived
+    /// size).
+    Point(RasterVertex, f32),
     /// A textured triangle: its vertices' varyings are the scene's from the index on.
     TexTriangle([RasterVertex; 3], u32),
-    /// A textured line segment (varyings as for [`Command::TexTriangle`]).
-    TexLine([RasterVertex; 2], u32),
-    /// A textured point (varyings as for [`Command::TexTriangle`]).
-    TexPoint(RasterVertex, u32),
+    /// A textured line segment: stipple counter as for [`Command::Line`], then the index
+    /// of its varyings (as for [`Command::TexTriangle`]).
+    TexLine([RasterVertex; 2], u32, u32),
+    /// A textured point: size as for [`Command::Point`], then the index of its varyings.
+    TexPoint(RasterVertex, f32, u32),
     /// A clear of the bounds in its ops: color (through the color mask) and/or depth
     /// (when the ops write depth).
     Clear {
@@ -909,17 +912,19 @@ fn run_band(
         }
         match &e.command {
             Command::Triangle(v) => triangle::draw(t, o, [&v[0], &v[1], &v[2]]),
-            Command::Line(v) => line::draw(t, o, &v[0], &v[1]),
-            Command::Point(v) => point::draw(t, o, v),
+            Command::Line(v, stipple) => line::draw(t, o, &v[0], &v[1], *stipple),
+            Command::Point(v, size) => point::draw(t, o, v, *size),
             Command::TexTriangle(v, at) => {
                 let w = &var[*at as usize..*at as usize + 3];
                 triangle::draw_textured(t, o, [&v[0], &v[1], &v[2]], [&w[0], &w[1], &w[2]])
             }
-            Command::TexLine(v, at) => {
+            Command::TexLine(v, stipple, at) => {
                 let w = &var[*at as usize..*at as usize + 2];
-                line::draw_textured(t, o, &v[0], &v[1], Some([&w[0], &w[1]]))
+                line::draw_textured(t, o, &v[0], &v[1], *stipple, Some([&w[0], &w[1]]))
             }
-            Command::TexPoint(v, at) => point::draw_textured(t, o, v, Some(&var[*at as usize])),
+            Command::TexPoint(v, size, at) => {
+                point::draw_textured(t, o, v, *size, Some(&var[*at as usize]))
+            }
             Command::Clear { color, depth } if o.planes == DrawPlanes::Both => {
                 // Each plane's color (the depth is cleared once).
                 let one = RasterOps {
@@ -949,12 +954,12 @@ fn x_extent(command: &Command, o: &RasterOps) -> Option<(i32, i32)> {
             v[0].x.max(v[1].x).max(v[2].x),
             1.0,
         ),
-        Command::Line(v) | Command::TexLine(v, _) => (
+        Command::Line(v, _) | Command::TexLine(v, _, _) => (
             v[0].x.min(v[1].x),
             v[0].x.max(v[1].x),
             o.line_width * 0.5 + 1.0,
         ),
-        Command::Point(v) | Command::TexPoint(v, _) => (v.x, v.x, o.point_size * 0.5 + 1.0),
+        Command::Point(v, size) | Command::TexPoint(v, size, _) => (v.x, v.x, size * 0.5 + 1.0),
         Command::Clear { .. } | Command::ClearStencil { .. } => return None,
     };
     // `as` saturates (NaN becomes 0: such primitives are not drawn at all).
@@ -1188,7 +1193,7 @@ mod tests {
                     color: rgba.map(|c| c as f32 / 255.0),
                     fog: 0.0,
                 };
-                r.record(Command::Point(v), &base, v.y, v.y);
+                r.record(Command::Point(v, base.point_size), &base, v.y, v.y);
             }
         }
         let fb = r.sync();
