@@ -30,6 +30,7 @@ const TESTED_ELSEWHERE: &[&str] = &["animated", "interactive"];
 
 /// Every other program in `c_examples/` (checked by `every_example_has_a_test_and_a_reference`).
 const EXAMPLES: &[&str] = &[
+    "accum",
     "aligned",
     "attribute_forms",
     "bitmaps",
@@ -53,6 +54,7 @@ const EXAMPLES: &[&str] = &[
     "mipmaps_glu",
     "multitex",
     "normalize",
+    "occlusion",
     "point_params",
     "polygon_modes",
     "polygon_offset",
@@ -61,6 +63,7 @@ const EXAMPLES: &[&str] = &[
     "single_buffer",
     "smooth",
     "spot_attenuation",
+    "stencil",
     "stipple",
     "tex_cube_3d",
     "tex_env",
@@ -244,24 +247,26 @@ macro_rules! example_tests {
 /// Built against softgl's own headers.
 mod ours {
     example_tests!(super::Headers::Ours;
-        aligned, attribute_forms, bitmaps, blending, clip_planes, clipping, color_material,
-        color_sum, copy_pixels, culling, depth_funcs, draw_pixels, flat_provoking, fog,
-        four_spheres, front_back, glut_shapes, light_sphere, local_viewer_separate_specular,
-        matrix_stack, mipmaps_glu, multitex, normalize, point_params, polygon_modes,
-        polygon_offset, primitives, scissor_colormask, single_buffer, smooth, spot_attenuation,
-        stipple, tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
+        accum, aligned, attribute_forms, bitmaps, blending, clip_planes, clipping,
+        color_material, color_sum, copy_pixels, culling, depth_funcs, draw_pixels,
+        flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
+        local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
+        occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
+        single_buffer, smooth, spot_attenuation, stencil, stipple, tex_cube_3d, tex_env,
+        tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
     );
 }
 
 /// Built against the system's (freeglut/Mesa) headers, linked to softgl only.
 mod system_headers {
     example_tests!(super::Headers::System;
-        aligned, attribute_forms, bitmaps, blending, clip_planes, clipping, color_material,
-        color_sum, copy_pixels, culling, depth_funcs, draw_pixels, flat_provoking, fog,
-        four_spheres, front_back, glut_shapes, light_sphere, local_viewer_separate_specular,
-        matrix_stack, mipmaps_glu, multitex, normalize, point_params, polygon_modes,
-        polygon_offset, primitives, scissor_colormask, single_buffer, smooth, spot_attenuation,
-        stipple, tex_cube_3d, tex_env, tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
+        accum, aligned, attribute_forms, bitmaps, blending, clip_planes, clipping,
+        color_material, color_sum, copy_pixels, culling, depth_funcs, draw_pixels,
+        flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
+        local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
+        occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
+        single_buffer, smooth, spot_attenuation, stencil, stipple, tex_cube_3d, tex_env,
+        tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
     );
 }
 

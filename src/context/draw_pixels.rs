@@ -23,6 +23,7 @@ const BITMAP_EPSILON: f32 = 1e-4;
 enum ReadKind {
     Color,
     Depth,
+    Stencil,
 }
 
 impl Context {
@@ -210,6 +211,13 @@ impl Context {
                 }
                 Pixels::Depth(v)
             }
+            ReadKind::Stencil => {
+                let mut v = Vec::with_capacity(cw * ch);
+                for row in y0..y1 {
+                    v.extend(fb.stencil_row(row as usize)[xs..xe].iter().map(|&s| s as u32));
+                }
+                Pixels::Index(v)
+            }
         };
         (((x0 - x) as usize, (y0 - y) as usize), (cw, ch), pixels)
     }
@@ -300,8 +308,7 @@ impl Context {
         let size = self.read_pixels_size(width, height, format, ty)?;
         let kind = match format {
             gl::DEPTH_COMPONENT if self.render.has_depth() => ReadKind::Depth,
-            // TODO(stencil merge): read the stencil plane as Pixels::Index; pixel::pack
-            // already packs stencil indices (shift, offset, S_TO_S, every type, BITMAP).
+            gl::STENCIL_INDEX if self.render.has_stencil() => ReadKind::Stencil,
             gl::STENCIL_INDEX | gl::COLOR_INDEX | gl::DEPTH_COMPONENT => {
                 return Err(GlError::InvalidOperation);
             }

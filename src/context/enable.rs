@@ -11,7 +11,6 @@ use crate::state::raster::{CullMode, PolygonMode};
 /// they would do (for the one-time warning).
 pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
     Some(match cap {
-        gl::STENCIL_TEST => "the stencil test",
         gl::INDEX_LOGIC_OP => "color-index logic ops",
         gl::MULTISAMPLE => "multisampling",
         gl::AUTO_NORMAL => "evaluators",
@@ -23,7 +22,7 @@ pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
     })
 }
 
-fn compare_func(func: u32) -> GlResult<CompareFunc> {
+pub(super) fn compare_func(func: u32) -> GlResult<CompareFunc> {
     Ok(match func {
         gl::NEVER => CompareFunc::Never,
         gl::LESS => CompareFunc::Less,
@@ -158,6 +157,7 @@ impl Context {
             }
             gl::FOG => self.fog.enabled = on,
             gl::ALPHA_TEST => self.fragment.alpha_test = on,
+            gl::STENCIL_TEST => self.fragment.stencil.enabled = on,
             gl::BLEND => self.fragment.blend = on,
             gl::COLOR_LOGIC_OP => self.fragment.color_logic_op = on,
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0] = on,
@@ -214,6 +214,7 @@ impl Context {
             }
             gl::FOG => self.fog.enabled,
             gl::ALPHA_TEST => self.fragment.alpha_test,
+            gl::STENCIL_TEST => self.fragment.stencil.enabled,
             gl::BLEND => self.fragment.blend,
             gl::COLOR_LOGIC_OP => self.fragment.color_logic_op,
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0],

@@ -13,6 +13,7 @@
 
 pub mod gl;
 pub mod gl_pixels;
+pub mod gl_fragment;
 pub mod glu;
 pub mod glut;
 pub mod osmesa;

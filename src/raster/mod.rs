@@ -85,6 +85,12 @@ pub struct RasterOps {
     pub logic_op: Option<LogicOp>,
     /// Fog, when on: applied to each fragment's color from its fog coordinate.
     pub fog: Option<Fog>,
+    /// The stencil test, when it runs (enabled and a stencil buffer exists).
+    pub stencil: Option<crate::fragment::stencil::Stencil>,
+    /// The occlusion query counter fragments passing the depth and stencil tests add to
+    /// (0: no query is active). A number, so that the ops stay cheap to clone: each band
+    /// counts into its own table ([`crate::framebuffer::SampleCounts`]).
+    pub sample_counter: u32,
     /// Texturing, when some unit has an enabled, complete texture (GL 1.5 section 3.8).
     pub texture: Option<crate::texture::Texturing>,
     /// Stippling and antialiasing of points, lines and polygons (all off by default).
@@ -154,7 +160,8 @@ impl RasterOps {
     }
 
     /// Whether fragments need the general per-fragment path: a color mask, both color
-    /// planes, the alpha test, blending or a logic op.
+    /// planes, the alpha test, the stencil test, an occlusion query, blending or a logic
+    /// op.
     #[inline]
     pub fn needs_general_fragments(&self) -> bool {
         self.color_mask != [true; 4]
@@ -163,6 +170,8 @@ impl RasterOps {
             || self.alpha_test.is_some()
             || self.blend.is_some()
             || self.logic_op.is_some()
+            || self.stencil.is_some()
+            || self.sample_counter != 0
             || self.texture.is_some()
     }
 }
@@ -225,6 +234,8 @@ impl Default for RasterOps {
             blend: None,
             logic_op: None,
             fog: None,
+            stencil: None,
+            sample_counter: 0,
             texture: None,
             style: Style::default(),
             generation: 0,

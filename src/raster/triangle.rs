@@ -694,7 +694,7 @@ fn span_general<const PERSP: bool>(
         if !fragment::alpha_passes(ops, color.w) {
             continue;
         }
-        if ops.depth_test && !fragment::depth_test(fb, ops, idx, z) {
+        if !fragment::tests_pass(fb, ops, idx, || z) {
             continue;
         }
         fragment::write_fragment(fb, ops, idx, color);
@@ -704,7 +704,8 @@ fn span_general<const PERSP: bool>(
 /// Whether textured spans can take [`span_tex_fast`]: one unit with a 2D texture the
 /// texture stage's fast sampler takes ([`texture::sample::Fast2d`]), in GL_MODULATE (a
 /// base format whose stored texels multiply right: not GL_ALPHA) or GL_REPLACE of an RGBA
-/// texture, no color sum, and no per-fragment operation but the depth test.
+/// texture, no color sum, and no per-fragment operation but the stencil and depth tests
+/// (and an occlusion query's count: [`fragment::tests_pass`]).
 fn fast_texture(ops: &RasterOps, t: &texture::TextureOps) -> bool {
     use texture::{BaseFormat, EnvMode};
     let [u] = &t.units[..] else { return false };
@@ -726,7 +727,7 @@ fn fast_texture(ops: &RasterOps, t: &texture::TextureOps) -> bool {
 }
 
 /// The span of a textured triangle that [`fast_texture`] accepts: s/q and t/q stepped
-/// along the row, the fast sampler, the one environment, then the depth test (first:
+/// along the row, the fast sampler, the one environment, then the stencil and depth tests (first:
 /// nothing before it can discard the fragment) and the write. Equal to the bit to
 /// [`span_textured`].
 fn span_tex_fast<const PERSP: bool>(
@@ -754,7 +755,7 @@ fn span_tex_fast<const PERSP: bool>(
     for (k, idx) in (row + lo..=row + hi).enumerate() {
         let z = depth24(zf);
         zf += s.dz_fixed;
-        if ops.depth_test && !fragment::depth_test(fb, ops, idx, z) {
+        if !fragment::tests_pass(fb, ops, idx, || z) {
             continue;
         }
         let fx = fx0 + k as f32;
@@ -839,7 +840,7 @@ fn span_textured<const PERSP: bool>(
         if !fragment::alpha_passes(ops, color.w) {
             continue;
         }
-        if ops.depth_test && !fragment::depth_test(fb, ops, idx, z) {
+        if !fragment::tests_pass(fb, ops, idx, || z) {
             continue;
         }
         fragment::write_fragment(fb, ops, idx, color);

@@ -249,6 +249,8 @@ pub struct Surface {
     pub depth: bool,
     /// Destination alpha.
     pub alpha: bool,
+    /// A stencil buffer.
+    pub stencil: bool,
 }
 
 /// The GL state the derived state is computed from, by area.
@@ -283,6 +285,7 @@ impl Derived {
             size: fb_size,
             depth: has_depth,
             alpha: has_alpha,
+            stencil: has_stencil,
         } = surface;
         if !self.dirty {
             return;
@@ -430,6 +433,17 @@ impl Derived {
                 end: fog.end,
                 color: [fog.color[0], fog.color[1], fog.color[2]],
             }),
+            stencil: (fragment.stencil.enabled && has_stencil).then(|| {
+                let s = &fragment.stencil;
+                crate::fragment::stencil::Stencil {
+                    func: s.func,
+                    reference: s.clamped_reference(),
+                    value_mask: s.value_mask as u8,
+                    write_mask: s.write_mask as u8,
+                    ops: s.ops,
+                }
+            }),
+            sample_counter: fragment.sample_counter,
             texture: None,
             style,
             generation: next_generation(),
