@@ -559,6 +559,8 @@ static void pixel_path(void)
     EXPECT_ERR(GL_INVALID_ENUM);
     CHECK_FLOAT(getf(GL_ZOOM_X), 1.0);
     CHECK_INT(geti(GL_PIXEL_MAP_I_TO_I_SIZE), 1);
+}
+
 #ifndef GL_SAMPLES_PASSED
 #define GL_SAMPLES_PASSED 0x8914
 #endif
