@@ -253,7 +253,7 @@ fn draw_with(
     });
     let tex = var.map(|var| {
         let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
-        TexPlanes {
+        Box::new(TexPlanes {
             units: std::array::from_fn(|u| {
                 std::array::from_fn(|i| {
                     scalar_plane(
@@ -269,7 +269,7 @@ fn draw_with(
                 var[2].secondary * w[2],
             ),
             w: scalar_plane(w[0], w[1], w[2]),
-        }
+        })
     });
     let setup = Setup {
         x0,
@@ -508,8 +508,9 @@ struct Setup {
     /// With fog: the fog coordinate over w and 1/w (perspective-correct), or the fog
     /// coordinate itself and a constant 1 when w is the same at every vertex.
     fog: Option<(Plane, Plane)>,
-    /// Textured triangles: the texture coordinates' and secondary color's planes.
-    tex: Option<TexPlanes>,
+    /// Textured triangles: the texture coordinates' and secondary color's planes (boxed:
+    /// untextured triangles, the common case, then carry one pointer, not 260 bytes).
+    tex: Option<Box<TexPlanes>>,
 }
 
 /// The planes of a textured triangle's varyings, each over w (perspective-correct).
