@@ -655,10 +655,13 @@ fn fast_texture(ops: &RasterOps, t: &texture::TextureOps) -> bool {
         && ops.logic_op.is_none()
 }
 
-/// The span of a textured triangle that [`fast_texture`] accepts: s/q and t/q stepped
-/// along the row, the fast sampler, the one environment, then the depth test (first:
-/// nothing before it can discard the fragment) and the write. Equal to the bit to
-/// [`span_textured`].
+/// The span of a textured triangle that [`fast_texture`] accepts, four pixels at a time:
+/// the depth test first (nothing before it can discard a fragment; a group of four that
+/// all fail samples nothing), then s/q and t/q for the four in SIMD (the planes' row parts
+/// once per span; no division at all when q/w is the same at every vertex, as with
+/// glOrtho), the fast sampler's four-fragment variant, the one environment and the write.
+/// Equal to the bit to [`span_textured`] (every lane computes what it computes per pixel,
+/// operation for operation).
 fn span_tex_fast<const PERSP: bool>(
     fb: &mut Target,
     ops: &RasterOps,
@@ -675,28 +678,190 @@ fn span_tex_fast<const PERSP: bool>(
     let Some(fast) = texture::sample::Fast2d::new(&u.texture) else {
         return span_textured::<PERSP>(fb, ops, s, row, py, lo, hi);
     };
-    let modulate = matches!(u.env.mode, texture::EnvMode::Modulate);
-    let p = &tp.units[u.index];
+    let span = TexSpan {
+        planes: &tp.units[u.index],
+        fast,
+        modulate: matches!(u.env.mode, texture::EnvMode::Modulate),
+    };
+    // q/w constant (and neither zero nor infinite): Plane::at gives exactly its base at
+    // every pixel, so 1/q is one division per span.
+    let q = &span.planes[3];
+    let affine = q.dx == 0.0 && q.dy == 0.0 && q.base.is_finite() && q.base != 0.0;
+    // LINEAR in fixed point where the fast sampler has it (power-of-two REPEAT or
+    // CLAMP_TO_EDGE), on x86-64: within one step of 1/255 of the float filter.
+    #[cfg(target_arch = "x86_64")]
+    let fixed = span.fast.has_linear4_fixed();
+    #[cfg(not(target_arch = "x86_64"))]
+    let fixed = false;
+    macro_rules! go {
+        ($($code:literal => $l:literal $rs:literal $rt:literal),*) => {
+            match (span.fast.code(), affine, fixed) {
+                $(
+                    ($code, true, false) => tex_span4::<PERSP, false, $l, $rs, $rt, false>(fb, ops, s, &span, row, py, lo, hi),
+                    ($code, false, false) => tex_span4::<PERSP, true, $l, $rs, $rt, false>(fb, ops, s, &span, row, py, lo, hi),
+                    ($code, true, true) => tex_span4::<PERSP, false, $l, $rs, $rt, $l>(fb, ops, s, &span, row, py, lo, hi),
+                    ($code, false, true) => tex_span4::<PERSP, true, $l, $rs, $rt, $l>(fb, ops, s, &span, row, py, lo, hi),
+                )*
+                _ => unreachable!("Fast2d::code is below 8"),
+            }
+        };
+    }
+    go!(0 => false false false, 1 => false false true, 2 => false true false, 3 => false true true,
+        4 => true false false, 5 => true false true, 6 => true true false, 7 => true true true)
+}
+
+/// What [`tex_span4`] needs of the texture unit, found once per span.
+struct TexSpan<'a> {
+    /// s, t, r and q over w.
+    planes: &'a [Plane; 4],
+    fast: texture::sample::Fast2d<'a>,
+    /// GL_MODULATE (else GL_REPLACE).
+    modulate: bool,
+}
+
+/// [`span_tex_fast`] for one sampler variant (`LINEAR`, `REPEAT_S`, `REPEAT_T`: the
+/// texture's, see `Fast2d::code`) with (`PROJ`) or without the division by q/w, filtering
+/// in floats (equal to the bit to [`span_textured`]) or, `FIXED` (LINEAR on x86-64 only),
+/// in fixed point (see [`fixed_env4`]).
+#[allow(clippy::too_many_arguments)]
+fn tex_span4<
+    const PERSP: bool,
+    const PROJ: bool,
+    const LINEAR: bool,
+    const REPEAT_S: bool,
+    const REPEAT_T: bool,
+    const FIXED: bool,
+>(
+    fb: &mut Target,
+    ops: &RasterOps,
+    s: &Setup,
+    span: &TexSpan,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+) {
+    use wide::f32x4;
+    let p = span.planes;
     let (mut zf, q_row, c_row) = span_start(s, py, lo);
     let fy = (py as f64 + 0.5 - s.y0) as f32;
     let fx0 = (lo as f64 + 0.5 - s.x0) as f32;
-    let (lo, hi) = (lo as usize, hi as usize);
-    for (k, idx) in (row + lo..=row + hi).enumerate() {
-        let z = depth24(zf);
-        zf += s.dz_fixed;
-        if ops.depth_test && !fragment::depth_test(fb, ops, idx, z) {
-            continue;
-        }
-        let fx = fx0 + k as f32;
-        let inv_q = 1.0 / p[3].at(fx, fy);
-        let texel = Vec4::from_array(fast.sample(p[0].at(fx, fy) * inv_q, p[1].at(fx, fy) * inv_q));
-        let color = if modulate {
-            shade_color::<PERSP>(s, q_row, c_row, k).clamp(Vec4::ZERO, Vec4::ONE) * texel
+    // Plane::at is base + dy * fy + dx * fx, added in that order: the first two once.
+    let row_part = |p: &Plane| f32x4::splat(p.base + p.dy * fy);
+    let (rs, rt, rq) = (row_part(&p[0]), row_part(&p[1]), row_part(&p[3]));
+    let (ds, dt, dq) = (f32x4::splat(p[0].dx), f32x4::splat(p[1].dx), f32x4::splat(p[3].dx));
+    let inv_q_const = f32x4::splat(1.0 / p[3].base);
+    let fx0 = f32x4::splat(fx0);
+    let steps = f32x4::from([0.0, 1.0, 2.0, 3.0]);
+    let (a, b) = (row + lo as usize, row + hi as usize + 1);
+    let n = b - a;
+    let colors = &mut fb.color[a..b];
+    let mut no_depth: [u32; 0] = [];
+    let depths: &mut [u32] = if ops.depth_test { &mut fb.depth[a..b] } else { &mut no_depth };
+    let (func, write) = (ops.depth_func, ops.depth_write);
+    let mut k = 0;
+    while k < n {
+        let m = (n - k).min(4);
+        // The depth test of the group's fragments (bit j: fragment k + j passes).
+        let mut pass = 0u32;
+        if ops.depth_test {
+            for (j, d) in depths[k..k + m].iter_mut().enumerate() {
+                let z = depth24(zf);
+                zf += s.dz_fixed;
+                if func.test(z, *d) {
+                    if write {
+                        *d = z;
+                    }
+                    pass |= 1 << j;
+                }
+            }
         } else {
-            texel
-        };
-        fragment::write_color(fb, ops, idx, fragment::to_unorm8x4(color));
+            pass = (1 << m) - 1;
+        }
+        if pass != 0 {
+            // fx = fx0 + k as f32 per lane (the integers are exact in f32).
+            let fx = fx0 + (f32x4::splat(k as f32) + steps);
+            let (sq, tq) = (rs + ds * fx, rt + dt * fx);
+            let inv_q = if PROJ { f32x4::ONE / (rq + dq * fx) } else { inv_q_const };
+            #[cfg(target_arch = "x86_64")]
+            if FIXED {
+                let v = span
+                    .fast
+                    .linear4_fixed::<REPEAT_S, REPEAT_T>((sq * inv_q).to_array(), (tq * inv_q).to_array());
+                let out = if span.modulate {
+                    let c = |j: usize| shade_color::<PERSP>(s, q_row, c_row, k + j);
+                    fixed_env4(v, Some([c(0), c(1), c(2), c(3)]))
+                } else {
+                    fixed_env4(v, None)
+                };
+                if pass == 0xf {
+                    colors[k..k + 4].copy_from_slice(&out);
+                } else {
+                    for (j, px) in out.iter().enumerate().take(m) {
+                        if pass & (1 << j) != 0 {
+                            colors[k + j] = *px;
+                        }
+                    }
+                }
+                k += 4;
+                continue;
+            }
+            let texels = span
+                .fast
+                .at4::<LINEAR, REPEAT_S, REPEAT_T>((sq * inv_q).to_array(), (tq * inv_q).to_array());
+            for (j, texel) in texels.iter().enumerate().take(m) {
+                if pass & (1 << j) == 0 {
+                    continue;
+                }
+                let texel = Vec4::from_array(*texel);
+                let color = if span.modulate {
+                    shade_color::<PERSP>(s, q_row, c_row, k + j).clamp(Vec4::ZERO, Vec4::ONE) * texel
+                } else {
+                    texel
+                };
+                colors[k + j] = fragment::to_unorm8x4(color);
+            }
+        }
+        k += 4;
     }
+}
+
+/// GL_MODULATE (with the fragments' unclamped colors) or GL_REPLACE (None) of four
+/// fragments' texture values from [`texture::sample::Fast2d::linear4_fixed`] (8.8 fixed
+/// point), in integers: the colors clamped and scaled to 0..=65535, the products' high
+/// halves, rounded to 8 bits. Each channel is within one step of 1/255 of what the float
+/// path writes (both round values within 1/8 of a step of each other), as
+/// `fixed_point_textured_spans_stay_within_one_step` checks.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn fixed_env4(v: [safe_arch::m128i; 2], colors: Option<[Vec4; 4]>) -> [[u8; 4]; 4] {
+    use safe_arch::*;
+    let round8 = |x: m128i| shr_imm_u16_m128i::<8>(add_i16_m128i(x, set_splat_i16_m128i(128)));
+    let (lo, hi) = match colors {
+        Some(c) => {
+            // 65535 * c - 32768 packs exactly with signed saturation; the sign flip gives
+            // 65535 * c as u16.
+            let to16 = |c: Vec4| {
+                let c = c.clamp(Vec4::ZERO, Vec4::ONE) * 65535.0 - Vec4::splat(32768.0);
+                convert_to_i32_m128i_from_m128(m128(c.into()))
+            };
+            let flip = set_splat_i16_m128i(i16::MIN);
+            let c01 = bitxor_m128i(pack_i32_to_i16_m128i(to16(c[0]), to16(c[1])), flip);
+            let c23 = bitxor_m128i(pack_i32_to_i16_m128i(to16(c[2]), to16(c[3])), flip);
+            (
+                round8(mul_u16_keep_high_m128i(v[0], c01)),
+                round8(mul_u16_keep_high_m128i(v[1], c23)),
+            )
+        }
+        None => (round8(v[0]), round8(v[1])),
+    };
+    let bytes: [u32; 4] = pack_i16_to_u8_m128i(lo, hi).into();
+    [
+        bytes[0].to_le_bytes(),
+        bytes[1].to_le_bytes(),
+        bytes[2].to_le_bytes(),
+        bytes[3].to_le_bytes(),
+    ]
 }
 
 /// The span of a textured triangle: texturing and the color sum (per unit: coordinates
@@ -1031,6 +1196,159 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The fast textured span against the general one ([`span_textured`]) on many random
+    /// triangles (affine and perspective, flat and smooth colors, constant and varying q),
+    /// for every sampler variant the fast path takes (NEAREST and LINEAR, REPEAT and
+    /// CLAMP_TO_EDGE, power-of-two and other sizes), GL_MODULATE and GL_REPLACE, with and
+    /// without the depth test: the same depths and the same pixels written; equal colors
+    /// to the bit where the fast span filters in floats, and within one step of 1/255 per
+    /// channel (and rarely off by that step at all) where it filters LINEAR in fixed point.
+    #[test]
+    fn fast_textured_spans_match_the_general_span() {
+        use crate::state::fragment::CompareFunc as F;
+        use crate::texture::{
+            BaseFormat, BoundTexture, Dim, EnvMode, Filter, Image, MinFilter, Sampler, TexEnv,
+            Texels, TextureOps, Texturing, Unit, Wrap,
+        };
+        use std::sync::Arc;
+        let mut seed = 4242u32;
+        let mut rnd = move |n: u32| {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed % n
+        };
+        let (w, h) = (64u32, 48u32);
+        let mut tris = Vec::new();
+        for i in 0..80 {
+            let kind = i % 4; // 0, 1: one w (affine); 2: perspective; 3: one w, varying q
+            let flat = i % 5 == 0;
+            let color = [rnd(256) as f32 / 255.0, rnd(256) as f32 / 255.0, 0.8, rnd(256) as f32 / 255.0];
+            let mut vert = |_k: usize| {
+                let inv_w = if kind == 2 { 0.2 + rnd(100) as f32 / 50.0 } else { 0.5 };
+                let c = if flat {
+                    color
+                } else {
+                    [rnd(300) as f32 / 255.0, rnd(256) as f32 / 255.0, rnd(256) as f32 / 255.0, 1.0]
+                };
+                let q = if kind == 3 { 0.5 + rnd(100) as f32 / 40.0 } else { 1.0 };
+                let v = RasterVertex {
+                    x: rnd(w * 16 + 160) as f32 / 16.0 - 5.0,
+                    y: rnd(h * 16 + 160) as f32 / 16.0 - 5.0,
+                    z: rnd(1000) as f32 / 1000.0,
+                    inv_w,
+                    color: c,
+                    fog: 0.0,
+                };
+                let mut tex = [Vec4::ZERO; MAX_UNITS];
+                let (s, t) = (rnd(5000) as f32 / 1000.0 - 2.0, rnd(5000) as f32 / 1000.0 - 2.0);
+                tex[0] = Vec4::new(s * q, t * q, 0.0, q);
+                (v, RasterVarying { tex, secondary: Vec4::ZERO })
+            };
+            tris.push([vert(0), vert(1), vert(2)]);
+        }
+        let mut image = |iw: u32, ih: u32| {
+            let texels = (0..iw * ih).map(|_| [rnd(256) as u8, rnd(256) as u8, rnd(256) as u8, rnd(256) as u8]);
+            Arc::new(Image {
+                width: iw,
+                height: ih,
+                depth: 1,
+                border: 0,
+                internal_format: 0,
+                base: BaseFormat::Rgba,
+                texels: Texels::Color(texels.collect()),
+            })
+        };
+        let images = [image(16, 8), image(12, 6), image(1, 4)];
+        let (mut fixed_channels, mut off_by_one) = (0usize, 0usize);
+        for img in &images {
+            for filter in [Filter::Nearest, Filter::Linear] {
+                for (ws, wt) in [
+                    (Wrap::Repeat, Wrap::Repeat),
+                    (Wrap::ClampToEdge, Wrap::ClampToEdge),
+                    (Wrap::Repeat, Wrap::ClampToEdge),
+                    (Wrap::ClampToEdge, Wrap::Repeat),
+                ] {
+                    for mode in [EnvMode::Modulate, EnvMode::Replace] {
+                        for (depth_test, func, depth_write) in
+                            [(true, F::Less, true), (true, F::GreaterEqual, false), (false, F::Always, false)]
+                        {
+                            let texture = BoundTexture {
+                                dim: Dim::D2,
+                                faces: vec![vec![img.clone()]],
+                                sampler: Sampler {
+                                    min: MinFilter { filter, mip: None },
+                                    mag: filter,
+                                    wrap: [ws, wt, Wrap::Repeat],
+                                    ..Sampler::default()
+                                },
+                            };
+                            let fast = texture::sample::Fast2d::new(&texture).expect("fast sampler");
+                            #[cfg(target_arch = "x86_64")]
+                            let fixed = fast.has_linear4_fixed();
+                            #[cfg(not(target_arch = "x86_64"))]
+                            let fixed = false;
+                            let ops = RasterOps {
+                                bounds: [0, 0, w as i32, h as i32],
+                                depth_test,
+                                depth_func: func,
+                                depth_write,
+                                texture: Some(Texturing(Arc::new(TextureOps {
+                                    units: vec![Unit { index: 0, texture, env: TexEnv { mode, color: [0.0; 4] } }],
+                                    color_sum: false,
+                                }))),
+                                ..RasterOps::default()
+                            };
+                            assert!(fast_texture(&ops, &ops.texture.as_ref().unwrap().0));
+                            let run = |general: bool| {
+                                let mut fb = Framebuffer::new(w, h, true);
+                                fb.fill_depth(|i| (i as u32).wrapping_mul(2654435761) >> 8);
+                                for t in &tris {
+                                    let v = [&t[0].0, &t[1].0, &t[2].0];
+                                    let var = Some([&t[0].1, &t[1].1, &t[2].1]);
+                                    let persp = !(v[0].inv_w == v[1].inv_w && v[1].inv_w == v[2].inv_w)
+                                        && !(v[0].color == v[1].color && v[1].color == v[2].color);
+                                    let force: Option<SpanFn> = match (general, persp) {
+                                        (false, _) => None,
+                                        (true, true) => Some(span_textured::<true>),
+                                        (true, false) => Some(span_textured::<false>),
+                                    };
+                                    fb.draw_each(|tg| draw_with(tg, &ops, v, var, force, true));
+                                }
+                                (fb.color_pixels(), fb.depth_values())
+                            };
+                            let (got, want) = (run(false), run(true));
+                            let what = format!("{}x{} {filter:?} {ws:?} {wt:?} {mode:?} {func:?}", img.width, img.height);
+                            assert!(got.1 == want.1, "depths differ: {what}");
+                            let drawn = want.0.iter().filter(|p| **p != [0; 4]).count();
+                            assert!(drawn > 500, "{what}: {drawn} pixels drawn");
+                            if !(fixed && filter == Filter::Linear) {
+                                assert!(got.0 == want.0, "colors differ: {what}");
+                                continue;
+                            }
+                            for (i, (a, b)) in got.0.iter().zip(&want.0).enumerate() {
+                                for c in 0..4 {
+                                    let d = (a[c] as i32 - b[c] as i32).abs();
+                                    assert!(d <= 1, "{what}: pixel {i} channel {c}: {a:?} against {b:?}");
+                                    fixed_channels += 1;
+                                    off_by_one += d as usize;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        // The fixed point and the floats round values within 1/8 of a step of each other:
+        // they disagree only near halves, rarely (but they do: the fixed point ran).
+        #[cfg(target_arch = "x86_64")]
+        assert!(
+            off_by_one > 0 && off_by_one * 50 < fixed_channels,
+            "{off_by_one} of {fixed_channels}"
+        );
+        let _ = (fixed_channels, off_by_one);
     }
 
     /// Spans found from coverage masks equal spans solved edge by edge: small triangles

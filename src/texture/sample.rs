@@ -775,6 +775,67 @@ impl Fast2d<'_> {
     }
 }
 
+/// Bilinear filtering in fixed point, four fragments at once (as llvmpipe filters 8-bit
+/// textures): the texel positions as [`Fast2d::at4`] finds them, 16-bit weights, lerps in
+/// 16-bit lanes with the texels as 8.8 fixed point.
+#[cfg(target_arch = "x86_64")]
+impl Fast2d<'_> {
+    /// Whether [`Fast2d::linear4_fixed`] takes this texture: LINEAR, and REPEAT only with
+    /// a power-of-two size.
+    pub fn has_linear4_fixed(&self) -> bool {
+        self.linear && (!self.repeat_s || self.wmask >= 0) && (!self.repeat_t || self.hmask >= 0)
+    }
+
+    /// The LINEAR texture values at (s[k], t[k]) (variant `REPEAT_S`, `REPEAT_T`: the
+    /// texture's, which [`Fast2d::has_linear4_fixed`] must take) in 8.8 fixed point: 256 *
+    /// the value in 0..=255 per channel, as u16 lanes r, g, b, a of fragments 0 and 1 in
+    /// the first vector, 2 and 3 in the second. Each is within 2/256 + 1/65536 * 255 * 256
+    /// (the weights' rounding and scale, 2^-16 each, and the truncations of the two lerps)
+    /// of 256 * 255 * [`Fast2d::at4`]'s: below 1/16 of a step of 1/255.
+    #[inline(always)]
+    pub fn linear4_fixed<const REPEAT_S: bool, const REPEAT_T: bool>(
+        &self,
+        s: [f32; 4],
+        t: [f32; 4],
+    ) -> [safe_arch::m128i; 2] {
+        use safe_arch::*;
+        let (i0, i1, a) = simd::linear_axis::<REPEAT_S>(m128::from_array(s), self.w, self.wf, self.wmask);
+        let (j0, j1, b) = simd::linear_axis::<REPEAT_T>(m128::from_array(t), self.h, self.hf, self.hmask);
+        let w = self.w as usize;
+        let gather = |j: [i32; 4], i: [i32; 4]| -> m128i {
+            let px = |k: usize| i32::from_le_bytes(self.texels[j[k] as usize * w + i[k] as usize]);
+            m128i::from([px(0), px(1), px(2), px(3)])
+        };
+        // Per fragment, its weight W = round(65535 * f) in all four channels' lanes, and
+        // 65535 - W.
+        let weights = |f: [f32; 4]| -> [[m128i; 2]; 2] {
+            let x = convert_to_i32_m128i_from_m128(mul_m128(m128::from_array(f), set_splat_m128(65535.0)));
+            let dup = |v: m128i| bitor_m128i(v, shl_imm_u32_m128i::<16>(v));
+            let lo = dup(unpack_low_i32_m128i(x, x));
+            let hi = dup(unpack_high_i32_m128i(x, x));
+            let ones = set_splat_i16_m128i(-1);
+            [[bitxor_m128i(lo, ones), lo], [bitxor_m128i(hi, ones), hi]]
+        };
+        let (wa, wb) = (weights(a), weights(b));
+        let zero = m128i::default();
+        // Texels as 8.8 (the byte in the high half of each 16-bit lane).
+        let halves = |v: m128i| [unpack_low_i8_m128i(zero, v), unpack_high_i8_m128i(zero, v)];
+        // x * (65535 - W) / 65536 + y * W / 65536, each product truncated: at most
+        // 65535/65536 * max(x, y), so no lane overflows.
+        let lerp = |x: m128i, y: m128i, w: [m128i; 2]| {
+            add_i16_m128i(mul_u16_keep_high_m128i(x, w[0]), mul_u16_keep_high_m128i(y, w[1]))
+        };
+        let (t00, t10) = (halves(gather(j0, i0)), halves(gather(j0, i1)));
+        let (t01, t11) = (halves(gather(j1, i0)), halves(gather(j1, i1)));
+        let half = |h: usize| {
+            let top = lerp(t00[h], t10[h], wa[h]);
+            let bottom = lerp(t01[h], t11[h], wa[h]);
+            lerp(top, bottom, wb[h])
+        };
+        [half(0), half(1)]
+    }
+}
+
 /// The fast path's texel positions for four fragments: the scalar functions' operations,
 /// lane by lane (so equal to them).
 #[cfg(target_arch = "x86_64")]
