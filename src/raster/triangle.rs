@@ -762,22 +762,27 @@ fn tex_span4<
     let mut k = 0;
     while k < n {
         let m = (n - k).min(4);
-        // The depth test of the group's fragments (bit j: fragment k + j passes).
-        let mut pass = 0u32;
-        if ops.depth_test {
-            for (j, d) in depths[k..k + m].iter_mut().enumerate() {
-                let z = depth24(zf);
-                zf += s.dz_fixed;
-                if func.test(z, *d) {
-                    if write {
-                        *d = z;
+        // The depth test of the group's fragments (bit j: fragment k + j passes), one
+        // decision on the function per group.
+        let valid = (1u32 << m) - 1;
+        let pass = if ops.depth_test {
+            let z: [u32; 4] = std::array::from_fn(|j| depth24(zf + s.dz_fixed * j as i64));
+            zf += s.dz_fixed * 4;
+            let group = &mut depths[k..k + m];
+            let mut d = [0u32; 4];
+            d[..m].copy_from_slice(group);
+            let pass = depth_mask(func, z, d) & valid;
+            if write && pass != 0 {
+                for (j, stored) in group.iter_mut().enumerate() {
+                    if pass & (1 << j) != 0 {
+                        *stored = z[j];
                     }
-                    pass |= 1 << j;
                 }
             }
+            pass
         } else {
-            pass = (1 << m) - 1;
-        }
+            valid
+        };
         if pass != 0 {
             // fx = fx0 + k as f32 per lane (the integers are exact in f32).
             let fx = fx0 + (f32x4::splat(k as f32) + steps);
@@ -823,6 +828,27 @@ fn tex_span4<
             }
         }
         k += 4;
+    }
+}
+
+/// Which of four fragments at depths `z` pass the depth test `func` against the stored
+/// depths `d` (bit j: fragment j): one decision on the function for the four.
+#[inline(always)]
+fn depth_mask(func: crate::state::fragment::CompareFunc, z: [u32; 4], d: [u32; 4]) -> u32 {
+    use crate::state::fragment::CompareFunc as F;
+    #[inline(always)]
+    fn mask<const G: u8>(z: [u32; 4], d: [u32; 4]) -> u32 {
+        (0..4).fold(0, |m, j| m | (u32::from(passes::<G>(z[j], d[j])) << j))
+    }
+    match func {
+        F::Never => 0,
+        F::Less => mask::<1>(z, d),
+        F::Equal => mask::<2>(z, d),
+        F::LessEqual => mask::<3>(z, d),
+        F::Greater => mask::<4>(z, d),
+        F::NotEqual => mask::<5>(z, d),
+        F::GreaterEqual => mask::<6>(z, d),
+        F::Always => 0xf,
     }
 }
 

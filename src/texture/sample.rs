@@ -783,7 +783,11 @@ impl Fast2d<'_> {
     /// Whether [`Fast2d::linear4_fixed`] takes this texture: LINEAR, and REPEAT only with
     /// a power-of-two size.
     pub fn has_linear4_fixed(&self) -> bool {
-        self.linear && (!self.repeat_s || self.wmask >= 0) && (!self.repeat_t || self.hmask >= 0)
+        self.linear
+            && (!self.repeat_s || self.wmask >= 0)
+            && (!self.repeat_t || self.hmask >= 0)
+            && self.w < 1 << 15
+            && self.h < 1 << 15
     }
 
     /// The LINEAR texture values at (s[k], t[k]) (variant `REPEAT_S`, `REPEAT_T`: the
@@ -801,9 +805,15 @@ impl Fast2d<'_> {
         use safe_arch::*;
         let (i0, i1, a) = simd::linear_axis::<REPEAT_S>(m128::from_array(s), self.w, self.wf, self.wmask);
         let (j0, j1, b) = simd::linear_axis::<REPEAT_T>(m128::from_array(t), self.h, self.hf, self.hmask);
-        let w = self.w as usize;
-        let gather = |j: [i32; 4], i: [i32; 4]| -> m128i {
-            let px = |k: usize| i32::from_le_bytes(self.texels[j[k] as usize * w + i[k] as usize]);
+        // Row starts j * w, in 16-bit multiplies (sizes are below 2^15), then the texels'
+        // indices.
+        let (j0, j1) = (m128i::from(j0), m128i::from(j1));
+        let w = set_splat_i32_m128i(self.w);
+        let (r0, r1) = (mul_i16_horizontal_add_m128i(j0, w), mul_i16_horizontal_add_m128i(j1, w));
+        let (i0, i1) = (m128i::from(i0), m128i::from(i1));
+        let gather = |r: m128i, i: m128i| -> m128i {
+            let idx: [i32; 4] = add_i32_m128i(r, i).into();
+            let px = |k: usize| i32::from_le_bytes(self.texels[idx[k] as usize]);
             m128i::from([px(0), px(1), px(2), px(3)])
         };
         // Per fragment, its weight W = round(65535 * f) in all four channels' lanes, and
@@ -825,8 +835,8 @@ impl Fast2d<'_> {
         let lerp = |x: m128i, y: m128i, w: [m128i; 2]| {
             add_i16_m128i(mul_u16_keep_high_m128i(x, w[0]), mul_u16_keep_high_m128i(y, w[1]))
         };
-        let (t00, t10) = (halves(gather(j0, i0)), halves(gather(j0, i1)));
-        let (t01, t11) = (halves(gather(j1, i0)), halves(gather(j1, i1)));
+        let (t00, t10) = (halves(gather(r0, i0)), halves(gather(r0, i1)));
+        let (t01, t11) = (halves(gather(r1, i0)), halves(gather(r1, i1)));
         let half = |h: usize| {
             let top = lerp(t00[h], t10[h], wa[h]);
             let bottom = lerp(t01[h], t11[h], wa[h]);
