@@ -1269,7 +1269,9 @@ mod tests {
                     fog: 0.0,
                 };
                 let mut tex = [Vec4::ZERO; MAX_UNITS];
-                let (s, t) = (rnd(5000) as f32 / 1000.0 - 2.0, rnd(5000) as f32 / 1000.0 - 2.0);
+                // Some far from the origin: 2^15 texels and more, beyond the 16.16 positions.
+                let far = if i % 7 == 0 { 3000.0 } else { 0.0 };
+                let (s, t) = (rnd(5000) as f32 / 1000.0 - 2.0 + far, rnd(5000) as f32 / 1000.0 - 2.0);
                 tex[0] = Vec4::new(s * q, t * q, 0.0, q);
                 (v, RasterVarying { tex, secondary: Vec4::ZERO })
             };

@@ -793,9 +793,10 @@ impl Fast2d<'_> {
     /// The LINEAR texture values at (s[k], t[k]) (variant `REPEAT_S`, `REPEAT_T`: the
     /// texture's, which [`Fast2d::has_linear4_fixed`] must take) in 8.8 fixed point: 256 *
     /// the value in 0..=255 per channel, as u16 lanes r, g, b, a of fragments 0 and 1 in
-    /// the first vector, 2 and 3 in the second. Each is within 2/256 + 1/65536 * 255 * 256
-    /// (the weights' rounding and scale, 2^-16 each, and the truncations of the two lerps)
-    /// of 256 * 255 * [`Fast2d::at4`]'s: below 1/16 of a step of 1/255.
+    /// the first vector, 2 and 3 in the second. The weights are off by at most 2^-15 (the
+    /// fraction's rounding to 1/65536 and the scale of 65535) and each of the three lerps
+    /// truncates by at most 2 / 256: each value is within 1/16 of a step of 1/255 of 255 *
+    /// [`Fast2d::at4`]'s.
     #[inline(always)]
     pub fn linear4_fixed<const REPEAT_S: bool, const REPEAT_T: bool>(
         &self,
@@ -803,14 +804,31 @@ impl Fast2d<'_> {
         t: [f32; 4],
     ) -> [safe_arch::m128i; 2] {
         use safe_arch::*;
-        let (i0, i1, a) = simd::linear_axis::<REPEAT_S>(m128::from_array(s), self.w, self.wf, self.wmask);
-        let (j0, j1, b) = simd::linear_axis::<REPEAT_T>(m128::from_array(t), self.h, self.hf, self.hmask);
+        // Texel positions and weights W in 0..=65535: in 16.16 fixed point where the
+        // coordinates allow, else from the float positions, W = round(65535 * fraction).
+        let (s, t) = (m128::from_array(s), m128::from_array(t));
+        let axis = |x: m128, size: i32, sizef: f32, mask: i32, repeat: bool| {
+            let fixed = if repeat {
+                simd::linear_axis_fixed::<true>(x, size, sizef, mask)
+            } else {
+                simd::linear_axis_fixed::<false>(x, size, sizef, mask)
+            };
+            fixed.unwrap_or_else(|| {
+                let (i0, i1, f) = if repeat {
+                    simd::linear_axis::<true>(x, size, sizef, mask)
+                } else {
+                    simd::linear_axis::<false>(x, size, sizef, mask)
+                };
+                let w = convert_to_i32_m128i_from_m128(mul_m128(m128::from_array(f), set_splat_m128(65535.0)));
+                (m128i::from(i0), m128i::from(i1), w)
+            })
+        };
+        let (i0, i1, a) = axis(s, self.w, self.wf, self.wmask, REPEAT_S);
+        let (j0, j1, b) = axis(t, self.h, self.hf, self.hmask, REPEAT_T);
         // Row starts j * w, in 16-bit multiplies (sizes are below 2^15), then the texels'
         // indices.
-        let (j0, j1) = (m128i::from(j0), m128i::from(j1));
         let w = set_splat_i32_m128i(self.w);
         let (r0, r1) = (mul_i16_horizontal_add_m128i(j0, w), mul_i16_horizontal_add_m128i(j1, w));
-        let (i0, i1) = (m128i::from(i0), m128i::from(i1));
         let gather = |r: m128i, i: m128i| -> m128i {
             let idx: [i32; 4] = add_i32_m128i(r, i).into();
             let px = |k: usize| i32::from_le_bytes(self.texels[idx[k] as usize]);
@@ -818,8 +836,7 @@ impl Fast2d<'_> {
         };
         // Per fragment, its weight W = round(65535 * f) in all four channels' lanes, and
         // 65535 - W.
-        let weights = |f: [f32; 4]| -> [[m128i; 2]; 2] {
-            let x = convert_to_i32_m128i_from_m128(mul_m128(m128::from_array(f), set_splat_m128(65535.0)));
+        let weights = |x: m128i| -> [[m128i; 2]; 2] {
             let dup = |v: m128i| bitor_m128i(v, shl_imm_u32_m128i::<16>(v));
             let lo = dup(unpack_low_i32_m128i(x, x));
             let hi = dup(unpack_high_i32_m128i(x, x));
@@ -918,6 +935,54 @@ mod simd {
             (i0, i1)
         };
         (<[i32; 4]>::from(i0), <[i32; 4]>::from(i1), a)
+    }
+
+    /// [`linear_axis`] in 16.16 fixed point for [`super::Fast2d::linear4_fixed`]: u (as
+    /// `linear_axis` finds it) rounded to 1/65536, its integer part the first texel (before
+    /// wrapping), its fraction the weight of the second, in 0..=65535. None when some |u|
+    /// is 2^15 or more. Where the rounding carries u to the next integer the texels move on
+    /// by one and the weight drops from about 65535 to 0: the same value of the lerp.
+    #[inline(always)]
+    pub(super) fn linear_axis_fixed<const REPEAT: bool>(
+        s: m128,
+        size: i32,
+        sizef: f32,
+        mask: i32,
+    ) -> Option<(m128i, m128i, m128i)> {
+        let s = finite(s);
+        let sz = set_splat_m128(sizef);
+        let half = set_splat_m128(0.5);
+        let u = if REPEAT {
+            s * sz - half
+        } else {
+            let m = s * sz;
+            let ge1 = cmp_ge_mask_m128(s, set_splat_m128(1.0));
+            let m = bitor_m128(bitand_m128(ge1, sz), bitandnot_m128(ge1, m));
+            let le0 = cmp_le_mask_m128(s, m128::default());
+            bitandnot_m128(le0, m) - half
+        };
+        let abs = bitand_m128(u, cast_to_m128_from_m128i(set_splat_i32_m128i(0x7fff_ffff)));
+        if move_mask_m128(cmp_ge_mask_m128(abs, set_splat_m128(32767.0))) != 0 {
+            return None;
+        }
+        let fixed = convert_to_i32_m128i_from_m128(u * set_splat_m128(65536.0));
+        let i = shr_imm_i32_m128i::<16>(fixed);
+        let frac = bitand_m128i(fixed, set_splat_i32_m128i(0xffff));
+        let one = set_splat_i32_m128i(1);
+        let (i0, i1) = if REPEAT {
+            let m = set_splat_i32_m128i(mask);
+            let i0 = bitand_m128i(i, m);
+            (i0, bitand_m128i(add_i32_m128i(i0, one), m))
+        } else {
+            let zero = m128i::default();
+            let i0 = bitandnot_m128i(cmp_lt_mask_i32_m128i(i, zero), i);
+            let i1 = add_i32_m128i(i, one);
+            let last = set_splat_i32_m128i(size - 1);
+            let over = cmp_gt_mask_i32_m128i(i1, last);
+            let i1 = bitor_m128i(bitand_m128i(over, last), bitandnot_m128i(over, i1));
+            (i0, i1)
+        };
+        Some((i0, i1, frac))
     }
 }
 
