@@ -852,8 +852,30 @@ impl Fast2d<'_> {
         let lerp = |x: m128i, y: m128i, w: [m128i; 2]| {
             add_i16_m128i(mul_u16_keep_high_m128i(x, w[0]), mul_u16_keep_high_m128i(y, w[1]))
         };
-        let (t00, t10) = (halves(gather(r0, i0)), halves(gather(r0, i1)));
-        let (t01, t11) = (halves(gather(r1, i0)), halves(gather(r1, i1)));
+        // Where no fragment's second texel wraps or clamps (i1 = i0 + 1 for all four), a
+        // row's two texels are neighbours: one 8-byte load per fragment and row, split
+        // into the first and second texels by two shuffles.
+        let adjacent = move_mask_i8_m128i(cmp_eq_mask_i32_m128i(i1, add_i32_m128i(i0, set_splat_i32_m128i(1)))) == 0xffff;
+        let pairs = |r: m128i| -> (m128i, m128i) {
+            let idx: [i32; 4] = add_i32_m128i(r, i0).into();
+            let pair = |k: usize| {
+                let i = idx[k] as usize;
+                let p = &self.texels[i..i + 2];
+                (u32::from_le_bytes(p[0]) as u64 | (u32::from_le_bytes(p[1]) as u64) << 32) as i64
+            };
+            let a = cast_to_m128_from_m128i(set_i64_m128i(pair(1), pair(0)));
+            let b = cast_to_m128_from_m128i(set_i64_m128i(pair(3), pair(2)));
+            (
+                cast_to_m128i_from_m128(shuffle_abi_f32_all_m128::<0b10_00_10_00>(a, b)),
+                cast_to_m128i_from_m128(shuffle_abi_f32_all_m128::<0b11_01_11_01>(a, b)),
+            )
+        };
+        let ((t00, t10), (t01, t11)) = if adjacent {
+            (pairs(r0), pairs(r1))
+        } else {
+            ((gather(r0, i0), gather(r0, i1)), (gather(r1, i0), gather(r1, i1)))
+        };
+        let (t00, t10, t01, t11) = (halves(t00), halves(t10), halves(t01), halves(t11));
         let half = |h: usize| {
             let top = lerp(t00[h], t10[h], wa[h]);
             let bottom = lerp(t01[h], t11[h], wa[h]);
