@@ -11,10 +11,8 @@ use crate::state::raster::{CullMode, PolygonMode};
 /// they would do (for the one-time warning).
 pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
     Some(match cap {
-        gl::STENCIL_TEST => "the stencil test",
         gl::INDEX_LOGIC_OP => "color-index logic ops",
-        gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => "antialiasing",
-        gl::LINE_STIPPLE | gl::POLYGON_STIPPLE => "stippling",
+        gl::MULTISAMPLE => "multisampling",
         gl::AUTO_NORMAL => "evaluators",
         gl::MAP1_COLOR_4..=gl::MAP1_VERTEX_4 | gl::MAP2_COLOR_4..=gl::MAP2_VERTEX_4 => "evaluators",
         gl::SAMPLE_ALPHA_TO_COVERAGE | gl::SAMPLE_ALPHA_TO_ONE | gl::SAMPLE_COVERAGE => {
@@ -24,7 +22,7 @@ pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
     })
 }
 
-fn compare_func(func: u32) -> GlResult<CompareFunc> {
+pub(super) fn compare_func(func: u32) -> GlResult<CompareFunc> {
     Ok(match func {
         gl::NEVER => CompareFunc::Never,
         gl::LESS => CompareFunc::Less,
@@ -159,12 +157,18 @@ impl Context {
             }
             gl::FOG => self.fog.enabled = on,
             gl::ALPHA_TEST => self.fragment.alpha_test = on,
+            gl::STENCIL_TEST => self.fragment.stencil.enabled = on,
             gl::BLEND => self.fragment.blend = on,
             gl::COLOR_LOGIC_OP => self.fragment.color_logic_op = on,
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0] = on,
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1] = on,
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2] = on,
             _ if self.set_texture_cap(cap, on).is_some() => {}
+            gl::LINE_STIPPLE => self.raster.style.line_stipple = on,
+            gl::POLYGON_STIPPLE => self.raster.style.polygon_stipple = on,
+            gl::POINT_SMOOTH => self.raster.style.point_smooth = on,
+            gl::LINE_SMOOTH => self.raster.style.line_smooth = on,
+            gl::POLYGON_SMOOTH => self.raster.style.polygon_smooth = on,
             _ => {
                 let what = unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
                 if on {
@@ -210,12 +214,18 @@ impl Context {
             }
             gl::FOG => self.fog.enabled,
             gl::ALPHA_TEST => self.fragment.alpha_test,
+            gl::STENCIL_TEST => self.fragment.stencil.enabled,
             gl::BLEND => self.fragment.blend,
             gl::COLOR_LOGIC_OP => self.fragment.color_logic_op,
             gl::POLYGON_OFFSET_POINT => self.raster.offset_enabled[0],
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1],
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2],
             _ if self.texture_cap(cap).is_some() => self.texture_cap(cap) == Some(true),
+            gl::LINE_STIPPLE => self.raster.style.line_stipple,
+            gl::POLYGON_STIPPLE => self.raster.style.polygon_stipple,
+            gl::POINT_SMOOTH => self.raster.style.point_smooth,
+            gl::LINE_SMOOTH => self.raster.style.line_smooth,
+            gl::POLYGON_SMOOTH => self.raster.style.polygon_smooth,
             _ => {
                 unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
                 self.unimplemented_caps.contains(&cap)

@@ -95,7 +95,7 @@ fn b(v: bool) -> GetValue {
     GetValue::Bool(vec![v])
 }
 
-fn compare_enum(c: CompareFunc) -> u32 {
+pub(super) fn compare_enum(c: CompareFunc) -> u32 {
     match c {
         CompareFunc::Never => gl::NEVER,
         CompareFunc::Less => gl::LESS,
@@ -208,10 +208,23 @@ impl Context {
             gl::POLYGON_OFFSET_FILL => b(r.offset_enabled[2]),
             gl::POLYGON_OFFSET_FACTOR => f(&[r.offset_factor]),
             gl::POLYGON_OFFSET_UNITS => f(&[r.offset_units]),
-            gl::POINT_SIZE_RANGE
-            | gl::LINE_WIDTH_RANGE
-            | gl::ALIASED_POINT_SIZE_RANGE
-            | gl::ALIASED_LINE_WIDTH_RANGE => f(&[1.0, 64.0]),
+            gl::POINT_SIZE_RANGE | gl::ALIASED_POINT_SIZE_RANGE => {
+                f(&[1.0, crate::state::raster::MAX_POINT_SIZE])
+            }
+            gl::LINE_WIDTH_RANGE | gl::ALIASED_LINE_WIDTH_RANGE => {
+                f(&[1.0, crate::state::raster::MAX_LINE_WIDTH])
+            }
+            gl::LINE_STIPPLE => b(r.style.line_stipple),
+            gl::LINE_STIPPLE_PATTERN => i(r.style.line_stipple_pattern as i64),
+            gl::LINE_STIPPLE_REPEAT => i(r.style.line_stipple_factor as i64),
+            gl::POLYGON_STIPPLE => b(r.style.polygon_stipple),
+            gl::POINT_SMOOTH => b(r.style.point_smooth),
+            gl::LINE_SMOOTH => b(r.style.line_smooth),
+            gl::POLYGON_SMOOTH => b(r.style.polygon_smooth),
+            gl::POINT_SIZE_MIN => f(&[r.style.point_size_min]),
+            gl::POINT_SIZE_MAX => f(&[r.style.point_size_max]),
+            gl::POINT_FADE_THRESHOLD_SIZE => f(&[r.style.point_fade_threshold]),
+            gl::POINT_DISTANCE_ATTENUATION => f(&r.style.point_attenuation),
             gl::POINT_SIZE_GRANULARITY | gl::LINE_WIDTH_GRANULARITY => f(&[1.0]),
             gl::DEPTH_TEST => b(fr.depth_test),
             gl::FOG => b(self.fog.enabled),
@@ -280,11 +293,7 @@ impl Context {
             gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS => i(8),
             gl::ALPHA_BITS => i(if self.config.alpha { 8 } else { 0 }),
             gl::DEPTH_BITS => i(if self.render.has_depth() { 24 } else { 0 }),
-            gl::STENCIL_BITS | gl::INDEX_BITS | gl::AUX_BUFFERS => i(0),
-            gl::ACCUM_RED_BITS
-            | gl::ACCUM_GREEN_BITS
-            | gl::ACCUM_BLUE_BITS
-            | gl::ACCUM_ALPHA_BITS => i(0),
+            gl::INDEX_BITS | gl::AUX_BUFFERS => i(0),
             gl::SUBPIXEL_BITS => i(8),
             gl::RGBA_MODE => b(true),
             gl::INDEX_MODE | gl::STEREO => b(false),
@@ -292,6 +301,12 @@ impl Context {
             gl::DRAW_BUFFER => e(self.draw_buffer),
             gl::READ_BUFFER => e(self.read_buffer),
             _ => {
+                if let Some(v) = self.get_pixel_state(pname) {
+                    return Ok(v);
+                }
+                if let Some(v) = self.query_fragment_ops(pname) {
+                    return Ok(v);
+                }
                 if let Some(k) = HINT_TARGETS.iter().position(|&h| h == pname) {
                     return Ok(e(self.hints[k]));
                 }

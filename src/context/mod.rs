@@ -7,23 +7,36 @@
 //!
 //! The methods live in files by GL area: `begin_end.rs` (vertices and primitives),
 //! `matrix.rs`, `lighting.rs`, `enable.rs` (capabilities and fragment/raster state),
-//! `get.rs` (queries), `pixels.rs` (clear, readback, pixel storage).
+//! `get.rs` (queries), `pixels.rs` (clear, pixel storage), `pixel_transfer.rs`
+//! (glPixelTransfer, glPixelMap, glPixelZoom), `raster_pos.rs` (glRasterPos, glWindowPos),
+//! `draw_pixels.rs` (glBitmap, glDrawPixels, glCopyPixels, glReadPixels), `style.rs`
+//! (stipples and point parameters), `texture.rs` and `teximage.rs` (texturing).
 
+mod accum;
 mod begin_end;
+mod draw_pixels;
 mod enable;
 mod fog;
 mod get;
 mod lighting;
 mod matrix;
+mod pixel_transfer;
 mod pixels;
+mod raster_pos;
+mod query;
+mod stencil;
 mod teximage;
 mod texture;
+mod style;
 
 pub use fog::fog_param_count;
 pub use get::GetValue;
+pub use lighting::{light_model_param_count, light_param_count, material_param_count};
 pub(crate) use texture::units as texture_units;
 pub use texture::{is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
-pub use lighting::{light_model_param_count, light_param_count, material_param_count};
+pub use pixel_transfer::MapType;
+pub use raster_pos::RasterPos;
+pub use style::{BitmapLayout, point_parameter_count};
 
 use std::collections::BTreeSet;
 
@@ -50,6 +63,10 @@ pub struct ContextConfig {
     pub double_buffered: bool,
     /// Has destination alpha (`GLUT_ALPHA`); the buffer stores alpha either way.
     pub alpha: bool,
+    /// Has an 8-bit stencil buffer (`GLUT_STENCIL`).
+    pub stencil: bool,
+    /// Has an accumulation buffer (`GLUT_ACCUM`).
+    pub accum: bool,
 }
 
 impl ContextConfig {
@@ -61,6 +78,8 @@ impl ContextConfig {
             depth: true,
             double_buffered: true,
             alpha: false,
+            stencil: false,
+            accum: false,
         }
     }
 }
@@ -96,7 +115,10 @@ pub struct Context {
     pub(crate) fragment: FragmentState,
     pub(crate) pack: PixelStore,
     pub(crate) unpack: PixelStore,
+    /// Pixel transfer state and the pixel zoom.
     pub(crate) transfer: crate::state::PixelTransfer,
+    /// The current raster position.
+    pub(crate) raster_pos: RasterPos,
     pub(crate) derived: Derived,
     pub(crate) current: CurrentAttribs,
     /// The framebuffer and the primitives recorded for it (see [`Context::sync`]).
@@ -120,6 +142,12 @@ pub struct Context {
     pub(crate) read_plane: Plane,
     /// Where a double-buffered context's front buffer is.
     front: Front,
+    /// The accumulation buffer (`GLUT_ACCUM`), when the context has one.
+    pub(crate) accum: Option<crate::fragment::accum::AccumBuffer>,
+    /// `GL_ACCUM_CLEAR_VALUE`, clamped to [-1, 1].
+    pub(crate) accum_clear: [f32; 4],
+    /// Occlusion query objects (GL 1.5 section 4.1.6).
+    pub(crate) queries: query::Queries,
 }
 
 /// Where the front buffer of a double-buffered context is. A context that never selects
@@ -157,7 +185,8 @@ impl Context {
             fragment: FragmentState::new(w, h),
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
-            transfer: Default::default(),
+            transfer: crate::state::PixelTransfer::default(),
+            raster_pos: RasterPos::default(),
             derived: Derived::default(),
             current: CurrentAttribs {
                 color: Vec4::ONE,
@@ -167,7 +196,13 @@ impl Context {
                 edge: true,
                 fog_coord: 0.0,
             },
-            render: Renderer::new(w, h, config.depth, crate::raster::scene::default_threads()),
+            render: Renderer::with_buffers(
+                w,
+                h,
+                config.depth,
+                config.stencil,
+                crate::raster::scene::default_threads(),
+            ),
             assembler: None,
             pending: Vec::with_capacity(VERTEX_BATCH),
             processed: Vec::with_capacity(VERTEX_BATCH),
@@ -180,6 +215,9 @@ impl Context {
             read_buffer: buffer,
             read_plane: Plane::Main,
             front: Front::Shared { swapped_at: None },
+            accum: Context::new_accum_buffer(&config),
+            accum_clear: [0.0; 4],
+            queries: query::Queries::default(),
         }
     }
 
@@ -322,6 +360,15 @@ impl Context {
         self.config.width = width.max(1);
         self.config.height = height.max(1);
         self.render.resize(width, height);
+        // The accumulation buffer follows (its contents become undefined: zero).
+        if let Some(a) = &self.accum
+            && a.size() != (self.render.width(), self.render.height())
+        {
+            self.accum = Some(crate::fragment::accum::AccumBuffer::new(
+                self.render.width(),
+                self.render.height(),
+            ));
+        }
         // Both buffers are black now: a front plane kept stays (exact), or the front is
         // as before any swap.
         self.front = match self.front {
@@ -385,16 +432,17 @@ impl Context {
             size: (self.render.width(), self.render.height()),
             depth: self.render.has_depth(),
             alpha: self.config.alpha,
+            stencil: self.render.has_stencil(),
         };
-        self.derived.validate(
-            &self.transform,
-            &self.lighting,
-            &self.raster,
-            &self.fragment,
-            &self.fog,
-            &self.texture,
-            surface,
-        );
+        let state = crate::state::derived::Sources {
+            transform: &self.transform,
+            lighting: &self.lighting,
+            raster: &self.raster,
+            fragment: &self.fragment,
+            fog: &self.fog,
+            texture: &self.texture,
+        };
+        self.derived.validate(state, surface);
     }
 
     /// Prints a warning once per key (for accepted but unimplemented features).
@@ -419,5 +467,9 @@ impl Context {
 
 #[cfg(test)]
 mod buffer_tests;
+#[cfg(test)]
+mod pixel_tests;
+#[cfg(test)]
+mod fragops_tests;
 #[cfg(test)]
 mod tests;

@@ -219,8 +219,19 @@ impl Context {
 
     /// The bytes a client image of this size, format and type spans under the unpack
     /// modes.
-    pub fn unpack_size(&self, size: [i32; 3], format: u32, ty: u32) -> GlResult<usize> {
-        pixel::image_size(&self.unpack, size[0], size[1], size[2], format, ty)
+    pub fn unpack_size(&self, dims: u8, size: [i32; 3], format: u32, ty: u32) -> GlResult<usize> {
+        pixel::image_size(&self.image_unpack(dims), size[0], size[1], size[2], format, ty)
+    }
+
+    /// The unpack modes for a `dims`-dimensional image (SKIP_IMAGES and IMAGE_HEIGHT only
+    /// apply to 3D images).
+    fn image_unpack(&self, dims: u8) -> crate::state::PixelStore {
+        if dims == 3 { self.unpack } else { self.unpack.without_images() }
+    }
+
+    /// The pack modes for an image of dimensionality `dim` (as [`Context::image_unpack`]).
+    fn image_pack(&self, dim: Dim) -> crate::state::PixelStore {
+        if dim == Dim::D3 { self.pack } else { self.pack.without_images() }
     }
 
     /// `glTexImage1D/2D/3D` (`dims` 1, 2 or 3; unused sizes 1): `data` None for a null
@@ -242,7 +253,8 @@ impl Context {
         let t = image_target_for(dims, target)?;
         self.outside_begin_end()?;
         let base = base_format(internal_format).ok_or(GlError::InvalidValue)?;
-        pixel::image_size(&self.unpack, size[0], size[1], size[2], format, ty)?;
+        let store = self.image_unpack(dims);
+        pixel::image_size(&store, size[0], size[1], size[2], format, ty)?;
         if format == gl::STENCIL_INDEX {
             return Err(GlError::InvalidEnum);
         }
@@ -263,7 +275,7 @@ impl Context {
         let n = (w * h * d) as usize;
         let px = match data {
             Some(bytes) if !t.proxy => {
-                pixel::unpack(&self.unpack, &self.transfer, w, h, d, format, ty, bytes)?
+                pixel::unpack(&store, &self.transfer, w, h, d, format, ty, bytes)?
             }
             _ if base == BaseFormat::Depth => Pixels::Depth(vec![0.0; n]),
             _ => Pixels::Color(vec![[0.0, 0.0, 0.0, 0.0]; n]),
@@ -374,7 +386,8 @@ impl Context {
         data: &[u8],
     ) -> GlResult {
         let (t, img) = self.sub_image_target(dims, target, level, offset, size)?;
-        pixel::image_size(&self.unpack, size[0], size[1], size[2], format, ty)?;
+        let store = self.image_unpack(dims);
+        pixel::image_size(&store, size[0], size[1], size[2], format, ty)?;
         if format == gl::STENCIL_INDEX {
             return Err(GlError::InvalidEnum);
         }
@@ -382,7 +395,7 @@ impl Context {
             return Err(GlError::InvalidOperation);
         }
         let px = pixel::unpack(
-            &self.unpack,
+            &store,
             &self.transfer,
             size[0],
             size[1],
@@ -524,7 +537,7 @@ impl Context {
         let Some(img) = self.texture.bound(self.texture.active, dim).image(face, level as usize)
         else {
             // No image: nothing is returned.
-            return pixel::image_size(&self.pack, 0, 0, 0, format, ty).map(|_| ());
+            return pixel::image_size(&self.image_pack(dim), 0, 0, 0, format, ty).map(|_| ());
         };
         let img = img.clone();
         let (w, h, d) = (img.width as i32, img.height as i32, img.depth as i32);
@@ -559,7 +572,7 @@ impl Context {
         };
         // Packing applies no transfer operations to texture images (section 6.1.4).
         let none = crate::state::PixelTransfer::default();
-        pixel::pack(&self.pack, &none, w, h, d, format, ty, &px, out)
+        pixel::pack(&self.image_pack(dim), &none, w, h, d, format, ty, &px, out)
     }
 
     /// The bytes glGetTexImage writes for these arguments (0 when the level is empty).
@@ -572,7 +585,7 @@ impl Context {
             .and_then(|l| self.texture.bound(self.texture.active, dim).image(face, l));
         match img {
             Some(i) => pixel::image_size(
-                &self.pack,
+                &self.image_pack(dim),
                 i.width as i32,
                 i.height as i32,
                 i.depth as i32,

@@ -692,6 +692,8 @@ impl<W: WindowCallbacks> Glut<W> {
             depth: mode & GLUT_DEPTH != 0,
             double_buffered: mode & GLUT_DOUBLE != 0,
             alpha: mode & GLUT_ALPHA != 0,
+            stencil: mode & GLUT_STENCIL != 0,
+            accum: mode & GLUT_ACCUM != 0,
         };
         self.windows.push(Some(Window {
             id,
@@ -1332,6 +1334,40 @@ mod tests {
                 x: -20,
                 y: 500
             })
+        );
+    }
+
+    #[test]
+    fn stencil_and_accum_modes_give_the_window_those_buffers() {
+        let mut g: Glut<Cb> = Glut {
+            init_mode: GLUT_DOUBLE | GLUT_DEPTH | GLUT_STENCIL | GLUT_ACCUM,
+            ..Glut::default()
+        };
+        assert_eq!(g.get(get::DISPLAY_MODE_POSSIBLE), Some(1));
+        let (id, mut ctx) = g.create_window("t").unwrap();
+        g.current = id;
+        assert_eq!(g.get(get::WINDOW_STENCIL_SIZE), Some(8));
+        assert_eq!(g.get(get::WINDOW_ACCUM_RED_SIZE), Some(16));
+        assert_eq!(g.get(get::WINDOW_ACCUM_ALPHA_SIZE), Some(16));
+        let cfg = ctx.config();
+        assert!(cfg.stencil && cfg.accum);
+        assert_eq!(
+            ctx.get(crate::gl_enums::STENCIL_BITS).unwrap().to_ints(),
+            [8]
+        );
+        assert_eq!(
+            ctx.get(crate::gl_enums::ACCUM_BLUE_BITS).unwrap().to_ints(),
+            [16]
+        );
+        // Without them: none.
+        let mut plain: Glut<Cb> = Glut::default();
+        let (id, mut ctx) = plain.create_window("u").unwrap();
+        plain.current = id;
+        assert_eq!(plain.get(get::WINDOW_STENCIL_SIZE), Some(0));
+        assert_eq!(plain.get(get::WINDOW_ACCUM_ALPHA_SIZE), Some(0));
+        assert_eq!(
+            ctx.get(crate::gl_enums::STENCIL_BITS).unwrap().to_ints(),
+            [0]
         );
     }
 }

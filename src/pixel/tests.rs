@@ -1,4 +1,5 @@
 //! Unpack and pack with hand-computed values.
+#![allow(clippy::unusual_byte_groupings, clippy::identity_op)] // bit fields written as the packed types lay them out
 
 use super::*;
 use crate::gl_enums as gl;
@@ -304,6 +305,23 @@ fn store_modes_select_the_groups() {
         Err(GlError::InvalidValue)
     );
     assert_eq!(image_size(&store(), 0, 5, 1, gl::RGBA, gl::FLOAT), Ok(0));
+    // More than an address space holds.
+    let m = i32::MAX;
+    assert_eq!(
+        image_size(&store(), m, m, m, gl::RGBA, gl::FLOAT),
+        Err(GlError::OutOfMemory)
+    );
+    let huge = PixelStore {
+        skip_rows: m,
+        row_length: m,
+        skip_images: m,
+        image_height: m,
+        ..store()
+    };
+    assert_eq!(
+        image_size(&huge, 1, 1, 1, gl::RGBA, gl::FLOAT),
+        Err(GlError::OutOfMemory)
+    );
 }
 
 #[test]

@@ -17,7 +17,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use super::{RasterOps, RasterVarying, RasterVertex, line, point, triangle};
+use super::{RasterOps, RasterVarying, RasterVertex, line, pixels, point, triangle};
 use crate::fragment;
 use crate::framebuffer::{Band, DrawPlanes, Frame, Framebuffer, Plane, Target, band_target};
 
@@ -28,20 +28,23 @@ pub use crate::framebuffer::BAND_ROWS;
 pub const MAX_COMMANDS: usize = 8 * 1024;
 
 /// One recorded drawing operation.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Command {
     /// A triangle.
     Triangle([RasterVertex; 3]),
-    /// A line segment.
-    Line([RasterVertex; 2]),
-    /// A point.
-    Point(RasterVertex),
+    /// A line segment, and the line stipple counter of its first fragment (primitive
+    /// assembly carries it along strips and loops; 0 when the stipple is off).
+    Line([RasterVertex; 2], u32),
+    /// A point, and its size in pixels (`glPointSize`, or the point parameters' derived
+    /// size).
+    Point(RasterVertex, f32),
     /// A textured triangle: its vertices' varyings are the scene's from the index on.
     TexTriangle([RasterVertex; 3], u32),
-    /// A textured line segment (varyings as for [`Command::TexTriangle`]).
-    TexLine([RasterVertex; 2], u32),
-    /// A textured point (varyings as for [`Command::TexTriangle`]).
-    TexPoint(RasterVertex, u32),
+    /// A textured line segment: stipple counter as for [`Command::Line`], then the index
+    /// of its varyings (as for [`Command::TexTriangle`]).
+    TexLine([RasterVertex; 2], u32, u32),
+    /// A textured point: size as for [`Command::Point`], then the index of its varyings.
+    TexPoint(RasterVertex, f32, u32),
     /// A clear of the bounds in its ops: color (through the color mask) and/or depth
     /// (when the ops write depth).
     Clear {
@@ -50,9 +53,20 @@ pub enum Command {
         /// The 24-bit clear depth, if the depth buffer is cleared.
         depth: Option<u32>,
     },
+    /// A glBitmap (see [`pixels`]).
+    Bitmap(pixels::BitmapCommand),
+    /// A glDrawPixels or glCopyPixels rectangle (see [`pixels`]).
+    Rect(Arc<pixels::RectCommand>),
+    /// A clear of the stencil values in the bounds of its ops, through a write mask.
+    ClearStencil {
+        /// The clear value.
+        value: u8,
+        /// The bits written.
+        mask: u8,
+    },
 }
 
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 struct Entry {
     command: Command,
     ops: u32,
@@ -237,6 +251,7 @@ pub struct Renderer {
     width: u32,
     height: u32,
     has_depth: bool,
+    has_stencil: bool,
     /// None while the worker has it.
     fb: Option<Framebuffer>,
     scene: Scene,
@@ -419,12 +434,24 @@ struct Worker {
 impl Renderer {
     /// A framebuffer of the given size, drawn by `threads` threads (1: all on the caller's).
     pub fn new(width: u32, height: u32, has_depth: bool, threads: usize) -> Renderer {
-        let fb = Framebuffer::new(width, height, has_depth);
+        Renderer::with_buffers(width, height, has_depth, false, threads)
+    }
+
+    /// [`Renderer::new`] with a stencil buffer when `has_stencil`.
+    pub fn with_buffers(
+        width: u32,
+        height: u32,
+        has_depth: bool,
+        has_stencil: bool,
+        threads: usize,
+    ) -> Renderer {
+        let fb = Framebuffer::with_buffers(width, height, has_depth, has_stencil);
         let threads = threads.max(1);
         Renderer {
             width: fb.width(),
             height: fb.height(),
             has_depth,
+            has_stencil,
             scene: Scene::new(fb.height(), threads),
             fb: Some(fb),
             spare: Vec::new(),
@@ -452,6 +479,11 @@ impl Renderer {
         self.has_depth
     }
 
+    /// Whether there is a stencil buffer.
+    pub fn has_stencil(&self) -> bool {
+        self.has_stencil
+    }
+
     /// The number of rasterizing threads.
     pub fn threads(&self) -> usize {
         self.threads
@@ -475,6 +507,12 @@ impl Renderer {
     /// context makes its front buffer exactly from the back only then).
     pub fn recorded(&self) -> u64 {
         self.recorded
+    }
+
+    /// Counts a change of the pixels made outside the recorded commands (glAccum's
+    /// GL_RETURN writes the synced framebuffer): [`Renderer::recorded`] changes.
+    pub fn mark_drawn(&mut self) {
+        self.recorded += 1;
     }
 
     /// Records a command (see [`Scene::push`]); a full scene goes to the worker first.
@@ -600,7 +638,12 @@ impl Renderer {
         self.worker = None;
         if self.fb.is_none() {
             eprintln!("softgl: internal error: the rasterizer thread stopped; the frame is lost");
-            self.fb = Some(Framebuffer::new(self.width, self.height, self.has_depth));
+            self.fb = Some(Framebuffer::with_buffers(
+                self.width,
+                self.height,
+                self.has_depth,
+                self.has_stencil,
+            ));
         }
     }
 
@@ -633,9 +676,9 @@ impl Renderer {
     pub(crate) fn drawn(&mut self) -> &mut Framebuffer {
         self.wait();
         self.limit = first_scene(self.threads);
-        let fb = self
-            .fb
-            .get_or_insert_with(|| Framebuffer::new(self.width, self.height, self.has_depth));
+        let fb = self.fb.get_or_insert_with(|| {
+            Framebuffer::with_buffers(self.width, self.height, self.has_depth, self.has_stencil)
+        });
         self.scene.draw(fb);
         fb
     }
@@ -873,17 +916,19 @@ fn run_band(
         }
         match &e.command {
             Command::Triangle(v) => triangle::draw(t, o, [&v[0], &v[1], &v[2]]),
-            Command::Line(v) => line::draw(t, o, &v[0], &v[1]),
-            Command::Point(v) => point::draw(t, o, v),
+            Command::Line(v, stipple) => line::draw(t, o, &v[0], &v[1], *stipple),
+            Command::Point(v, size) => point::draw(t, o, v, *size),
             Command::TexTriangle(v, at) => {
                 let w = &var[*at as usize..*at as usize + 3];
                 triangle::draw_textured(t, o, [&v[0], &v[1], &v[2]], [&w[0], &w[1], &w[2]])
             }
-            Command::TexLine(v, at) => {
+            Command::TexLine(v, stipple, at) => {
                 let w = &var[*at as usize..*at as usize + 2];
-                line::draw_textured(t, o, &v[0], &v[1], Some([&w[0], &w[1]]))
+                line::draw_textured(t, o, &v[0], &v[1], *stipple, Some([&w[0], &w[1]]))
             }
-            Command::TexPoint(v, at) => point::draw_textured(t, o, v, Some(&var[*at as usize])),
+            Command::TexPoint(v, size, at) => {
+                point::draw_textured(t, o, v, *size, Some(&var[*at as usize]))
+            }
             Command::Clear { color, depth } if o.planes == DrawPlanes::Both => {
                 // Each plane's color (the depth is cleared once).
                 let one = RasterOps {
@@ -897,6 +942,9 @@ fn run_band(
                 }
             }
             Command::Clear { color, depth } => fragment::clear(t, o, *color, *depth),
+            Command::Bitmap(b) => b.draw(t, o),
+            Command::Rect(r) => r.draw(t, o),
+            Command::ClearStencil { value, mask } => fragment::stencil::clear(t, o, *value, *mask),
         }
     }
 }
@@ -912,18 +960,25 @@ fn x_extent(command: &Command, o: &RasterOps) -> Option<(i32, i32)> {
             v[0].x.max(v[1].x).max(v[2].x),
             1.0,
         ),
-        Command::Line(v) | Command::TexLine(v, _) => (
+        Command::Line(v, _) | Command::TexLine(v, _, _) => (
             v[0].x.min(v[1].x),
             v[0].x.max(v[1].x),
             o.line_width * 0.5 + 1.0,
         ),
-        Command::Point(v) | Command::TexPoint(v, _) => (v.x, v.x, o.point_size * 0.5 + 1.0),
-        Command::Clear { .. } => return None,
+        Command::Point(v, size) | Command::TexPoint(v, size, _) => (v.x, v.x, size * 0.5 + 1.0),
+        Command::Clear { .. } | Command::ClearStencil { .. } => return None,
+        Command::Bitmap(b) => return Some(clamp_columns(b.columns(), o)),
+        Command::Rect(r) => return Some(clamp_columns(r.columns(), o)),
     };
     // `as` saturates (NaN becomes 0: such primitives are not drawn at all).
     let x0 = ((lo - margin) as i32).max(o.bounds[0]);
     let x1 = ((hi + margin) as i32).min(o.bounds[2] - 1);
     Some((x0, x1))
+}
+
+/// Columns `x0..=x1` limited to the bounds.
+fn clamp_columns((x0, x1): (i32, i32), o: &RasterOps) -> (i32, i32) {
+    (x0.max(o.bounds[0]), x1.min(o.bounds[2] - 1))
 }
 
 #[cfg(test)]
@@ -1151,7 +1206,7 @@ mod tests {
                     color: rgba.map(|c| c as f32 / 255.0),
                     fog: 0.0,
                 };
-                r.record(Command::Point(v), &base, v.y, v.y);
+                r.record(Command::Point(v, base.point_size), &base, v.y, v.y);
             }
         }
         let fb = r.sync();

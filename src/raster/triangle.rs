@@ -99,19 +99,28 @@ impl Plane {
     }
 }
 
-/// Draws one triangle (either winding; culling happened before).
+/// Draws one triangle (either winding; culling happened before). With `GL_POLYGON_SMOOTH`
+/// on, [`super::smooth::triangle`] draws it instead.
 pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
+    if ops.style.polygon_smooth {
+        super::smooth::triangle(fb, ops, v);
+        return;
+    }
     draw_with(fb, ops, v, None, None, true);
 }
 
 /// Draws one textured triangle: `var` holds its vertices' texture coordinates and
-/// secondary colors.
+/// secondary colors (smooth polygons are not textured yet).
 pub fn draw_textured(
     fb: &mut Target,
     ops: &RasterOps,
     v: [&RasterVertex; 3],
     var: [&RasterVarying; 3],
 ) {
+    if ops.style.polygon_smooth {
+        super::smooth::triangle(fb, ops, v);
+        return;
+    }
     draw_with(fb, ops, v, Some(var), None, true);
 }
 
@@ -295,7 +304,7 @@ fn draw_with(
             let lo = min_x + bits.trailing_zeros() as i64;
             let hi = min_x + 31 - bits.leading_zeros() as i64;
             let row = (py - fb.y0 as i64) as usize * width;
-            span_fn(fb, ops, &setup, row, py, lo, hi);
+            emit_span(span_fn, fb, ops, &setup, row, py, lo, hi);
         }
         return;
     }
@@ -314,7 +323,68 @@ fn draw_with(
             continue;
         }
         let row = (py - fb.y0 as i64) as usize * width;
-        span_fn(fb, ops, &setup, row, py, lo, hi);
+        emit_span(span_fn, fb, ops, &setup, row, py, lo, hi);
+    }
+}
+
+/// Runs `span_fn` over the covered pixels `lo..=hi` of row `py`, or, with the polygon
+/// stipple on, over each run of them the stipple keeps (GL 1.5 section 3.5.2: bit
+/// (x mod 32) of stipple row (y mod 32)). Span routines start from their `lo`, so a run
+/// gets the same values as in the whole span.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn emit_span(
+    span_fn: SpanFn,
+    fb: &mut Target,
+    ops: &RasterOps,
+    setup: &Setup,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+) {
+    match &ops.style.polygon_stipple {
+        None => span_fn(fb, ops, setup, row, py, lo, hi),
+        Some(mask) => stippled_span(
+            span_fn,
+            fb,
+            ops,
+            setup,
+            row,
+            py,
+            lo,
+            hi,
+            mask[(py & 31) as usize],
+        ),
+    }
+}
+
+/// [`emit_span`] with the stipple row `mask`.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn stippled_span(
+    span_fn: SpanFn,
+    fb: &mut Target,
+    ops: &RasterOps,
+    setup: &Setup,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+    mask: u32,
+) {
+    let kept = |x: i64| mask >> (x & 31) & 1 != 0;
+    let mut x = lo;
+    while x <= hi {
+        if !kept(x) {
+            x += 1;
+            continue;
+        }
+        let start = x;
+        while x <= hi && kept(x) {
+            x += 1;
+        }
+        span_fn(fb, ops, setup, row, py, start, x - 1);
     }
 }
 
@@ -624,7 +694,7 @@ fn span_general<const PERSP: bool>(
         if !fragment::alpha_passes(ops, color.w) {
             continue;
         }
-        if ops.depth_test && !fragment::depth_test(fb, ops, idx, z) {
+        if !fragment::tests_pass(fb, ops, idx, || z) {
             continue;
         }
         fragment::write_fragment(fb, ops, idx, color);
@@ -634,7 +704,8 @@ fn span_general<const PERSP: bool>(
 /// Whether textured spans can take [`span_tex_fast`]: one unit with a 2D texture the
 /// texture stage's fast sampler takes ([`texture::sample::Fast2d`]), in GL_MODULATE (a
 /// base format whose stored texels multiply right: not GL_ALPHA) or GL_REPLACE of an RGBA
-/// texture, no color sum, and no per-fragment operation but the depth test.
+/// texture, no color sum, and no per-fragment operation but the stencil and depth tests
+/// (and an occlusion query's count: [`fragment::tests_pass`]).
 fn fast_texture(ops: &RasterOps, t: &texture::TextureOps) -> bool {
     use texture::{BaseFormat, EnvMode};
     let [u] = &t.units[..] else { return false };
@@ -661,7 +732,8 @@ fn fast_texture(ops: &RasterOps, t: &texture::TextureOps) -> bool {
 /// once per span; no division at all when q/w is the same at every vertex, as with
 /// glOrtho), the fast sampler's four-fragment variant, the one environment and the write.
 /// Equal to the bit to [`span_textured`] (every lane computes what it computes per pixel,
-/// operation for operation).
+/// operation for operation). With the stencil test or an occlusion query on, one fragment
+/// at a time ([`span_tex_tests`]).
 fn span_tex_fast<const PERSP: bool>(
     fb: &mut Target,
     ops: &RasterOps,
@@ -678,6 +750,9 @@ fn span_tex_fast<const PERSP: bool>(
     let Some(fast) = texture::sample::Fast2d::new(&u.texture) else {
         return span_textured::<PERSP>(fb, ops, s, row, py, lo, hi);
     };
+    if ops.stencil.is_some() || ops.sample_counter != 0 {
+        return span_tex_tests::<PERSP>(fb, ops, s, row, py, lo, hi);
+    }
     let span = TexSpan {
         planes: &tp.units[u.index],
         fast,
@@ -708,6 +783,50 @@ fn span_tex_fast<const PERSP: bool>(
     }
     go!(0 => false false false, 1 => false false true, 2 => false true false, 3 => false true true,
         4 => true false false, 5 => true false true, 6 => true true false, 7 => true true true)
+}
+
+/// [`span_tex_fast`] one fragment at a time, through the fragment stage's stencil and
+/// depth tests and occlusion counting: s/q and t/q along the row, the fast sampler, the
+/// one environment, then the tests (first: nothing before them can discard the fragment)
+/// and the write. Equal to the bit to [`span_textured`].
+fn span_tex_tests<const PERSP: bool>(
+    fb: &mut Target,
+    ops: &RasterOps,
+    s: &Setup,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+) {
+    let (Some(t), Some(tp)) = (&ops.texture, &s.tex) else {
+        return span_general::<PERSP>(fb, ops, s, row, py, lo, hi);
+    };
+    let u = &t.0.units[0];
+    let Some(fast) = texture::sample::Fast2d::new(&u.texture) else {
+        return span_textured::<PERSP>(fb, ops, s, row, py, lo, hi);
+    };
+    let modulate = matches!(u.env.mode, texture::EnvMode::Modulate);
+    let p = &tp.units[u.index];
+    let (mut zf, q_row, c_row) = span_start(s, py, lo);
+    let fy = (py as f64 + 0.5 - s.y0) as f32;
+    let fx0 = (lo as f64 + 0.5 - s.x0) as f32;
+    let (lo, hi) = (lo as usize, hi as usize);
+    for (k, idx) in (row + lo..=row + hi).enumerate() {
+        let z = depth24(zf);
+        zf += s.dz_fixed;
+        if !fragment::tests_pass(fb, ops, idx, || z) {
+            continue;
+        }
+        let fx = fx0 + k as f32;
+        let inv_q = 1.0 / p[3].at(fx, fy);
+        let texel = Vec4::from_array(fast.sample(p[0].at(fx, fy) * inv_q, p[1].at(fx, fy) * inv_q));
+        let color = if modulate {
+            shade_color::<PERSP>(s, q_row, c_row, k).clamp(Vec4::ZERO, Vec4::ONE) * texel
+        } else {
+            texel
+        };
+        fragment::write_color(fb, ops, idx, fragment::to_unorm8x4(color));
+    }
 }
 
 /// What [`tex_span4`] needs of the texture unit, found once per span.
@@ -928,7 +1047,7 @@ fn span_textured<const PERSP: bool>(
                 // Derivatives as differences across the 2x2 quad of pixels this one is
                 // in (the same for its four pixels), as Mesa's llvmpipe takes them; the
                 // spec allows such approximations of the exact derivatives.
-                let px = (lo as usize + k) as i64;
+                let px = (lo + k) as i64;
                 let qx = (px & !1) as f64 + 0.5 - s.x0;
                 let qy = (py & !1) as f64 + 0.5 - s.y0;
                 let at = |fx: f32, fy: f32| -> [f32; 3] {
@@ -960,7 +1079,7 @@ fn span_textured<const PERSP: bool>(
         if !fragment::alpha_passes(ops, color.w) {
             continue;
         }
-        if ops.depth_test && !fragment::depth_test(fb, ops, idx, z) {
+        if !fragment::tests_pass(fb, ops, idx, || z) {
             continue;
         }
         fragment::write_fragment(fb, ops, idx, color);

@@ -87,6 +87,8 @@ pub struct Derived {
     pub tex_coords: Option<TexCoordSetup>,
     /// Where the color sum adds the secondary color, if it does.
     pub secondary: Secondary,
+    /// How the primitive stage sizes each point (GL 1.5 section 3.3).
+    pub point_sizing: PointSizing,
 }
 
 /// Where the color sum (GL 1.5 section 3.9) adds the secondary color.
@@ -140,6 +142,72 @@ pub struct TexCoordSetup {
     pub needs_eye: bool,
 }
 
+/// The point size rule: `glPointSize` and the point parameters (GL 1.5 section 3.3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointSizing {
+    /// `GL_POINT_SIZE`
+    pub size: f32,
+    /// `GL_POINT_SIZE_MIN` and `GL_POINT_SIZE_MAX`.
+    pub min: f32,
+    /// See `min`.
+    pub max: f32,
+    /// `GL_POINT_FADE_THRESHOLD_SIZE`
+    pub fade_threshold: f32,
+    /// With a distance attenuation other than (1, 0, 0): its coefficients, and the inverse
+    /// projection that takes clip coordinates back to the eye.
+    pub attenuation: Option<([f32; 3], Mat4)>,
+}
+
+impl Default for PointSizing {
+    fn default() -> PointSizing {
+        PointSizing {
+            size: 1.0,
+            min: 0.0,
+            max: super::raster::MAX_POINT_SIZE,
+            fade_threshold: 1.0,
+            attenuation: None,
+        }
+    }
+}
+
+impl PointSizing {
+    /// The width of a point at clip coordinates `clip`, and the factor its alpha is faded
+    /// by (GL 1.5 section 3.3): derived = clamp(size * sqrt(1 / (a + b d + c d^2)), min,
+    /// max), d the eye distance. The fade applies only with multisampling, which softgl
+    /// does not have (GL_SAMPLE_BUFFERS is 0), so callers pass `multisample` false and the
+    /// width is the derived size; with it, a size below the threshold is drawn at the
+    /// threshold with alpha times (derived / threshold)^2.
+    pub fn width(&self, clip: Vec4, multisample: bool) -> (f32, f32) {
+        let mut derived = self.size;
+        if let Some((k, inv_proj)) = &self.attenuation {
+            let eye = *inv_proj * clip;
+            let d = if eye.w != 0.0 {
+                (eye.truncate() / eye.w).length()
+            } else {
+                f32::INFINITY
+            };
+            let q = k[0] + k[1] * d + k[2] * d * d;
+            derived *= if q > 0.0 { (1.0 / q).sqrt() } else { 1.0 };
+            if !derived.is_finite() {
+                derived = self.max;
+            }
+        }
+        let derived = derived.max(self.min).min(self.max);
+        derived_width(derived, self.fade_threshold, multisample)
+    }
+}
+
+/// The width and alpha fade of a point of derived size `derived` (see
+/// [`PointSizing::width`]).
+pub fn derived_width(derived: f32, threshold: f32, multisample: bool) -> (f32, f32) {
+    if multisample && derived < threshold && threshold > 0.0 {
+        let f = derived / threshold;
+        (threshold, f * f)
+    } else {
+        (derived, 1.0)
+    }
+}
+
 /// Where a vertex's fog coordinate comes from (`GL_FOG_COORD_SRC`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FogSource {
@@ -167,6 +235,7 @@ impl Default for Derived {
             fog_source: None,
             tex_coords: None,
             secondary: Secondary::Off,
+            point_sizing: PointSizing::default(),
         }
     }
 }
@@ -180,24 +249,43 @@ pub struct Surface {
     pub depth: bool,
     /// Destination alpha.
     pub alpha: bool,
+    /// A stencil buffer.
+    pub stencil: bool,
+}
+
+/// The GL state the derived state is computed from, by area.
+#[derive(Clone, Copy)]
+pub struct Sources<'a> {
+    /// Matrices, viewport, clip planes.
+    pub transform: &'a TransformState,
+    /// Lighting.
+    pub lighting: &'a LightingState,
+    /// Rasterization.
+    pub raster: &'a RasterState,
+    /// Per-fragment operations.
+    pub fragment: &'a FragmentState,
+    /// Fog.
+    pub fog: &'a FogState,
+    /// Texturing and the color sum.
+    pub texture: &'a TextureState,
 }
 
 impl Derived {
     /// Recomputes everything from the state, if dirty.
-    pub fn validate(
-        &mut self,
-        transform: &TransformState,
-        lighting: &LightingState,
-        raster: &RasterState,
-        fragment: &FragmentState,
-        fog: &FogState,
-        texture: &TextureState,
-        surface: Surface,
-    ) {
+    pub fn validate(&mut self, state: Sources<'_>, surface: Surface) {
+        let Sources {
+            transform,
+            lighting,
+            raster,
+            fragment,
+            fog,
+            texture,
+        } = state;
         let Surface {
             size: fb_size,
             depth: has_depth,
             alpha: has_alpha,
+            stencil: has_stencil,
         } = surface;
         if !self.dirty {
             return;
@@ -283,6 +371,31 @@ impl Derived {
         }
         self.clear_bounds = clear_bounds;
         let depth_on = fragment.depth_test && has_depth;
+        let st = &raster.style;
+        self.point_sizing = PointSizing {
+            size: raster.point_size,
+            min: st.point_size_min,
+            max: st.point_size_max,
+            fade_threshold: st.point_fade_threshold,
+            attenuation: (st.point_attenuation != [1.0, 0.0, 0.0]).then(|| {
+                let p = *transform.projection.top();
+                let inv = if p.determinant() != 0.0 {
+                    p.inverse()
+                } else {
+                    Mat4::ZERO
+                };
+                (st.point_attenuation, inv)
+            }),
+        };
+        let style = crate::raster::Style {
+            line_stipple: st
+                .line_stipple
+                .then_some((st.line_stipple_pattern, st.line_stipple_factor as u32)),
+            polygon_stipple: st.polygon_stipple.then_some(st.polygon_stipple_mask),
+            point_smooth: st.point_smooth,
+            line_smooth: st.line_smooth,
+            polygon_smooth: st.polygon_smooth,
+        };
         self.ops = RasterOps {
             depth_func: if depth_on {
                 fragment.depth_func
@@ -300,7 +413,7 @@ impl Derived {
             bounds,
             smooth: raster.smooth,
             point_size: raster.point_size,
-            line_width: raster.line_width,
+            line_width: raster.line_width.min(super::raster::MAX_LINE_WIDTH),
             alpha_test: (fragment.alpha_test && fragment.alpha_func != CompareFunc::Always)
                 .then_some((fragment.alpha_func, fragment.alpha_ref)),
             // The logic op replaces blending (GL 1.5 section 4.1.10).
@@ -320,7 +433,19 @@ impl Derived {
                 end: fog.end,
                 color: [fog.color[0], fog.color[1], fog.color[2]],
             }),
+            stencil: (fragment.stencil.enabled && has_stencil).then(|| {
+                let s = &fragment.stencil;
+                crate::fragment::stencil::Stencil {
+                    func: s.func,
+                    reference: s.clamped_reference(),
+                    value_mask: s.value_mask as u8,
+                    write_mask: s.write_mask as u8,
+                    ops: s.ops,
+                }
+            }),
+            sample_counter: fragment.sample_counter,
             texture: None,
+            style,
             generation: next_generation(),
         };
         let units = crate::context::texture_units(texture);

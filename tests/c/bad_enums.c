@@ -4,6 +4,8 @@
  * with glGet). Each state is first set to a non-default value, so "unchanged" cannot be
  * confused with "reset".
  */
+/* glPointParameter* is GL 1.4: declared by glext.h with GL_GLEXT_PROTOTYPES (Mesa headers). */
+#define GL_GLEXT_PROTOTYPES
 #include "check.h"
 
 #define BAD 0xDEADu /* no GL enum has this value */
@@ -196,6 +198,34 @@ static void check_simple_state(void)
         CHECK_INT(pm[1], GL_LINE);
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    EXPECT_ERR(GL_NO_ERROR);
+
+    /* Point parameters: an unknown name, and the three-valued attenuation through the
+       one-value forms. */
+    glPointParameterf(GL_POINT_SIZE_MIN, 1.5f);
+    EXPECT_ERR(GL_NO_ERROR);
+    glPointParameterf(BAD, 1.0f);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glPointParameteri(GL_POINT_SIZE, 1);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 2.0f);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glPointParameteri(GL_POINT_DISTANCE_ATTENUATION, 2);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    {
+        GLfloat f[3] = {3.0f, 3.0f, 3.0f};
+        GLint n[3] = {3, 3, 3};
+        glPointParameterfv(BAD, f);
+        EXPECT_ERR(GL_INVALID_ENUM);
+        glPointParameteriv(BAD, n);
+        EXPECT_ERR(GL_INVALID_ENUM);
+        glGetFloatv(GL_POINT_DISTANCE_ATTENUATION, f);
+        CHECK_FLOAT(f[0], 1.0f);
+        CHECK_FLOAT(f[1], 0.0f);
+        CHECK_FLOAT(f[2], 0.0f);
+    }
+    CHECK_FLOAT(getf(GL_POINT_SIZE_MIN), 1.5f);
+    glPointParameterf(GL_POINT_SIZE_MIN, 0.0f);
     EXPECT_ERR(GL_NO_ERROR);
 }
 
@@ -500,6 +530,101 @@ static void check_pixels(void)
     EXPECT_ERR(GL_NO_ERROR);
 }
 
+static void pixel_path(void)
+{
+    static const GLubyte img[64] = {0};
+    GLfloat f[4];
+    glPixelTransferf(BAD, 1.0f);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glPixelTransferi(GL_ZOOM_X, 1);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glPixelMapfv(BAD, 1, f);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glGetPixelMapfv(BAD, f);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glGetPixelMapuiv(GL_RED_SCALE, NULL);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glRasterPos2i(1, 1);
+    glDrawPixels(1, 1, BAD, GL_UNSIGNED_BYTE, img);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glDrawPixels(1, 1, GL_RGB, BAD, img);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glDrawPixels(1, 1, GL_RGB, GL_BITMAP, img); /* bitmap needs an index format */
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, img); /* 5_6_5 needs RGB */
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glCopyPixels(0, 0, 1, 1, BAD);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glCopyPixels(0, 0, 1, 1, GL_RGBA);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    CHECK_FLOAT(getf(GL_ZOOM_X), 1.0);
+    CHECK_INT(geti(GL_PIXEL_MAP_I_TO_I_SIZE), 1);
+}
+
+#ifndef GL_SAMPLES_PASSED
+#define GL_SAMPLES_PASSED 0x8914
+#endif
+
+/* The stencil test, glAccum and occlusion queries (the window has neither a stencil nor
+   an accumulation buffer: their state is still kept and checked). */
+static void check_fragment_ops(void)
+{
+    GLuint q = 0;
+    GLint v = -7;
+    glStencilFunc(GL_GREATER, 3, 0x3F);
+    glStencilOp(GL_INCR_WRAP, GL_DECR_WRAP, GL_INVERT);
+    EXPECT_ERR(GL_NO_ERROR);
+    glStencilFunc(BAD, 5, 0xFF);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glStencilFunc(GL_KEEP, 5, 0xFF);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glStencilOp(BAD, GL_KEEP, GL_KEEP);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glStencilOp(GL_KEEP, GL_LESS, GL_KEEP);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_ADD);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    CHECK_INT(geti(GL_STENCIL_FUNC), GL_GREATER);
+    CHECK_INT(geti(GL_STENCIL_REF), 0); /* clamped to the 0 bits there are */
+    CHECK_INT(geti(GL_STENCIL_VALUE_MASK), 0x3F);
+    CHECK_INT(geti(GL_STENCIL_FAIL), GL_INCR_WRAP);
+    CHECK_INT(geti(GL_STENCIL_PASS_DEPTH_FAIL), GL_DECR_WRAP);
+    CHECK_INT(geti(GL_STENCIL_PASS_DEPTH_PASS), GL_INVERT);
+    glStencilFunc(GL_ALWAYS, 0, ~0u);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+
+    glAccum(BAD, 1.0f); /* the op is checked first */
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glAccum(GL_LOAD, 1.0f); /* no accumulation buffer */
+    EXPECT_ERR(GL_INVALID_OPERATION);
+
+    glGenQueries(1, &q);
+    glBeginQuery(BAD, q);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    CHECK(!glIsQuery(q));
+    glBeginQuery(GL_SAMPLES_PASSED, q);
+    EXPECT_ERR(GL_NO_ERROR);
+    glEndQuery(GL_TEXTURE_2D);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glGetQueryiv(GL_SAMPLES_PASSED, BAD, &v);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    glGetQueryiv(BAD, GL_CURRENT_QUERY, &v);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    CHECK_INT(v, -7);
+    glGetQueryiv(GL_SAMPLES_PASSED, GL_CURRENT_QUERY, &v);
+    CHECK_INT(v, (GLint)q);
+    glEndQuery(GL_SAMPLES_PASSED);
+    EXPECT_ERR(GL_NO_ERROR);
+    v = -7;
+    glGetQueryObjectiv(q, BAD, &v);
+    EXPECT_ERR(GL_INVALID_ENUM);
+    CHECK_INT(v, -7);
+    glGetQueryObjectiv(q, GL_QUERY_RESULT, &v);
+    CHECK_INT(v, 0);
+    glDeleteQueries(1, &q);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
 int main(int argc, char **argv)
 {
     open_window(argc, argv, 64, 64);
@@ -515,6 +640,8 @@ int main(int argc, char **argv)
     check_material();
     check_get();
     check_pixels();
+    pixel_path();
+    check_fragment_ops();
     EXPECT_ERR(GL_NO_ERROR);
     return finish();
 }

@@ -4,6 +4,8 @@
  * the stack and its top matrix unchanged. Values the spec clamps rather than rejects
  * (glDepthRange, glClearColor, glClearDepth, viewport sizes) are clamped with no error.
  */
+/* glPointParameter* is GL 1.4: declared by glext.h with GL_GLEXT_PROTOTYPES (Mesa headers). */
+#define GL_GLEXT_PROTOTYPES
 #include "check.h"
 
 static void check_viewport_scissor(void)
@@ -59,6 +61,41 @@ static void check_read_pixels(void)
     EXPECT_ERR(GL_NO_ERROR);
 }
 
+static void check_pixel_path(void)
+{
+    static const GLubyte img[64] = {0};
+    GLfloat f[300] = {0};
+    GLfloat pos[4];
+    glRasterPos2i(3, 4);
+    glBitmap(-1, 1, 0, 0, 5, 5, img);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+    CHECK(pos[0] != 8.0f); /* not moved */
+    glDrawPixels(-1, 1, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glDrawPixels(1, -1, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glCopyPixels(0, 0, -1, 1, GL_COLOR);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    /* Map sizes: 1..GL_MAX_PIXEL_MAP_TABLE, powers of two for the maps looked up by index. */
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, f);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 0, f);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, geti(GL_MAX_PIXEL_MAP_TABLE) + 1, f);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, -1, f);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    CHECK_INT(geti(GL_PIXEL_MAP_I_TO_R_SIZE), 1);
+    CHECK_INT(geti(GL_PIXEL_MAP_R_TO_R_SIZE), 1);
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 3, f);
+    EXPECT_ERR(GL_NO_ERROR);
+    CHECK_INT(geti(GL_PIXEL_MAP_R_TO_R_SIZE), 3);
+    f[0] = 1.0f;
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 1, f);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
 static void check_point_line(void)
 {
     glPointSize(3.0f);
@@ -82,6 +119,69 @@ static void check_point_line(void)
     CHECK_FLOAT(getf(GL_LINE_WIDTH), 2.0f);
     glPointSize(1.0f);
     glLineWidth(1.0f);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
+/* Stipples and point parameters (GL 1.5 sections 3.3, 3.4.2, 3.5.2). */
+static void check_stipple_point_parameters(void)
+{
+    GLfloat v[3] = {-1.0f, -1.0f, -1.0f};
+    GLubyte mask[128];
+    int i;
+    /* The stipple repeat factor is clamped to [1, 256]. */
+    glLineStipple(0, 0x00FF);
+    EXPECT_ERR(GL_NO_ERROR);
+    CHECK_INT(geti(GL_LINE_STIPPLE_REPEAT), 1);
+    glLineStipple(1000, 0xF0F0);
+    CHECK_INT(geti(GL_LINE_STIPPLE_REPEAT), 256);
+    CHECK_INT(geti(GL_LINE_STIPPLE_PATTERN), 0xF0F0);
+    glLineStipple(1, 0xFFFF);
+    /* Negative sizes and thresholds: GL_INVALID_VALUE, nothing changes. */
+    glPointParameterf(GL_POINT_SIZE_MIN, 2.0f);
+    glPointParameterf(GL_POINT_SIZE_MAX, 20.0f);
+    glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 3.0f);
+    EXPECT_ERR(GL_NO_ERROR);
+    glPointParameterf(GL_POINT_SIZE_MIN, -1.0f);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPointParameteri(GL_POINT_SIZE_MAX, -5);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPointParameterfv(GL_POINT_FADE_THRESHOLD_SIZE, v);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glPointParameterf(GL_POINT_SIZE_MIN, NAN);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    CHECK_FLOAT(getf(GL_POINT_SIZE_MIN), 2.0f);
+    CHECK_FLOAT(getf(GL_POINT_SIZE_MAX), 20.0f);
+    CHECK_FLOAT(getf(GL_POINT_FADE_THRESHOLD_SIZE), 3.0f);
+    /* Any attenuation is accepted. */
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, v);
+    EXPECT_ERR(GL_NO_ERROR);
+    {
+        GLfloat got[3] = {0, 0, 0};
+        glGetFloatv(GL_POINT_DISTANCE_ATTENUATION, got);
+        CHECK_FV(got, v, 3);
+    }
+    v[0] = 1.0f;
+    v[1] = v[2] = 0.0f;
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, v);
+    glPointParameterf(GL_POINT_SIZE_MIN, 0.0f);
+    glPointParameterf(GL_POINT_SIZE_MAX, 64.0f);
+    glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 1.0f);
+    EXPECT_ERR(GL_NO_ERROR);
+    /* The polygon stipple reads and writes 32 rows of 4 bytes by default. */
+    for (i = 0; i < 128; i++)
+        mask[i] = (GLubyte)(i * 37);
+    glPolygonStipple(mask);
+    for (i = 0; i < 128; i++)
+        mask[i] = 0;
+    glGetPolygonStipple(mask);
+    EXPECT_ERR(GL_NO_ERROR);
+    for (i = 0; i < 128; i++)
+        if (mask[i] != (GLubyte)(i * 37))
+            break;
+    CHECK_INT(i, 128);
+    for (i = 0; i < 128; i++)
+        mask[i] = 0xFF;
+    glPolygonStipple(mask);
     EXPECT_ERR(GL_NO_ERROR);
 }
 
@@ -355,19 +455,40 @@ static void check_stack(GLenum mode, GLenum depth_name, GLenum max_name, GLenum 
     (void)what;
 }
 
+/* Negative counts for the query name functions: GL_INVALID_VALUE, nothing written. */
+static void check_queries(void)
+{
+    GLuint q[2] = {77, 77};
+    glGenQueries(-1, q);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    CHECK_INT(q[0], 77);
+    glGenQueries(2, q);
+    EXPECT_ERR(GL_NO_ERROR);
+    CHECK(q[0] != 0 && q[1] != 0 && q[0] != q[1]);
+    glDeleteQueries(-1, q);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glBeginQuery(0x8914 /* GL_SAMPLES_PASSED */, 0); /* id 0 */
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glDeleteQueries(2, q);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
 int main(int argc, char **argv)
 {
     open_window(argc, argv, 64, 64);
     EXPECT_ERR(GL_NO_ERROR);
     check_viewport_scissor();
     check_read_pixels();
+    check_pixel_path();
     check_point_line();
+    check_stipple_point_parameters();
     check_light_values();
     check_material_values();
     check_frustum_ortho();
     check_clear();
     check_pixel_store();
     check_clamped();
+    check_queries();
     /* GL 1.5 table 6.31: at least 32 modelview, 2 projection and 2 texture matrices. */
     check_stack(GL_MODELVIEW, GL_MODELVIEW_STACK_DEPTH, GL_MAX_MODELVIEW_STACK_DEPTH,
                 GL_MODELVIEW_MATRIX, 32);

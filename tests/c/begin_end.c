@@ -5,6 +5,8 @@
  * GL_INVALID_OPERATION there and is ignored; glGetError itself returns 0 inside and
  * records GL_INVALID_OPERATION; the first error recorded sticks until it is read.
  */
+/* glPointParameter* is GL 1.4: declared by glext.h with GL_GLEXT_PROTOTYPES (Mesa headers). */
+#define GL_GLEXT_PROTOTYPES
 #include "check.h"
 
 /* Runs `stmt` inside glBegin/glEnd: afterwards the error must be GL_INVALID_OPERATION. */
@@ -27,6 +29,7 @@ static void forbidden_calls(void)
     GLboolean bv[16];
     static const float v4[4] = {0.5f, 0.5f, 0.5f, 1.0f};
     static const GLint i4[4] = {1, 1, 1, 1};
+    static GLubyte stipple[128];
     static const float r1[2] = {-0.5f, -0.5f}, r2[2] = {0.5f, 0.5f};
     static const double d1[2] = {-0.5, -0.5}, d2[2] = {0.5, 0.5};
     static const GLint ri1[2] = {0, 0}, ri2[2] = {1, 1};
@@ -88,6 +91,13 @@ static void forbidden_calls(void)
     INSIDE(glLineWidth(4));
     INSIDE(glPolygonMode(GL_FRONT_AND_BACK, GL_LINE));
     INSIDE(glHint(GL_FOG_HINT, GL_NICEST));
+    INSIDE(glLineStipple(3, 0x0F0F));
+    INSIDE(glPolygonStipple(stipple));
+    INSIDE(glGetPolygonStipple(stipple));
+    INSIDE(glPointParameterf(GL_POINT_SIZE_MIN, 2));
+    INSIDE(glPointParameteri(GL_POINT_SIZE_MAX, 9));
+    INSIDE(glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, v4));
+    INSIDE(glPointParameteriv(GL_POINT_FADE_THRESHOLD_SIZE, i4));
     INSIDE(glDrawBuffer(GL_FRONT));
     INSIDE(glReadBuffer(GL_FRONT));
 
@@ -115,6 +125,23 @@ static void forbidden_calls(void)
     INSIDE(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px));
     INSIDE(glPixelStorei(GL_PACK_ALIGNMENT, 1));
     INSIDE(glPixelStoref(GL_UNPACK_ALIGNMENT, 1));
+    INSIDE(glRasterPos2f(1, 1));
+    INSIDE(glRasterPos3iv(i4));
+    INSIDE(glRasterPos4d(0, 0, 0, 1));
+    INSIDE(glWindowPos2i(5, 5));
+    INSIDE(glWindowPos3fv(v4));
+    INSIDE(glBitmap(1, 1, 0, 0, 7, 7, px));
+    INSIDE(glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    INSIDE(glCopyPixels(0, 0, 1, 1, GL_COLOR));
+    INSIDE(glPixelZoom(2, 2));
+    INSIDE(glPixelTransferf(GL_RED_SCALE, 2));
+    INSIDE(glPixelTransferi(GL_MAP_COLOR, 1));
+    INSIDE(glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 1, v4));
+    INSIDE(glPixelMapuiv(GL_PIXEL_MAP_I_TO_I, 1, (const GLuint *)i4));
+    INSIDE(glPixelMapusv(GL_PIXEL_MAP_A_TO_A, 1, (const GLushort *)i4));
+    INSIDE(glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, fv));
+    INSIDE(glGetPixelMapuiv(GL_PIXEL_MAP_R_TO_R, (GLuint *)iv));
+    INSIDE(glGetPixelMapusv(GL_PIXEL_MAP_R_TO_R, (GLushort *)iv));
 }
 
 /* After all of the above, the state is what it was: each forbidden call was ignored. */
@@ -133,6 +160,13 @@ static void state_unchanged(void)
     glGetFloatv(GL_DEPTH_RANGE, f);
     CHECK_FLOAT(f[0], 0.0);
     CHECK_FLOAT(f[1], 1.0);
+    CHECK_FLOAT(getf(GL_ZOOM_X), 1.0);
+    CHECK_FLOAT(getf(GL_RED_SCALE), 1.0);
+    CHECK_INT(geti(GL_MAP_COLOR), 0);
+    CHECK_INT(geti(GL_PIXEL_MAP_R_TO_R_SIZE), 1);
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, f);
+    CHECK_FLOAT(f[0], 0.0);
+    CHECK_FLOAT(f[1], 0.0);
     glGetFloatv(GL_COLOR_CLEAR_VALUE, f);
     CHECK_FLOAT(f[0], 0.0);
     CHECK_FLOAT(getf(GL_DEPTH_CLEAR_VALUE), 1.0);
