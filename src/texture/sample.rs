@@ -776,6 +776,116 @@ impl Fast2d<'_> {
     }
 }
 
+/// Bilinear filtering in fixed point, four fragments at once (as llvmpipe filters 8-bit
+/// textures): the texel positions as [`Fast2d::at4`] finds them, 16-bit weights, lerps in
+/// 16-bit lanes with the texels as 8.8 fixed point.
+#[cfg(target_arch = "x86_64")]
+impl Fast2d<'_> {
+    /// Whether [`Fast2d::linear4_fixed`] takes this texture: LINEAR, and REPEAT only with
+    /// a power-of-two size.
+    pub fn has_linear4_fixed(&self) -> bool {
+        self.linear
+            && (!self.repeat_s || self.wmask >= 0)
+            && (!self.repeat_t || self.hmask >= 0)
+            && self.w < 1 << 15
+            && self.h < 1 << 15
+    }
+
+    /// The LINEAR texture values at (s[k], t[k]) (variant `REPEAT_S`, `REPEAT_T`: the
+    /// texture's, which [`Fast2d::has_linear4_fixed`] must take) in 8.8 fixed point: 256 *
+    /// the value in 0..=255 per channel, as u16 lanes r, g, b, a of fragments 0 and 1 in
+    /// the first vector, 2 and 3 in the second. The weights are off by at most 2^-15 (the
+    /// fraction's rounding to 1/65536 and the scale of 65535) and each of the three lerps
+    /// truncates by at most 2 / 256: each value is within 1/16 of a step of 1/255 of 255 *
+    /// [`Fast2d::at4`]'s.
+    #[inline(always)]
+    pub fn linear4_fixed<const REPEAT_S: bool, const REPEAT_T: bool>(
+        &self,
+        s: [f32; 4],
+        t: [f32; 4],
+    ) -> [safe_arch::m128i; 2] {
+        use safe_arch::*;
+        // Texel positions and weights W in 0..=65535: in 16.16 fixed point where the
+        // coordinates allow, else from the float positions, W = round(65535 * fraction).
+        let (s, t) = (m128::from_array(s), m128::from_array(t));
+        let axis = |x: m128, size: i32, sizef: f32, mask: i32, repeat: bool| {
+            let fixed = if repeat {
+                simd::linear_axis_fixed::<true>(x, size, sizef, mask)
+            } else {
+                simd::linear_axis_fixed::<false>(x, size, sizef, mask)
+            };
+            fixed.unwrap_or_else(|| {
+                let (i0, i1, f) = if repeat {
+                    simd::linear_axis::<true>(x, size, sizef, mask)
+                } else {
+                    simd::linear_axis::<false>(x, size, sizef, mask)
+                };
+                let w = convert_to_i32_m128i_from_m128(mul_m128(m128::from_array(f), set_splat_m128(65535.0)));
+                (m128i::from(i0), m128i::from(i1), w)
+            })
+        };
+        let (i0, i1, a) = axis(s, self.w, self.wf, self.wmask, REPEAT_S);
+        let (j0, j1, b) = axis(t, self.h, self.hf, self.hmask, REPEAT_T);
+        // Row starts j * w, in 16-bit multiplies (sizes are below 2^15), then the texels'
+        // indices.
+        let w = set_splat_i32_m128i(self.w);
+        let (r0, r1) = (mul_i16_horizontal_add_m128i(j0, w), mul_i16_horizontal_add_m128i(j1, w));
+        let gather = |r: m128i, i: m128i| -> m128i {
+            let idx: [i32; 4] = add_i32_m128i(r, i).into();
+            let px = |k: usize| i32::from_le_bytes(self.texels[idx[k] as usize]);
+            m128i::from([px(0), px(1), px(2), px(3)])
+        };
+        // Per fragment, its weight W = round(65535 * f) in all four channels' lanes, and
+        // 65535 - W.
+        let weights = |x: m128i| -> [[m128i; 2]; 2] {
+            let dup = |v: m128i| bitor_m128i(v, shl_imm_u32_m128i::<16>(v));
+            let lo = dup(unpack_low_i32_m128i(x, x));
+            let hi = dup(unpack_high_i32_m128i(x, x));
+            let ones = set_splat_i16_m128i(-1);
+            [[bitxor_m128i(lo, ones), lo], [bitxor_m128i(hi, ones), hi]]
+        };
+        let (wa, wb) = (weights(a), weights(b));
+        let zero = m128i::default();
+        // Texels as 8.8 (the byte in the high half of each 16-bit lane).
+        let halves = |v: m128i| [unpack_low_i8_m128i(zero, v), unpack_high_i8_m128i(zero, v)];
+        // x * (65535 - W) / 65536 + y * W / 65536, each product truncated: at most
+        // 65535/65536 * max(x, y), so no lane overflows.
+        let lerp = |x: m128i, y: m128i, w: [m128i; 2]| {
+            add_i16_m128i(mul_u16_keep_high_m128i(x, w[0]), mul_u16_keep_high_m128i(y, w[1]))
+        };
+        // Where no fragment's second texel wraps or clamps (i1 = i0 + 1 for all four), a
+        // row's two texels are neighbours: one 8-byte load per fragment and row, split
+        // into the first and second texels by two shuffles.
+        let adjacent = move_mask_i8_m128i(cmp_eq_mask_i32_m128i(i1, add_i32_m128i(i0, set_splat_i32_m128i(1)))) == 0xffff;
+        let pairs = |r: m128i| -> (m128i, m128i) {
+            let idx: [i32; 4] = add_i32_m128i(r, i0).into();
+            let pair = |k: usize| {
+                let i = idx[k] as usize;
+                let p = &self.texels[i..i + 2];
+                (u32::from_le_bytes(p[0]) as u64 | (u32::from_le_bytes(p[1]) as u64) << 32) as i64
+            };
+            let a = cast_to_m128_from_m128i(set_i64_m128i(pair(1), pair(0)));
+            let b = cast_to_m128_from_m128i(set_i64_m128i(pair(3), pair(2)));
+            (
+                cast_to_m128i_from_m128(shuffle_abi_f32_all_m128::<0b10_00_10_00>(a, b)),
+                cast_to_m128i_from_m128(shuffle_abi_f32_all_m128::<0b11_01_11_01>(a, b)),
+            )
+        };
+        let ((t00, t10), (t01, t11)) = if adjacent {
+            (pairs(r0), pairs(r1))
+        } else {
+            ((gather(r0, i0), gather(r0, i1)), (gather(r1, i0), gather(r1, i1)))
+        };
+        let (t00, t10, t01, t11) = (halves(t00), halves(t10), halves(t01), halves(t11));
+        let half = |h: usize| {
+            let top = lerp(t00[h], t10[h], wa[h]);
+            let bottom = lerp(t01[h], t11[h], wa[h]);
+            lerp(top, bottom, wb[h])
+        };
+        [half(0), half(1)]
+    }
+}
+
 /// The fast path's texel positions for four fragments: the scalar functions' operations,
 /// lane by lane (so equal to them).
 #[cfg(target_arch = "x86_64")]
@@ -848,6 +958,54 @@ mod simd {
             (i0, i1)
         };
         (<[i32; 4]>::from(i0), <[i32; 4]>::from(i1), a)
+    }
+
+    /// [`linear_axis`] in 16.16 fixed point for [`super::Fast2d::linear4_fixed`]: u (as
+    /// `linear_axis` finds it) rounded to 1/65536, its integer part the first texel (before
+    /// wrapping), its fraction the weight of the second, in 0..=65535. None when some |u|
+    /// is 2^15 or more. Where the rounding carries u to the next integer the texels move on
+    /// by one and the weight drops from about 65535 to 0: the same value of the lerp.
+    #[inline(always)]
+    pub(super) fn linear_axis_fixed<const REPEAT: bool>(
+        s: m128,
+        size: i32,
+        sizef: f32,
+        mask: i32,
+    ) -> Option<(m128i, m128i, m128i)> {
+        let s = finite(s);
+        let sz = set_splat_m128(sizef);
+        let half = set_splat_m128(0.5);
+        let u = if REPEAT {
+            s * sz - half
+        } else {
+            let m = s * sz;
+            let ge1 = cmp_ge_mask_m128(s, set_splat_m128(1.0));
+            let m = bitor_m128(bitand_m128(ge1, sz), bitandnot_m128(ge1, m));
+            let le0 = cmp_le_mask_m128(s, m128::default());
+            bitandnot_m128(le0, m) - half
+        };
+        let abs = bitand_m128(u, cast_to_m128_from_m128i(set_splat_i32_m128i(0x7fff_ffff)));
+        if move_mask_m128(cmp_ge_mask_m128(abs, set_splat_m128(32767.0))) != 0 {
+            return None;
+        }
+        let fixed = convert_to_i32_m128i_from_m128(u * set_splat_m128(65536.0));
+        let i = shr_imm_i32_m128i::<16>(fixed);
+        let frac = bitand_m128i(fixed, set_splat_i32_m128i(0xffff));
+        let one = set_splat_i32_m128i(1);
+        let (i0, i1) = if REPEAT {
+            let m = set_splat_i32_m128i(mask);
+            let i0 = bitand_m128i(i, m);
+            (i0, bitand_m128i(add_i32_m128i(i0, one), m))
+        } else {
+            let zero = m128i::default();
+            let i0 = bitandnot_m128i(cmp_lt_mask_i32_m128i(i, zero), i);
+            let i1 = add_i32_m128i(i, one);
+            let last = set_splat_i32_m128i(size - 1);
+            let over = cmp_gt_mask_i32_m128i(i1, last);
+            let i1 = bitor_m128i(bitand_m128i(over, last), bitandnot_m128i(over, i1));
+            (i0, i1)
+        };
+        Some((i0, i1, frac))
     }
 }
 
