@@ -199,10 +199,17 @@ fn assert_equals_mesa_exactly(name: &str) {
     common::compile_c(&source(name), &exe, &[]);
     let out = dir.join("out.png");
     let run = common::run_headless(&exe, &dir, &[("SOFTGL_CAPTURE", out.to_str().unwrap())]);
-    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
     let ours = Image::read_png(&out).unwrap();
     let reference = load_ref(name);
-    assert_eq!((ours.width, ours.height), (reference.width, reference.height));
+    assert_eq!(
+        (ours.width, ours.height),
+        (reference.width, reference.height)
+    );
     let mut wrong = Vec::new();
     for y in 0..ours.height {
         for x in 0..ours.width {

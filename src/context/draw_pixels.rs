@@ -214,7 +214,11 @@ impl Context {
             ReadKind::Stencil => {
                 let mut v = Vec::with_capacity(cw * ch);
                 for row in y0..y1 {
-                    v.extend(fb.stencil_row(row as usize)[xs..xe].iter().map(|&s| s as u32));
+                    v.extend(
+                        fb.stencil_row(row as usize)[xs..xe]
+                            .iter()
+                            .map(|&s| s as u32),
+                    );
                 }
                 Pixels::Index(v)
             }

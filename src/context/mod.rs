@@ -22,21 +22,21 @@ mod lighting;
 mod matrix;
 mod pixel_transfer;
 mod pixels;
-mod raster_pos;
 mod query;
+mod raster_pos;
 mod stencil;
+mod style;
 mod teximage;
 mod texture;
-mod style;
 
 pub use fog::fog_param_count;
 pub use get::GetValue;
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
-pub(crate) use texture::units as texture_units;
-pub use texture::{is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
 pub use pixel_transfer::MapType;
 pub use raster_pos::RasterPos;
 pub use style::{BitmapLayout, point_parameter_count};
+pub(crate) use texture::units as texture_units;
+pub use texture::{is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
 
 use std::collections::BTreeSet;
 
@@ -468,8 +468,8 @@ impl Context {
 #[cfg(test)]
 mod buffer_tests;
 #[cfg(test)]
-mod pixel_tests;
-#[cfg(test)]
 mod fragops_tests;
+#[cfg(test)]
+mod pixel_tests;
 #[cfg(test)]
 mod tests;

@@ -119,7 +119,11 @@ fn next_level(img: &Image, dim: Dim) -> Image {
     );
     let at = |i: u32, j: u32, k: u32| ((k + bd) * img.height + j + bh) * img.width + i + b;
     let blocks = |n: u32, full: u32| -> Vec<u32> {
-        if full > 1 { vec![2 * n, 2 * n + 1] } else { vec![n.min(full - 1)] }
+        if full > 1 {
+            vec![2 * n, 2 * n + 1]
+        } else {
+            vec![n.min(full - 1)]
+        }
     };
     let _ = dim;
     let mut sources = Vec::with_capacity((nw * nh * nd) as usize);
@@ -220,18 +224,33 @@ impl Context {
     /// The bytes a client image of this size, format and type spans under the unpack
     /// modes.
     pub fn unpack_size(&self, dims: u8, size: [i32; 3], format: u32, ty: u32) -> GlResult<usize> {
-        pixel::image_size(&self.image_unpack(dims), size[0], size[1], size[2], format, ty)
+        pixel::image_size(
+            &self.image_unpack(dims),
+            size[0],
+            size[1],
+            size[2],
+            format,
+            ty,
+        )
     }
 
     /// The unpack modes for a `dims`-dimensional image (SKIP_IMAGES and IMAGE_HEIGHT only
     /// apply to 3D images).
     fn image_unpack(&self, dims: u8) -> crate::state::PixelStore {
-        if dims == 3 { self.unpack } else { self.unpack.without_images() }
+        if dims == 3 {
+            self.unpack
+        } else {
+            self.unpack.without_images()
+        }
     }
 
     /// The pack modes for an image of dimensionality `dim` (as [`Context::image_unpack`]).
     fn image_pack(&self, dim: Dim) -> crate::state::PixelStore {
-        if dim == Dim::D3 { self.pack } else { self.pack.without_images() }
+        if dim == Dim::D3 {
+            self.pack
+        } else {
+            self.pack.without_images()
+        }
     }
 
     /// `glTexImage1D/2D/3D` (`dims` 1, 2 or 3; unused sizes 1): `data` None for a null
@@ -534,7 +553,10 @@ impl Context {
         if matches!(format, gl::STENCIL_INDEX | gl::COLOR_INDEX) {
             return Err(GlError::InvalidEnum);
         }
-        let Some(img) = self.texture.bound(self.texture.active, dim).image(face, level as usize)
+        let Some(img) = self
+            .texture
+            .bound(self.texture.active, dim)
+            .image(face, level as usize)
         else {
             // No image: nothing is returned.
             return pixel::image_size(&self.image_pack(dim), 0, 0, 0, format, ty).map(|_| ());

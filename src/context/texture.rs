@@ -471,7 +471,9 @@ impl Context {
             gl::TEXTURE_ENV_COLOR => env.color = std::array::from_fn(|i| v[i]),
             gl::COMBINE_RGB if lookup(&COMBINE_FUNCS, e).is_some() => env.combine_rgb = e,
             gl::COMBINE_ALPHA
-                if lookup(&COMBINE_FUNCS, e).is_some() && e != gl::DOT3_RGB && e != gl::DOT3_RGBA =>
+                if lookup(&COMBINE_FUNCS, e).is_some()
+                    && e != gl::DOT3_RGB
+                    && e != gl::DOT3_RGBA =>
             {
                 env.combine_alpha = e
             }
@@ -527,7 +529,9 @@ impl Context {
             gl::SOURCE0_ALPHA..=gl::SOURCE2_ALPHA => {
                 e(env.src_alpha[(pname - gl::SOURCE0_ALPHA) as usize])
             }
-            gl::OPERAND0_RGB..=gl::OPERAND2_RGB => e(env.op_rgb[(pname - gl::OPERAND0_RGB) as usize]),
+            gl::OPERAND0_RGB..=gl::OPERAND2_RGB => {
+                e(env.op_rgb[(pname - gl::OPERAND0_RGB) as usize])
+            }
             gl::OPERAND0_ALPHA..=gl::OPERAND2_ALPHA => {
                 e(env.op_alpha[(pname - gl::OPERAND0_ALPHA) as usize])
             }
@@ -566,7 +570,9 @@ impl Context {
                 }
                 self.texture.units[self.texture.active].texgen[c].mode = mode;
             }
-            gl::OBJECT_PLANE => self.texture.units[self.texture.active].texgen[c].object_plane = plane(),
+            gl::OBJECT_PLANE => {
+                self.texture.units[self.texture.active].texgen[c].object_plane = plane()
+            }
             _ => {
                 // p_eye = (p1 p2 p3 p4) M^-1, M the modelview matrix now (2.11.4).
                 let m = self.transform.modelview.top().as_dmat4();
@@ -686,11 +692,14 @@ impl Context {
             gl::MAX_TEXTURE_LOD_BIAS => GetValue::Float(vec![MAX_TEXTURE_LOD_BIAS as f64]),
             gl::NUM_COMPRESSED_TEXTURE_FORMATS => i(0),
             gl::COMPRESSED_TEXTURE_FORMATS => GetValue::Int(vec![]),
-            gl::CURRENT_SECONDARY_COLOR => GetValue::Normalized(
-                self.current.secondary.to_array().map(f64::from).to_vec(),
-            ),
+            gl::CURRENT_SECONDARY_COLOR => {
+                GetValue::Normalized(self.current.secondary.to_array().map(f64::from).to_vec())
+            }
             gl::CURRENT_TEXTURE_COORDS => GetValue::Float(
-                self.current.tex[t.active].to_array().map(f64::from).to_vec(),
+                self.current.tex[t.active]
+                    .to_array()
+                    .map(f64::from)
+                    .to_vec(),
             ),
             _ => return None,
         })
@@ -722,7 +731,10 @@ mod tests {
         c.bind_texture(gl::TEXTURE_2D, 1).unwrap();
         assert!(c.is_texture(1).unwrap());
         // Bound to another target: GL_INVALID_OPERATION, binding unchanged.
-        assert_eq!(c.bind_texture(gl::TEXTURE_1D, 1), Err(GlError::InvalidOperation));
+        assert_eq!(
+            c.bind_texture(gl::TEXTURE_1D, 1),
+            Err(GlError::InvalidOperation)
+        );
         assert_eq!(c.get(gl::TEXTURE_BINDING_1D).unwrap().to_ints(), vec![0]);
         assert_eq!(c.get(gl::TEXTURE_BINDING_2D).unwrap().to_ints(), vec![1]);
         assert_eq!(c.bind_texture(gl::TEXTURE, 1), Err(GlError::InvalidEnum));
@@ -738,7 +750,9 @@ mod tests {
         assert_eq!(c.are_textures_resident(&[41]), Err(GlError::InvalidValue));
         c.prioritize_textures(&[40], &[2.0]).unwrap();
         assert_eq!(
-            c.get_tex_parameter(gl::TEXTURE_3D, gl::TEXTURE_PRIORITY).unwrap().to_doubles(),
+            c.get_tex_parameter(gl::TEXTURE_3D, gl::TEXTURE_PRIORITY)
+                .unwrap()
+                .to_doubles(),
             vec![1.0]
         );
     }
@@ -746,17 +760,33 @@ mod tests {
     #[test]
     fn parameters_and_their_errors() {
         let mut c = ctx();
-        let p = |c: &Context, pname| c.get_tex_parameter(gl::TEXTURE_2D, pname).unwrap().to_ints();
-        assert_eq!(p(&c, gl::TEXTURE_MIN_FILTER), vec![gl::NEAREST_MIPMAP_LINEAR as i32]);
+        let p = |c: &Context, pname| {
+            c.get_tex_parameter(gl::TEXTURE_2D, pname)
+                .unwrap()
+                .to_ints()
+        };
+        assert_eq!(
+            p(&c, gl::TEXTURE_MIN_FILTER),
+            vec![gl::NEAREST_MIPMAP_LINEAR as i32]
+        );
         assert_eq!(p(&c, gl::TEXTURE_WRAP_S), vec![gl::REPEAT as i32]);
-        c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, &[gl::LINEAR as f32]).unwrap();
-        c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, &[gl::MIRRORED_REPEAT as f32])
+        c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, &[gl::LINEAR as f32])
             .unwrap();
+        c.tex_parameter(
+            gl::TEXTURE_2D,
+            gl::TEXTURE_WRAP_T,
+            &[gl::MIRRORED_REPEAT as f32],
+        )
+        .unwrap();
         assert_eq!(p(&c, gl::TEXTURE_MIN_FILTER), vec![gl::LINEAR as i32]);
         assert_eq!(p(&c, gl::TEXTURE_WRAP_T), vec![gl::MIRRORED_REPEAT as i32]);
         // Bad values change nothing.
         assert_eq!(
-            c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, &[gl::LINEAR_MIPMAP_LINEAR as f32]),
+            c.tex_parameter(
+                gl::TEXTURE_2D,
+                gl::TEXTURE_MAG_FILTER,
+                &[gl::LINEAR_MIPMAP_LINEAR as f32]
+            ),
             Err(GlError::InvalidEnum)
         );
         assert_eq!(
@@ -770,10 +800,16 @@ mod tests {
         assert_eq!(p(&c, gl::TEXTURE_WRAP_S), vec![gl::REPEAT as i32]);
         assert_eq!(p(&c, gl::TEXTURE_MAG_FILTER), vec![gl::LINEAR as i32]);
         // Border colors are clamped.
-        c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR, &[2.0, -1.0, 0.5, 1.0])
-            .unwrap();
+        c.tex_parameter(
+            gl::TEXTURE_2D,
+            gl::TEXTURE_BORDER_COLOR,
+            &[2.0, -1.0, 0.5, 1.0],
+        )
+        .unwrap();
         assert_eq!(
-            c.get_tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR).unwrap().to_doubles(),
+            c.get_tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR)
+                .unwrap()
+                .to_doubles(),
             vec![1.0, 0.0, 0.5, 1.0]
         );
     }
@@ -793,14 +829,22 @@ mod tests {
             c.tex_env_param(gl::TEXTURE_ENV, gl::COMBINE_ALPHA, &[gl::DOT3_RGB as f32]),
             Err(GlError::InvalidEnum)
         );
-        c.tex_env_param(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &[gl::DECAL as f32]).unwrap();
+        c.tex_env_param(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &[gl::DECAL as f32])
+            .unwrap();
         c.active_texture(gl::TEXTURE1).unwrap();
         // Each unit has its own environment.
-        let mode = |c: &Context| c.get_tex_env(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE).unwrap().to_ints();
+        let mode = |c: &Context| {
+            c.get_tex_env(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE)
+                .unwrap()
+                .to_ints()
+        };
         assert_eq!(mode(&c), vec![gl::MODULATE as i32]);
         c.active_texture(gl::TEXTURE0).unwrap();
         assert_eq!(mode(&c), vec![gl::DECAL as i32]);
-        assert_eq!(c.active_texture(gl::TEXTURE0 + 4), Err(GlError::InvalidEnum));
+        assert_eq!(
+            c.active_texture(gl::TEXTURE0 + 4),
+            Err(GlError::InvalidEnum)
+        );
         assert_eq!(c.get(gl::MAX_TEXTURE_UNITS).unwrap().to_ints(), vec![4]);
         // Sphere maps only for s and t, normal and reflection maps not for q.
         assert_eq!(
@@ -811,11 +855,13 @@ mod tests {
             c.tex_gen(gl::Q, gl::TEXTURE_GEN_MODE, &[gl::NORMAL_MAP as f64]),
             Err(GlError::InvalidEnum)
         );
-        c.tex_gen(gl::R, gl::TEXTURE_GEN_MODE, &[gl::REFLECTION_MAP as f64]).unwrap();
+        c.tex_gen(gl::R, gl::TEXTURE_GEN_MODE, &[gl::REFLECTION_MAP as f64])
+            .unwrap();
         // Eye planes are stored times the inverse modelview: a translation by 2 in x
         // makes (1, 0, 0, 0) into (1, 0, 0, -2).
         c.translate(2.0, 0.0, 0.0).unwrap();
-        c.tex_gen(gl::S, gl::EYE_PLANE, &[1.0, 0.0, 0.0, 0.0]).unwrap();
+        c.tex_gen(gl::S, gl::EYE_PLANE, &[1.0, 0.0, 0.0, 0.0])
+            .unwrap();
         assert_eq!(
             c.get_tex_gen(gl::S, gl::EYE_PLANE).unwrap().to_doubles(),
             vec![1.0, 0.0, 0.0, -2.0]
@@ -824,7 +870,8 @@ mod tests {
         c.enable(gl::TEXTURE_2D).unwrap();
         c.active_texture(gl::TEXTURE2).unwrap();
         assert!(!c.is_enabled(gl::TEXTURE_2D).unwrap());
-        c.multi_tex_coord4f(gl::TEXTURE2, 0.5, 0.25, 0.0, 1.0).unwrap();
+        c.multi_tex_coord4f(gl::TEXTURE2, 0.5, 0.25, 0.0, 1.0)
+            .unwrap();
         assert_eq!(
             c.get(gl::CURRENT_TEXTURE_COORDS).unwrap().to_doubles(),
             vec![0.5, 0.25, 0.0, 1.0]
@@ -836,20 +883,43 @@ mod tests {
         let mut c = ctx();
         let img = rgba(4, 4);
         let t2 = |c: &mut Context, level, internal, w, h, border, format| {
-            c.tex_image(2, gl::TEXTURE_2D, level, internal, [w, h, 1], border, format,
-                        gl::UNSIGNED_BYTE, Some(&img))
+            c.tex_image(
+                2,
+                gl::TEXTURE_2D,
+                level,
+                internal,
+                [w, h, 1],
+                border,
+                format,
+                gl::UNSIGNED_BYTE,
+                Some(&img),
+            )
         };
-        assert_eq!(t2(&mut c, 0, gl::RGBA as i32, 4, 4, 2, gl::RGBA), Err(GlError::InvalidValue));
-        assert_eq!(t2(&mut c, -1, gl::RGBA as i32, 4, 4, 0, gl::RGBA), Err(GlError::InvalidValue));
-        assert_eq!(t2(&mut c, 0, 5, 4, 4, 0, gl::RGBA), Err(GlError::InvalidValue));
-        assert_eq!(t2(&mut c, 0, gl::RGBA as i32, 4, 4, 0, gl::TEXTURE_2D), Err(GlError::InvalidEnum));
+        assert_eq!(
+            t2(&mut c, 0, gl::RGBA as i32, 4, 4, 2, gl::RGBA),
+            Err(GlError::InvalidValue)
+        );
+        assert_eq!(
+            t2(&mut c, -1, gl::RGBA as i32, 4, 4, 0, gl::RGBA),
+            Err(GlError::InvalidValue)
+        );
+        assert_eq!(
+            t2(&mut c, 0, 5, 4, 4, 0, gl::RGBA),
+            Err(GlError::InvalidValue)
+        );
+        assert_eq!(
+            t2(&mut c, 0, gl::RGBA as i32, 4, 4, 0, gl::TEXTURE_2D),
+            Err(GlError::InvalidEnum)
+        );
         assert_eq!(
             t2(&mut c, 0, gl::DEPTH_COMPONENT as i32, 4, 4, 0, gl::RGBA),
             Err(GlError::InvalidOperation)
         );
         // Nothing was stored.
         let w = |c: &Context, level| {
-            c.get_tex_level_parameter(gl::TEXTURE_2D, level, gl::TEXTURE_WIDTH).unwrap().to_ints()
+            c.get_tex_level_parameter(gl::TEXTURE_2D, level, gl::TEXTURE_WIDTH)
+                .unwrap()
+                .to_ints()
         };
         assert_eq!(w(&c, 0), vec![0]);
         // Non-power-of-two sizes are fine.
@@ -857,57 +927,115 @@ mod tests {
         assert_eq!(w(&c, 0), vec![3]);
         // Sub-images: inside the level only, and only of a level that exists.
         let sub = |c: &mut Context, level, x, y, w, h| {
-            c.tex_sub_image(2, gl::TEXTURE_2D, level, [x, y, 0], [w, h, 1], gl::RGBA,
-                            gl::UNSIGNED_BYTE, &img)
+            c.tex_sub_image(
+                2,
+                gl::TEXTURE_2D,
+                level,
+                [x, y, 0],
+                [w, h, 1],
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                &img,
+            )
         };
         assert_eq!(sub(&mut c, 0, 2, 0, 2, 1), Err(GlError::InvalidValue));
         assert_eq!(sub(&mut c, 1, 0, 0, 1, 1), Err(GlError::InvalidOperation));
         sub(&mut c, 0, 1, 1, 2, 1).unwrap();
         // Cube faces must be square.
         assert_eq!(
-            c.tex_image(2, gl::TEXTURE_CUBE_MAP_POSITIVE_X, 0, gl::RGB as i32, [4, 2, 1], 0,
-                        gl::RGBA, gl::UNSIGNED_BYTE, Some(&img)),
+            c.tex_image(
+                2,
+                gl::TEXTURE_CUBE_MAP_POSITIVE_X,
+                0,
+                gl::RGB as i32,
+                [4, 2, 1],
+                0,
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                Some(&img)
+            ),
             Err(GlError::InvalidValue)
         );
         // A proxy too large is no error: its level stays empty.
-        c.tex_image(2, gl::PROXY_TEXTURE_2D, 0, gl::RGBA as i32, [1 << 20, 4, 1], 0, gl::RGBA,
-                    gl::UNSIGNED_BYTE, None).unwrap();
+        c.tex_image(
+            2,
+            gl::PROXY_TEXTURE_2D,
+            0,
+            gl::RGBA as i32,
+            [1 << 20, 4, 1],
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            None,
+        )
+        .unwrap();
         assert_eq!(
-            c.get_tex_level_parameter(gl::PROXY_TEXTURE_2D, 0, gl::TEXTURE_WIDTH).unwrap().to_ints(),
+            c.get_tex_level_parameter(gl::PROXY_TEXTURE_2D, 0, gl::TEXTURE_WIDTH)
+                .unwrap()
+                .to_ints(),
             vec![0]
         );
-        assert_eq!(c.compressed_tex_image(2, gl::TEXTURE_2D), Err(GlError::InvalidEnum));
+        assert_eq!(
+            c.compressed_tex_image(2, gl::TEXTURE_2D),
+            Err(GlError::InvalidEnum)
+        );
     }
 
     #[test]
     fn images_read_back_by_base_format() {
         let mut c = ctx();
         // One texel (R, G, B, A) = (10, 20, 30, 40) as LUMINANCE_ALPHA keeps R as L and A.
-        c.tex_image(2, gl::TEXTURE_2D, 0, gl::LUMINANCE_ALPHA as i32, [1, 1, 1], 0, gl::RGBA,
-                    gl::UNSIGNED_BYTE, Some(&[10, 20, 30, 40])).unwrap();
+        c.tex_image(
+            2,
+            gl::TEXTURE_2D,
+            0,
+            gl::LUMINANCE_ALPHA as i32,
+            [1, 1, 1],
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&[10, 20, 30, 40]),
+        )
+        .unwrap();
         let mut out = [0u8; 4];
-        c.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out).unwrap();
+        c.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out)
+            .unwrap();
         // glGetTexImage gives L as R, 0 for G and B (section 6.1.4).
         assert_eq!(out, [10, 0, 0, 40]);
         assert_eq!(
-            c.get_tex_level_parameter(gl::TEXTURE_2D, 0, gl::TEXTURE_LUMINANCE_SIZE).unwrap().to_ints(),
+            c.get_tex_level_parameter(gl::TEXTURE_2D, 0, gl::TEXTURE_LUMINANCE_SIZE)
+                .unwrap()
+                .to_ints(),
             vec![8]
         );
         // GL_GENERATE_MIPMAP makes every level: a 4x2 image gets 2x1 and 1x1 levels,
         // each texel the rounded mean of the 2x2 (or 2x1) block below.
-        c.tex_parameter(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, &[1.0]).unwrap();
+        c.tex_parameter(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, &[1.0])
+            .unwrap();
         let img: Vec<u8> = [0u8, 10, 20, 30, 40, 50, 60, 70]
             .iter()
             .flat_map(|&v| [v, v, v, 255])
             .collect();
-        c.tex_image(2, gl::TEXTURE_2D, 0, gl::RGBA as i32, [4, 2, 1], 0, gl::RGBA,
-                    gl::UNSIGNED_BYTE, Some(&img)).unwrap();
+        c.tex_image(
+            2,
+            gl::TEXTURE_2D,
+            0,
+            gl::RGBA as i32,
+            [4, 2, 1],
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&img),
+        )
+        .unwrap();
         let mut l1 = [0u8; 8];
-        c.get_tex_image(gl::TEXTURE_2D, 1, gl::RGBA, gl::UNSIGNED_BYTE, &mut l1).unwrap();
+        c.get_tex_image(gl::TEXTURE_2D, 1, gl::RGBA, gl::UNSIGNED_BYTE, &mut l1)
+            .unwrap();
         // (0 + 10 + 40 + 50 + 2) / 4 = 25, (20 + 30 + 60 + 70 + 2) / 4 = 45.
         assert_eq!(l1, [25, 25, 25, 255, 45, 45, 45, 255]);
         let mut l2 = [0u8; 4];
-        c.get_tex_image(gl::TEXTURE_2D, 2, gl::RGBA, gl::UNSIGNED_BYTE, &mut l2).unwrap();
+        c.get_tex_image(gl::TEXTURE_2D, 2, gl::RGBA, gl::UNSIGNED_BYTE, &mut l2)
+            .unwrap();
         assert_eq!(l2, [35, 35, 35, 255]);
     }
 }

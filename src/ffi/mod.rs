@@ -12,8 +12,8 @@
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 pub mod gl;
-pub mod gl_pixels;
 pub mod gl_fragment;
+pub mod gl_pixels;
 pub mod glu;
 pub mod glut;
 pub mod osmesa;

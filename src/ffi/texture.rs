@@ -9,9 +9,7 @@ use std::ffi::c_void;
 
 use super::gl::{b2f, f2i_color, i2f, s2f, ub2f, ui2f, us2f, write_out};
 use super::{call, entry, read_array, slice, slice_mut, with_ctx};
-use crate::context::{
-    GetValue, is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count,
-};
+use crate::context::{GetValue, is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
 
 /// Integer texture parameters as floats: colors mapped to [0, 1], the rest converted.
 fn int_params(pname: u32, v: &[i32]) -> Vec<f32> {
@@ -26,7 +24,10 @@ fn int_params(pname: u32, v: &[i32]) -> Vec<f32> {
 /// the rest rounded.
 fn to_ints(pname: u32, v: &GetValue) -> Vec<i32> {
     if is_color_pname(pname) {
-        v.to_doubles().iter().map(|&x| f2i_color(x as f32)).collect()
+        v.to_doubles()
+            .iter()
+            .map(|&x| f2i_color(x as f32))
+            .collect()
     } else {
         v.to_ints()
     }
@@ -877,7 +878,9 @@ fn tex_image(
             // n bytes (computed by the same rules).
             Some(unsafe { slice(pixels.cast::<u8>(), n) })
         };
-        c.tex_image(dims, target, level, internal, size, border, format, ty, data)
+        c.tex_image(
+            dims, target, level, internal, size, border, format, ty, data,
+        )
     });
 }
 

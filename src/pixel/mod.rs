@@ -368,7 +368,11 @@ pub fn pack(
                     // Masked to the type's bits, one fewer for signed types (GL 1.5
                     // section 4.3.2, table 4.8: 2^7 - 1 for GL_BYTE).
                     let bits = 8 * size as u32 - u32::from(signed);
-                    let mask = if bits >= 32 { u32::MAX } else { (1u32 << bits) - 1 };
+                    let mask = if bits >= 32 {
+                        u32::MAX
+                    } else {
+                        (1u32 << bits) - 1
+                    };
                     write_elem(out, at, size, v as u32 & mask, swap)
                 }
                 Type::Float => write_elem(out, at, 4, (v as f32).to_bits(), swap),

@@ -8,8 +8,8 @@ pub mod clip;
 
 use glam::Vec4;
 
-use crate::raster::{RasterVarying, RasterVertex};
 use crate::raster::scene::{Command, Renderer};
+use crate::raster::{RasterVarying, RasterVertex};
 use crate::state::derived::Derived;
 use crate::state::raster::{CullMode, PolygonMode, RasterState};
 use crate::vertex::VertexOut;

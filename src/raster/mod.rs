@@ -201,12 +201,22 @@ pub(crate) fn texture_color(
         {
             let c1 = div(n.tex[u.index]);
             let d: [f32; 3] = std::array::from_fn(|i| c1[i] - c[i]);
-            let (dx, dy) = if x_major { (d, [0.0; 3]) } else { ([0.0; 3], d) };
+            let (dx, dy) = if x_major {
+                (d, [0.0; 3])
+            } else {
+                ([0.0; 3], d)
+            };
             lambda[u.index] = texture::lambda(&u.texture, c, dx, dy);
         }
     }
-    texture::shade_fragment(t, glam::Vec4::from_array(color), &coords, &lambda, v.secondary)
-        .to_array()
+    texture::shade_fragment(
+        t,
+        glam::Vec4::from_array(color),
+        &coords,
+        &lambda,
+        v.secondary,
+    )
+    .to_array()
 }
 
 impl RasterOps {

@@ -17,9 +17,9 @@
 //! function, depth writes and perspective (`choose_span`).
 
 use super::{RasterOps, RasterVarying, RasterVertex};
-use crate::texture::{self, MAX_UNITS};
 use crate::fragment;
 use crate::framebuffer::{DEPTH_MAX, Target};
+use crate::texture::{self, MAX_UNITS};
 use glam::Vec4;
 use wide::i32x4;
 
@@ -869,7 +869,11 @@ fn tex_span4<
     // Plane::at is base + dy * fy + dx * fx, added in that order: the first two once.
     let row_part = |p: &Plane| f32x4::splat(p.base + p.dy * fy);
     let (rs, rt, rq) = (row_part(&p[0]), row_part(&p[1]), row_part(&p[3]));
-    let (ds, dt, dq) = (f32x4::splat(p[0].dx), f32x4::splat(p[1].dx), f32x4::splat(p[3].dx));
+    let (ds, dt, dq) = (
+        f32x4::splat(p[0].dx),
+        f32x4::splat(p[1].dx),
+        f32x4::splat(p[3].dx),
+    );
     let inv_q_const = f32x4::splat(1.0 / p[3].base);
     let fx0 = f32x4::splat(fx0);
     let steps = f32x4::from([0.0, 1.0, 2.0, 3.0]);
@@ -877,7 +881,11 @@ fn tex_span4<
     let n = b - a;
     let colors = &mut fb.color[a..b];
     let mut no_depth: [u32; 0] = [];
-    let depths: &mut [u32] = if ops.depth_test { &mut fb.depth[a..b] } else { &mut no_depth };
+    let depths: &mut [u32] = if ops.depth_test {
+        &mut fb.depth[a..b]
+    } else {
+        &mut no_depth
+    };
     let (func, write) = (ops.depth_func, ops.depth_write);
     let mut k = 0;
     while k < n {
@@ -907,12 +915,17 @@ fn tex_span4<
             // fx = fx0 + k as f32 per lane (the integers are exact in f32).
             let fx = fx0 + (f32x4::splat(k as f32) + steps);
             let (sq, tq) = (rs + ds * fx, rt + dt * fx);
-            let inv_q = if PROJ { f32x4::ONE / (rq + dq * fx) } else { inv_q_const };
+            let inv_q = if PROJ {
+                f32x4::ONE / (rq + dq * fx)
+            } else {
+                inv_q_const
+            };
             #[cfg(target_arch = "x86_64")]
             if FIXED {
-                let v = span
-                    .fast
-                    .linear4_fixed::<REPEAT_S, REPEAT_T>((sq * inv_q).to_array(), (tq * inv_q).to_array());
+                let v = span.fast.linear4_fixed::<REPEAT_S, REPEAT_T>(
+                    (sq * inv_q).to_array(),
+                    (tq * inv_q).to_array(),
+                );
                 let out = if span.modulate {
                     let c = |j: usize| shade_color::<PERSP>(s, q_row, c_row, k + j);
                     fixed_env4(v, Some([c(0), c(1), c(2), c(3)]))
@@ -931,16 +944,18 @@ fn tex_span4<
                 k += 4;
                 continue;
             }
-            let texels = span
-                .fast
-                .at4::<LINEAR, REPEAT_S, REPEAT_T>((sq * inv_q).to_array(), (tq * inv_q).to_array());
+            let texels = span.fast.at4::<LINEAR, REPEAT_S, REPEAT_T>(
+                (sq * inv_q).to_array(),
+                (tq * inv_q).to_array(),
+            );
             for (j, texel) in texels.iter().enumerate().take(m) {
                 if pass & (1 << j) == 0 {
                     continue;
                 }
                 let texel = Vec4::from_array(*texel);
                 let color = if span.modulate {
-                    shade_color::<PERSP>(s, q_row, c_row, k + j).clamp(Vec4::ZERO, Vec4::ONE) * texel
+                    shade_color::<PERSP>(s, q_row, c_row, k + j).clamp(Vec4::ZERO, Vec4::ONE)
+                        * texel
                 } else {
                     texel
                 };
@@ -1371,15 +1386,33 @@ mod tests {
         for i in 0..80 {
             let kind = i % 4; // 0, 1: one w (affine); 2: perspective; 3: one w, varying q
             let flat = i % 5 == 0;
-            let color = [rnd(256) as f32 / 255.0, rnd(256) as f32 / 255.0, 0.8, rnd(256) as f32 / 255.0];
+            let color = [
+                rnd(256) as f32 / 255.0,
+                rnd(256) as f32 / 255.0,
+                0.8,
+                rnd(256) as f32 / 255.0,
+            ];
             let mut vert = |_k: usize| {
-                let inv_w = if kind == 2 { 0.2 + rnd(100) as f32 / 50.0 } else { 0.5 };
+                let inv_w = if kind == 2 {
+                    0.2 + rnd(100) as f32 / 50.0
+                } else {
+                    0.5
+                };
                 let c = if flat {
                     color
                 } else {
-                    [rnd(300) as f32 / 255.0, rnd(256) as f32 / 255.0, rnd(256) as f32 / 255.0, 1.0]
+                    [
+                        rnd(300) as f32 / 255.0,
+                        rnd(256) as f32 / 255.0,
+                        rnd(256) as f32 / 255.0,
+                        1.0,
+                    ]
                 };
-                let q = if kind == 3 { 0.5 + rnd(100) as f32 / 40.0 } else { 1.0 };
+                let q = if kind == 3 {
+                    0.5 + rnd(100) as f32 / 40.0
+                } else {
+                    1.0
+                };
                 let v = RasterVertex {
                     x: rnd(w * 16 + 160) as f32 / 16.0 - 5.0,
                     y: rnd(h * 16 + 160) as f32 / 16.0 - 5.0,
@@ -1391,14 +1424,30 @@ mod tests {
                 let mut tex = [Vec4::ZERO; MAX_UNITS];
                 // Some far from the origin: 2^15 texels and more, beyond the 16.16 positions.
                 let far = if i % 7 == 0 { 3000.0 } else { 0.0 };
-                let (s, t) = (rnd(5000) as f32 / 1000.0 - 2.0 + far, rnd(5000) as f32 / 1000.0 - 2.0);
+                let (s, t) = (
+                    rnd(5000) as f32 / 1000.0 - 2.0 + far,
+                    rnd(5000) as f32 / 1000.0 - 2.0,
+                );
                 tex[0] = Vec4::new(s * q, t * q, 0.0, q);
-                (v, RasterVarying { tex, secondary: Vec4::ZERO })
+                (
+                    v,
+                    RasterVarying {
+                        tex,
+                        secondary: Vec4::ZERO,
+                    },
+                )
             };
             tris.push([vert(0), vert(1), vert(2)]);
         }
         let mut image = |iw: u32, ih: u32| {
-            let texels = (0..iw * ih).map(|_| [rnd(256) as u8, rnd(256) as u8, rnd(256) as u8, rnd(256) as u8]);
+            let texels = (0..iw * ih).map(|_| {
+                [
+                    rnd(256) as u8,
+                    rnd(256) as u8,
+                    rnd(256) as u8,
+                    rnd(256) as u8,
+                ]
+            });
             Arc::new(Image {
                 width: iw,
                 height: ih,
@@ -1420,9 +1469,11 @@ mod tests {
                     (Wrap::ClampToEdge, Wrap::Repeat),
                 ] {
                     for mode in [EnvMode::Modulate, EnvMode::Replace] {
-                        for (depth_test, func, depth_write) in
-                            [(true, F::Less, true), (true, F::GreaterEqual, false), (false, F::Always, false)]
-                        {
+                        for (depth_test, func, depth_write) in [
+                            (true, F::Less, true),
+                            (true, F::GreaterEqual, false),
+                            (false, F::Always, false),
+                        ] {
                             let texture = BoundTexture {
                                 dim: Dim::D2,
                                 faces: vec![vec![img.clone()]],
@@ -1433,7 +1484,8 @@ mod tests {
                                     ..Sampler::default()
                                 },
                             };
-                            let fast = texture::sample::Fast2d::new(&texture).expect("fast sampler");
+                            let fast =
+                                texture::sample::Fast2d::new(&texture).expect("fast sampler");
                             #[cfg(target_arch = "x86_64")]
                             let fixed = fast.has_linear4_fixed();
                             #[cfg(not(target_arch = "x86_64"))]
@@ -1444,7 +1496,14 @@ mod tests {
                                 depth_func: func,
                                 depth_write,
                                 texture: Some(Texturing(Arc::new(TextureOps {
-                                    units: vec![Unit { index: 0, texture, env: TexEnv { mode, color: [0.0; 4] } }],
+                                    units: vec![Unit {
+                                        index: 0,
+                                        texture,
+                                        env: TexEnv {
+                                            mode,
+                                            color: [0.0; 4],
+                                        },
+                                    }],
                                     color_sum: false,
                                 }))),
                                 ..RasterOps::default()
@@ -1456,7 +1515,8 @@ mod tests {
                                 for t in &tris {
                                     let v = [&t[0].0, &t[1].0, &t[2].0];
                                     let var = Some([&t[0].1, &t[1].1, &t[2].1]);
-                                    let persp = !(v[0].inv_w == v[1].inv_w && v[1].inv_w == v[2].inv_w)
+                                    let persp = !(v[0].inv_w == v[1].inv_w
+                                        && v[1].inv_w == v[2].inv_w)
                                         && !(v[0].color == v[1].color && v[1].color == v[2].color);
                                     let force: Option<SpanFn> = match (general, persp) {
                                         (false, _) => None,
@@ -1468,7 +1528,10 @@ mod tests {
                                 (fb.color_pixels(), fb.depth_values())
                             };
                             let (got, want) = (run(false), run(true));
-                            let what = format!("{}x{} {filter:?} {ws:?} {wt:?} {mode:?} {func:?}", img.width, img.height);
+                            let what = format!(
+                                "{}x{} {filter:?} {ws:?} {wt:?} {mode:?} {func:?}",
+                                img.width, img.height
+                            );
                             assert!(got.1 == want.1, "depths differ: {what}");
                             let drawn = want.0.iter().filter(|p| **p != [0; 4]).count();
                             assert!(drawn > 500, "{what}: {drawn} pixels drawn");
@@ -1479,7 +1542,10 @@ mod tests {
                             for (i, (a, b)) in got.0.iter().zip(&want.0).enumerate() {
                                 for c in 0..4 {
                                     let d = (a[c] as i32 - b[c] as i32).abs();
-                                    assert!(d <= 1, "{what}: pixel {i} channel {c}: {a:?} against {b:?}");
+                                    assert!(
+                                        d <= 1,
+                                        "{what}: pixel {i} channel {c}: {a:?} against {b:?}"
+                                    );
                                     fixed_channels += 1;
                                     off_by_one += d as usize;
                                 }

@@ -52,9 +52,10 @@ pub fn image_target(target: u32) -> Option<(Dim, usize)> {
         gl::TEXTURE_1D => (Dim::D1, 0),
         gl::TEXTURE_2D => (Dim::D2, 0),
         gl::TEXTURE_3D => (Dim::D3, 0),
-        gl::TEXTURE_CUBE_MAP_POSITIVE_X..=gl::TEXTURE_CUBE_MAP_NEGATIVE_Z => {
-            (Dim::Cube, (target - gl::TEXTURE_CUBE_MAP_POSITIVE_X) as usize)
-        }
+        gl::TEXTURE_CUBE_MAP_POSITIVE_X..=gl::TEXTURE_CUBE_MAP_NEGATIVE_Z => (
+            Dim::Cube,
+            (target - gl::TEXTURE_CUBE_MAP_POSITIVE_X) as usize,
+        ),
         _ => return None,
     })
 }
@@ -358,14 +359,16 @@ pub fn base_format(internal: i32) -> Option<BaseFormat> {
         1 | gl::LUMINANCE | gl::LUMINANCE4 | gl::LUMINANCE8 | gl::LUMINANCE12 | gl::LUMINANCE16 => {
             BaseFormat::Luminance
         }
-        2 | gl::LUMINANCE_ALPHA
+        2
+        | gl::LUMINANCE_ALPHA
         | gl::LUMINANCE4_ALPHA4
         | gl::LUMINANCE6_ALPHA2
         | gl::LUMINANCE8_ALPHA8
         | gl::LUMINANCE12_ALPHA4
         | gl::LUMINANCE12_ALPHA12
         | gl::LUMINANCE16_ALPHA16 => BaseFormat::LuminanceAlpha,
-        3 | gl::RGB
+        3
+        | gl::RGB
         | gl::R3_G3_B2
         | gl::RGB4
         | gl::RGB5
@@ -373,7 +376,8 @@ pub fn base_format(internal: i32) -> Option<BaseFormat> {
         | gl::RGB10
         | gl::RGB12
         | gl::RGB16 => BaseFormat::Rgb,
-        4 | gl::RGBA
+        4
+        | gl::RGBA
         | gl::RGBA2
         | gl::RGBA4
         | gl::RGB5_A1

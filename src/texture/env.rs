@@ -9,7 +9,7 @@
 //! textures), the fragment's color passes unchanged, as Mesa does (its
 //! `calculate_derived_texenv` follows NV_texture_shader there).
 
-use super::{BaseFormat, CombineFunc, CombineOperand, CombineSource, EnvMode, TexEnv, MAX_UNITS};
+use super::{BaseFormat, CombineFunc, CombineOperand, CombineSource, EnvMode, MAX_UNITS, TexEnv};
 
 #[inline(always)]
 fn clamp01(x: f32) -> f32 {
@@ -197,12 +197,7 @@ mod tests {
     const CF: [f32; 4] = [0.5, 0.4, 0.2, 0.8];
     const CC: [f32; 4] = [0.2, 0.7, 1.0, 0.5];
     const PRIMARY: [f32; 4] = [0.6, 0.5, 0.7, 0.9];
-    const UNITS: [[f32; 4]; MAX_UNITS] = [
-        [0.0; 4],
-        [0.0; 4],
-        [0.11, 0.22, 0.33, 0.44],
-        [0.0; 4],
-    ];
+    const UNITS: [[f32; 4]; MAX_UNITS] = [[0.0; 4], [0.0; 4], [0.11, 0.22, 0.33, 0.44], [0.0; 4]];
 
     /// The texture value of each base format as the sampler gives it: L = I = .6,
     /// RGB (.1, .3, .9), A .25.
@@ -286,12 +281,12 @@ mod tests {
             (
                 EnvMode::Add,
                 [
-                    [0.5, 0.4, 0.2, 0.2],    // Cf, Af At
-                    [1.0, 1.0, 0.8, 0.8],    // Cf + Lt: 1.1 -> 1, 1.0, .8; Af
-                    [1.0, 1.0, 0.8, 0.2],    // ..., Af At
-                    [1.0, 1.0, 0.8, 1.0],    // ..., Af + It = 1.4 -> 1
-                    [0.6, 0.7, 1.0, 0.8],    // Cf + Ct: .6, .7, 1.1 -> 1; Af
-                    [0.6, 0.7, 1.0, 0.2],    // ..., Af At
+                    [0.5, 0.4, 0.2, 0.2], // Cf, Af At
+                    [1.0, 1.0, 0.8, 0.8], // Cf + Lt: 1.1 -> 1, 1.0, .8; Af
+                    [1.0, 1.0, 0.8, 0.2], // ..., Af At
+                    [1.0, 1.0, 0.8, 1.0], // ..., Af + It = 1.4 -> 1
+                    [0.6, 0.7, 1.0, 0.8], // Cf + Ct: .6, .7, 1.1 -> 1; Af
+                    [0.6, 0.7, 1.0, 0.2], // ..., Af At
                 ],
             ),
         ];
@@ -302,11 +297,20 @@ mod tests {
             }
         }
         // Depth textures are passed with their depth texture mode as the base format.
-        check(EnvMode::Modulate, Luminance, [0.5, 0.5, 0.5, 1.0], [0.25, 0.2, 0.1, 0.8]);
+        check(
+            EnvMode::Modulate,
+            Luminance,
+            [0.5, 0.5, 0.5, 1.0],
+            [0.25, 0.2, 0.1, 0.8],
+        );
     }
 
     fn combine(rgb: CombineFunc, alpha: CombineFunc) -> Combine {
-        Combine { rgb, alpha, ..Combine::default() }
+        Combine {
+            rgb,
+            alpha,
+            ..Combine::default()
+        }
     }
 
     #[test]

@@ -32,7 +32,10 @@ impl BaseFormat {
     pub fn has_alpha(self) -> bool {
         matches!(
             self,
-            BaseFormat::Alpha | BaseFormat::LuminanceAlpha | BaseFormat::Intensity | BaseFormat::Rgba
+            BaseFormat::Alpha
+                | BaseFormat::LuminanceAlpha
+                | BaseFormat::Intensity
+                | BaseFormat::Rgba
         )
     }
 }
@@ -74,12 +77,20 @@ impl Image {
 
     /// The height without borders (h_s; 1 for 1D images, which have no border in y).
     pub fn inner_height(&self) -> u32 {
-        if self.height == 1 { 1 } else { self.height - 2 * self.border }
+        if self.height == 1 {
+            1
+        } else {
+            self.height - 2 * self.border
+        }
     }
 
     /// The depth without borders (d_s; 1 for 1D and 2D images).
     pub fn inner_depth(&self) -> u32 {
-        if self.depth == 1 { 1 } else { self.depth - 2 * self.border }
+        if self.depth == 1 {
+            1
+        } else {
+            self.depth - 2 * self.border
+        }
     }
 
     /// The texel at (i, j, k) counted from the first texel of the border (so (b, b, b) is

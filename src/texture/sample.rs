@@ -135,14 +135,22 @@ pub fn nearest_index(wrap: Wrap, s: f32, size: i32) -> i32 {
 /// i mod size (in [0, size)), by a mask for powers of two.
 #[inline(always)]
 fn wrap_repeat(i: i32, size: i32) -> i32 {
-    if size & (size - 1) == 0 { i & (size - 1) } else { i.rem_euclid(size) }
+    if size & (size - 1) == 0 {
+        i & (size - 1)
+    } else {
+        i.rem_euclid(size)
+    }
 }
 
 /// mirror(s) of MIRRORED_REPEAT: the fraction of s, reversed when floor(s) is odd.
 #[inline(always)]
 fn mirror(s: f32) -> f32 {
     let flr = floorf(s);
-    if (flr as i64) & 1 != 0 { 1.0 - (s - flr) } else { s - flr }
+    if (flr as i64) & 1 != 0 {
+        1.0 - (s - flr)
+    } else {
+        s - flr
+    }
 }
 
 /// The two texel indices along one axis of `size` texels for LINEAR and the weight of the
@@ -238,7 +246,12 @@ impl<'a> Level<'a> {
                 [compared(compare, d); 4]
             }
         };
-        Level { img, axes, border, compare }
+        Level {
+            img,
+            axes,
+            border,
+            compare,
+        }
     }
 
     /// The texel at (i, j, k) counted from the first texel inside the border (so -1 is
@@ -259,7 +272,8 @@ impl<'a> Level<'a> {
         {
             return self.border;
         }
-        let idx = ((k as usize * img.height as usize) + j as usize) * img.width as usize + i as usize;
+        let idx =
+            ((k as usize * img.height as usize) + j as usize) * img.width as usize + i as usize;
         match &img.texels {
             Texels::Color(t) => t[idx].map(|c| c as f32),
             Texels::Depth(d) => [compared(self.compare, d[idx]); 4],
@@ -293,8 +307,16 @@ fn sample_level(lv: &Level, wrap: [Wrap; 3], c: [f32; 3], filter: Filter) -> [f3
     match filter {
         Filter::Nearest => {
             let i = nearest_index(wrap[0], c[0], size[0]);
-            let j = if lv.axes >= 2 { nearest_index(wrap[1], c[1], size[1]) } else { 0 };
-            let k = if lv.axes >= 3 { nearest_index(wrap[2], c[2], size[2]) } else { 0 };
+            let j = if lv.axes >= 2 {
+                nearest_index(wrap[1], c[1], size[1])
+            } else {
+                0
+            };
+            let k = if lv.axes >= 3 {
+                nearest_index(wrap[2], c[2], size[2])
+            } else {
+                0
+            };
             lv.fetch(i, j, k)
         }
         Filter::Linear => {
@@ -386,14 +408,29 @@ struct CubeAxes {
 fn cube_axes(r: [f32; 3]) -> Option<CubeAxes> {
     let [rx, ry, rz] = r;
     let (ax, ay, az) = (rx.abs(), ry.abs(), rz.abs());
-    let a = |face, sc, sc_sign, tc, tc_sign, ma| CubeAxes { face, sc, sc_sign, tc, tc_sign, ma };
+    let a = |face, sc, sc_sign, tc, tc_sign, ma| CubeAxes {
+        face,
+        sc,
+        sc_sign,
+        tc,
+        tc_sign,
+        ma,
+    };
     let axes = if ax >= ay && ax >= az {
         if ax == 0.0 {
             return None;
         }
-        if rx >= 0.0 { a(0, 2, -1.0, 1, -1.0, 0) } else { a(1, 2, 1.0, 1, -1.0, 0) }
+        if rx >= 0.0 {
+            a(0, 2, -1.0, 1, -1.0, 0)
+        } else {
+            a(1, 2, 1.0, 1, -1.0, 0)
+        }
     } else if ay >= ax && ay >= az {
-        if ry >= 0.0 { a(2, 0, 1.0, 2, 1.0, 1) } else { a(3, 0, 1.0, 2, -1.0, 1) }
+        if ry >= 0.0 {
+            a(2, 0, 1.0, 2, 1.0, 1)
+        } else {
+            a(3, 0, 1.0, 2, -1.0, 1)
+        }
     } else if rz > 0.0 {
         a(4, 0, 1.0, 1, -1.0, 2)
     } else {
@@ -431,7 +468,9 @@ pub fn mag_min_threshold(s: &Sampler) -> f32 {
 /// +-[`MAX_TEXTURE_LOD_BIAS`]), clamped to [min_lod, max_lod]; NaN gives 0.
 #[inline]
 pub fn final_lambda(s: &Sampler, lambda: f32) -> f32 {
-    let l = lambda + s.lod_bias.clamp(-MAX_TEXTURE_LOD_BIAS, MAX_TEXTURE_LOD_BIAS);
+    let l = lambda
+        + s.lod_bias
+            .clamp(-MAX_TEXTURE_LOD_BIAS, MAX_TEXTURE_LOD_BIAS);
     let l = if l > s.max_lod { s.max_lod } else { l };
     let l = if l < s.min_lod { s.min_lod } else { l };
     if l.is_nan() { 0.0 } else { l }
@@ -524,7 +563,11 @@ fn sample_with<const FAST: bool>(tex: &BoundTexture, coord: [f32; 3], lambda: f3
             Some(Filter::Linear) => {
                 let (d1, d2, f) = linear_levels(l, levels.len());
                 let t1 = at(d1, sp.min.filter);
-                if d1 == d2 { t1 } else { lerp4(f, t1, at(d2, sp.min.filter)) }
+                if d1 == d2 {
+                    t1
+                } else {
+                    lerp4(f, t1, at(d2, sp.min.filter))
+                }
             }
         }
     };
@@ -675,7 +718,11 @@ impl<'a> Fast2d<'a> {
     fn nearest<const REPEAT: bool>(s: f32, size: i32, sizef: f32, mask: i32) -> i32 {
         if REPEAT {
             let i = ifloor(s * sizef);
-            if mask >= 0 { i & mask } else { i.rem_euclid(size) }
+            if mask >= 0 {
+                i & mask
+            } else {
+                i.rem_euclid(size)
+            }
         } else {
             nearest_index(Wrap::ClampToEdge, s, size)
         }
@@ -719,7 +766,12 @@ impl<'a> Fast2d<'a> {
             let row1 = (j1 * self.w) as usize;
             let (i0, i1) = (i0 as usize, i1 as usize);
             bilinear(
-                [self.texels[row0 + i0], self.texels[row0 + i1], self.texels[row1 + i0], self.texels[row1 + i1]],
+                [
+                    self.texels[row0 + i0],
+                    self.texels[row0 + i1],
+                    self.texels[row1 + i0],
+                    self.texels[row1 + i1],
+                ],
                 a,
                 b,
             )
@@ -759,14 +811,21 @@ impl Fast2d<'_> {
         #[cfg(target_arch = "x86_64")]
         if LINEAR && (!REPEAT_S || self.wmask >= 0) && (!REPEAT_T || self.hmask >= 0) {
             use safe_arch::m128;
-            let (i0, i1, a) = simd::linear_axis::<REPEAT_S>(m128::from_array(s), self.w, self.wf, self.wmask);
-            let (j0, j1, b) = simd::linear_axis::<REPEAT_T>(m128::from_array(t), self.h, self.hf, self.hmask);
+            let (i0, i1, a) =
+                simd::linear_axis::<REPEAT_S>(m128::from_array(s), self.w, self.wf, self.wmask);
+            let (j0, j1, b) =
+                simd::linear_axis::<REPEAT_T>(m128::from_array(t), self.h, self.hf, self.hmask);
             return [0, 1, 2, 3].map(|k| {
                 let row0 = (j0[k] * self.w) as usize;
                 let row1 = (j1[k] * self.w) as usize;
                 let (i0, i1) = (i0[k] as usize, i1[k] as usize);
                 bilinear(
-                    [self.texels[row0 + i0], self.texels[row0 + i1], self.texels[row1 + i0], self.texels[row1 + i1]],
+                    [
+                        self.texels[row0 + i0],
+                        self.texels[row0 + i1],
+                        self.texels[row1 + i0],
+                        self.texels[row1 + i1],
+                    ],
                     a[k],
                     b[k],
                 )
@@ -820,7 +879,10 @@ impl Fast2d<'_> {
                 } else {
                     simd::linear_axis::<false>(x, size, sizef, mask)
                 };
-                let w = convert_to_i32_m128i_from_m128(mul_m128(m128::from_array(f), set_splat_m128(65535.0)));
+                let w = convert_to_i32_m128i_from_m128(mul_m128(
+                    m128::from_array(f),
+                    set_splat_m128(65535.0),
+                ));
                 (m128i::from(i0), m128i::from(i1), w)
             })
         };
@@ -829,7 +891,10 @@ impl Fast2d<'_> {
         // Row starts j * w, in 16-bit multiplies (sizes are below 2^15), then the texels'
         // indices.
         let w = set_splat_i32_m128i(self.w);
-        let (r0, r1) = (mul_i16_horizontal_add_m128i(j0, w), mul_i16_horizontal_add_m128i(j1, w));
+        let (r0, r1) = (
+            mul_i16_horizontal_add_m128i(j0, w),
+            mul_i16_horizontal_add_m128i(j1, w),
+        );
         let gather = |r: m128i, i: m128i| -> m128i {
             let idx: [i32; 4] = add_i32_m128i(r, i).into();
             let px = |k: usize| i32::from_le_bytes(self.texels[idx[k] as usize]);
@@ -851,12 +916,18 @@ impl Fast2d<'_> {
         // x * (65535 - W) / 65536 + y * W / 65536, each product truncated: at most
         // 65535/65536 * max(x, y), so no lane overflows.
         let lerp = |x: m128i, y: m128i, w: [m128i; 2]| {
-            add_i16_m128i(mul_u16_keep_high_m128i(x, w[0]), mul_u16_keep_high_m128i(y, w[1]))
+            add_i16_m128i(
+                mul_u16_keep_high_m128i(x, w[0]),
+                mul_u16_keep_high_m128i(y, w[1]),
+            )
         };
         // Where no fragment's second texel wraps or clamps (i1 = i0 + 1 for all four), a
         // row's two texels are neighbours: one 8-byte load per fragment and row, split
         // into the first and second texels by two shuffles.
-        let adjacent = move_mask_i8_m128i(cmp_eq_mask_i32_m128i(i1, add_i32_m128i(i0, set_splat_i32_m128i(1)))) == 0xffff;
+        let adjacent = move_mask_i8_m128i(cmp_eq_mask_i32_m128i(
+            i1,
+            add_i32_m128i(i0, set_splat_i32_m128i(1)),
+        )) == 0xffff;
         let pairs = |r: m128i| -> (m128i, m128i) {
             let idx: [i32; 4] = add_i32_m128i(r, i0).into();
             let pair = |k: usize| {
@@ -874,7 +945,10 @@ impl Fast2d<'_> {
         let ((t00, t10), (t01, t11)) = if adjacent {
             (pairs(r0), pairs(r1))
         } else {
-            ((gather(r0, i0), gather(r0, i1)), (gather(r1, i0), gather(r1, i1)))
+            (
+                (gather(r0, i0), gather(r0, i1)),
+                (gather(r1, i0), gather(r1, i1)),
+            )
         };
         let (t00, t10, t01, t11) = (halves(t00), halves(t10), halves(t01), halves(t11));
         let half = |h: usize| {
@@ -897,7 +971,10 @@ mod simd {
     #[inline(always)]
     fn finite(x: m128) -> m128 {
         let x = bitand_m128(x, cmp_eq_mask_m128(x, x));
-        min_m128(max_m128(x, set_splat_m128(-COORD_LIMIT)), set_splat_m128(COORD_LIMIT))
+        min_m128(
+            max_m128(x, set_splat_m128(-COORD_LIMIT)),
+            set_splat_m128(COORD_LIMIT),
+        )
     }
 
     /// [`super::floorf`]
@@ -1037,15 +1114,20 @@ fn bilinear(t: [[u8; 4]; 4], a: f32, b: f32) -> [f32; 4] {
     lerp4(b, lerp4(a, f(t[0]), f(t[1])), lerp4(a, f(t[2]), f(t[3]))).map(|x| x / 255.0)
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::texture::MinFilter;
     use std::sync::Arc;
 
-    const NEAREST: MinFilter = MinFilter { filter: Filter::Nearest, mip: None };
-    const LINEAR: MinFilter = MinFilter { filter: Filter::Linear, mip: None };
+    const NEAREST: MinFilter = MinFilter {
+        filter: Filter::Nearest,
+        mip: None,
+    };
+    const LINEAR: MinFilter = MinFilter {
+        filter: Filter::Linear,
+        mip: None,
+    };
 
     fn color_image(w: u32, h: u32, border: u32, base: BaseFormat, t: Vec<[u8; 4]>) -> Arc<Image> {
         assert_eq!(t.len(), (w * h) as usize);
@@ -1072,11 +1154,22 @@ mod tests {
         })
     }
 
-    fn tex(dim: Dim, levels: Vec<Arc<Image>>, min: MinFilter, mag: Filter, wrap: Wrap) -> BoundTexture {
+    fn tex(
+        dim: Dim,
+        levels: Vec<Arc<Image>>,
+        min: MinFilter,
+        mag: Filter,
+        wrap: Wrap,
+    ) -> BoundTexture {
         BoundTexture {
             dim,
             faces: vec![levels],
-            sampler: Sampler { min, mag, wrap: [wrap; 3], ..Sampler::default() },
+            sampler: Sampler {
+                min,
+                mag,
+                wrap: [wrap; 3],
+                ..Sampler::default()
+            },
         }
     }
 
@@ -1106,28 +1199,34 @@ mod tests {
         use Wrap::*;
         // Texels 10, 20, 30; the border color's red 1.0 (255). u = s * 3, i = floor(u).
         let rows: &[(Wrap, f32, f32)] = &[
-            (Repeat, 0.5, 20.0),        // u 1.5 -> 1
-            (Repeat, -0.1, 30.0),       // u -0.3 -> -1 mod 3 = 2
-            (Repeat, 1.2, 10.0),        // u 3.6 -> 3 mod 3 = 0
-            (Repeat, 2.9, 30.0),        // u 8.7 -> 8 mod 3 = 2
-            (Clamp, -0.5, 10.0),        // s <= 0 -> 0
-            (Clamp, 1.5, 30.0),         // s >= 1 -> 2
-            (Clamp, 1.0, 30.0),         // s = 1 -> w - 1
-            (ClampToEdge, -0.5, 10.0),  // clamped to 1/6 -> 0
-            (ClampToEdge, 0.99, 30.0),  // u 2.97 -> 2
-            (ClampToEdge, 7.0, 30.0),   // clamped to 5/6 -> 2
+            (Repeat, 0.5, 20.0),          // u 1.5 -> 1
+            (Repeat, -0.1, 30.0),         // u -0.3 -> -1 mod 3 = 2
+            (Repeat, 1.2, 10.0),          // u 3.6 -> 3 mod 3 = 0
+            (Repeat, 2.9, 30.0),          // u 8.7 -> 8 mod 3 = 2
+            (Clamp, -0.5, 10.0),          // s <= 0 -> 0
+            (Clamp, 1.5, 30.0),           // s >= 1 -> 2
+            (Clamp, 1.0, 30.0),           // s = 1 -> w - 1
+            (ClampToEdge, -0.5, 10.0),    // clamped to 1/6 -> 0
+            (ClampToEdge, 0.99, 30.0),    // u 2.97 -> 2
+            (ClampToEdge, 7.0, 30.0),     // clamped to 5/6 -> 2
             (ClampToBorder, -0.2, 255.0), // below -1/6: i = -1, the border color
             (ClampToBorder, -0.1, 255.0), // u -0.3 -> -1
             (ClampToBorder, 0.0, 10.0),   // u 0 -> 0
             (ClampToBorder, 1.1, 255.0),  // u 3.3 -> 3 = w
             (ClampToBorder, 0.5, 20.0),
-            (MirroredRepeat, 1.2, 30.0),  // floor 1 odd: 1 - 0.2 = 0.8, u 2.4 -> 2
+            (MirroredRepeat, 1.2, 30.0), // floor 1 odd: 1 - 0.2 = 0.8, u 2.4 -> 2
             (MirroredRepeat, -0.2, 10.0), // floor -1 odd: 1 - 0.8 = 0.2, u 0.6 -> 0
-            (MirroredRepeat, 2.5, 20.0),  // floor 2 even: 0.5, u 1.5 -> 1
-            (MirroredRepeat, 1.0, 30.0),  // floor 1 odd: 1 - 0 = 1 > 5/6 -> 2
+            (MirroredRepeat, 2.5, 20.0), // floor 2 even: 0.5, u 1.5 -> 1
+            (MirroredRepeat, 1.0, 30.0), // floor 1 odd: 1 - 0 = 1 > 5/6 -> 2
         ];
         for &(wrap, s, expected) in rows {
-            let mut t = tex(Dim::D1, vec![red_1d(&[10, 20, 30])], NEAREST, Filter::Nearest, wrap);
+            let mut t = tex(
+                Dim::D1,
+                vec![red_1d(&[10, 20, 30])],
+                NEAREST,
+                Filter::Nearest,
+                wrap,
+            );
             t.sampler.border_color = [1.0, 0.0, 0.0, 1.0];
             red_is(&t, [s, 0.0, 0.0], expected);
         }
@@ -1139,26 +1238,32 @@ mod tests {
         // Texels 0, 90, 180; border color red 255. u = s' * 3 - 0.5, i0 = floor(u),
         // alpha = frac(u), value = T[i0] + alpha * (T[i1] - T[i0]).
         let rows: &[(Wrap, f32, f32)] = &[
-            (Repeat, 0.0, 90.0),    // u -0.5: i0 = -1 mod 3 = 2 (180), i1 = 0 (0), a .5
-            (Repeat, 0.5, 90.0),    // u 1: i0 1, a 0
-            (Repeat, 0.25, 22.5),   // u 0.25: 0 + .25 * 90
-            (Repeat, 1.25, 22.5),   // u 3.25: i0 3 mod 3 = 0
-            (Clamp, 0.0, 127.5),    // u -0.5: border 255 and 0, a .5
-            (Clamp, -3.0, 127.5),   // s clamped to 0
-            (Clamp, 1.0, 217.5),    // u 2.5: 180 and the border 255, a .5
-            (ClampToEdge, 0.0, 0.0),    // i0 -1 -> 0, i1 0
-            (ClampToEdge, 0.1, 0.0),    // u -0.2: both 0
-            (ClampToEdge, 1.0, 180.0),  // u 2.5: i0 2, i1 3 -> 2
+            (Repeat, 0.0, 90.0),       // u -0.5: i0 = -1 mod 3 = 2 (180), i1 = 0 (0), a .5
+            (Repeat, 0.5, 90.0),       // u 1: i0 1, a 0
+            (Repeat, 0.25, 22.5),      // u 0.25: 0 + .25 * 90
+            (Repeat, 1.25, 22.5),      // u 3.25: i0 3 mod 3 = 0
+            (Clamp, 0.0, 127.5),       // u -0.5: border 255 and 0, a .5
+            (Clamp, -3.0, 127.5),      // s clamped to 0
+            (Clamp, 1.0, 217.5),       // u 2.5: 180 and the border 255, a .5
+            (ClampToEdge, 0.0, 0.0),   // i0 -1 -> 0, i1 0
+            (ClampToEdge, 0.1, 0.0),   // u -0.2: both 0
+            (ClampToEdge, 1.0, 180.0), // u 2.5: i0 2, i1 3 -> 2
             (ClampToEdge, 0.5, 90.0),
             (ClampToBorder, -1.0, 255.0), // s -> -1/6, u -1: i0 -1 (border), a 0
             (ClampToBorder, 0.0, 127.5),  // u -0.5: border and 0, a .5
             (ClampToBorder, 2.0, 255.0),  // s -> 7/6, u 3: i0 3 (border), a 0
             (MirroredRepeat, 1.25, 157.5), // mirror 0.75, u 1.75: 90 + .75 * 90
-            (MirroredRepeat, -0.1, 0.0),   // mirror 0.1, u -0.2 -> edge 0
-            (MirroredRepeat, 2.25, 22.5),  // mirror 0.25 (floor 2 even)
+            (MirroredRepeat, -0.1, 0.0),  // mirror 0.1, u -0.2 -> edge 0
+            (MirroredRepeat, 2.25, 22.5), // mirror 0.25 (floor 2 even)
         ];
         for &(wrap, s, expected) in rows {
-            let mut t = tex(Dim::D1, vec![red_1d(&[0, 90, 180])], LINEAR, Filter::Linear, wrap);
+            let mut t = tex(
+                Dim::D1,
+                vec![red_1d(&[0, 90, 180])],
+                LINEAR,
+                Filter::Linear,
+                wrap,
+            );
             t.sampler.border_color = [1.0, 0.0, 0.0, 1.0];
             red_is(&t, [s, 0.0, 0.0], expected);
         }
@@ -1197,10 +1302,18 @@ mod tests {
         // rows: 40 + .5 * 183 = 131.5, 232 + .5 * 1 = 232.5; then 131.5 + .5 * 101 = 182.
         red_is(&mk(LINEAR, Filter::Linear, Clamp), [1.0, 1.0, 0.0], 182.0);
         // CLAMP_TO_EDGE never reaches the border: (0, 0.25) gives inner (0, 0).
-        red_is(&mk(LINEAR, Filter::Linear, ClampToEdge), [0.0, 0.25, 0.0], 10.0);
+        red_is(
+            &mk(LINEAR, Filter::Linear, ClampToEdge),
+            [0.0, 0.25, 0.0],
+            10.0,
+        );
         // CLAMP_TO_BORDER, NEAREST, at (-0.5, 0.75): i -1 (bordered 0), j 1 (bordered 2):
         // the border texel 200 + 0 + 20 = 220.
-        red_is(&mk(NEAREST, Filter::Nearest, ClampToBorder), [-0.5, 0.75, 0.0], 220.0);
+        red_is(
+            &mk(NEAREST, Filter::Nearest, ClampToBorder),
+            [-0.5, 0.75, 0.0],
+            220.0,
+        );
         // REPEAT: (0, 0) LINEAR: i0 -1 mod 2 = 1, i1 0; j likewise: all four inner:
         // rows (j0 = 1): 40 + .5 * (30 - 40) = 35, (j1 = 0): 20 + .5 * (10 - 20) = 15;
         // 35 + .5 * (15 - 35) = 25.
@@ -1221,7 +1334,13 @@ mod tests {
         ];
         for (base, expected) in rows {
             let img = color_image(1, 1, 0, base, vec![[9, 9, 9, 9]]);
-            let mut t = tex(Dim::D2, vec![img], NEAREST, Filter::Nearest, Wrap::ClampToBorder);
+            let mut t = tex(
+                Dim::D2,
+                vec![img],
+                NEAREST,
+                Filter::Nearest,
+                Wrap::ClampToBorder,
+            );
             t.sampler.border_color = [0.2, 0.4, 0.6, 0.8];
             let v = sample(&t, [-1.0, 0.5, 0.0], 0.0);
             assert!(close(v, expected), "{base:?}: {v:?}");
@@ -1242,7 +1361,13 @@ mod tests {
         let levels = (0..4)
             .map(|l| {
                 let n = 8 >> l;
-                color_image(n, n, 0, BaseFormat::Rgba, vec![[40 * l as u8, 0, 0, 255]; (n * n) as usize])
+                color_image(
+                    n,
+                    n,
+                    0,
+                    BaseFormat::Rgba,
+                    vec![[40 * l as u8, 0, 0, 255]; (n * n) as usize],
+                )
             })
             .collect();
         tex(Dim::D2, levels, min, mag, Wrap::Repeat)
@@ -1261,17 +1386,41 @@ mod tests {
         let rows: &[(MinFilter, Filter, [f32; 7])] = &[
             (mf(N, None), L, [0.0; 7]),
             (mf(L, None), L, [0.0; 7]),
-            (mf(N, Some(N)), L, [0.0, 0.0, 40.0, 40.0, 80.0, 120.0, 120.0]),
-            (mf(L, Some(N)), L, [0.0, 0.0, 40.0, 40.0, 80.0, 120.0, 120.0]),
-            (mf(N, Some(L)), L, [0.0, 0.0, 24.0, 40.0, 100.0, 120.0, 120.0]), // 0.4 <= c
-            (mf(L, Some(L)), L, [0.0, 16.0, 24.0, 40.0, 100.0, 120.0, 120.0]),
-            (mf(N, Some(L)), N, [0.0, 16.0, 24.0, 40.0, 100.0, 120.0, 120.0]), // c = 0
+            (
+                mf(N, Some(N)),
+                L,
+                [0.0, 0.0, 40.0, 40.0, 80.0, 120.0, 120.0],
+            ),
+            (
+                mf(L, Some(N)),
+                L,
+                [0.0, 0.0, 40.0, 40.0, 80.0, 120.0, 120.0],
+            ),
+            (
+                mf(N, Some(L)),
+                L,
+                [0.0, 0.0, 24.0, 40.0, 100.0, 120.0, 120.0],
+            ), // 0.4 <= c
+            (
+                mf(L, Some(L)),
+                L,
+                [0.0, 16.0, 24.0, 40.0, 100.0, 120.0, 120.0],
+            ),
+            (
+                mf(N, Some(L)),
+                N,
+                [0.0, 16.0, 24.0, 40.0, 100.0, 120.0, 120.0],
+            ), // c = 0
         ];
         for (min, mag, expected) in rows {
             let t = mipmapped(*min, *mag);
             for (l, e) in lambdas.iter().zip(expected) {
                 let v = sample(&t, [0.3, 0.6, 0.0], *l);
-                assert!((v[0] * 255.0 - e).abs() < 1e-3, "{min:?} {mag:?} lambda {l}: {} not {e}", v[0] * 255.0);
+                assert!(
+                    (v[0] * 255.0 - e).abs() < 1e-3,
+                    "{min:?} {mag:?} lambda {l}: {} not {e}",
+                    v[0] * 255.0
+                );
             }
         }
         // The bias (lambda 0 + 1 -> level 1), clamped to 16 (-20 + 16 = -4: magnified),
@@ -1301,7 +1450,13 @@ mod tests {
             base: BaseFormat::Rgba,
             texels: Texels::Color((0..8).map(|n| [10 * n, 0, 0, 255]).collect()),
         });
-        let t = tex(Dim::D3, vec![img.clone()], LINEAR, Filter::Linear, Wrap::ClampToEdge);
+        let t = tex(
+            Dim::D3,
+            vec![img.clone()],
+            LINEAR,
+            Filter::Linear,
+            Wrap::ClampToEdge,
+        );
         // The center: every weight .5, the mean of 0..70: 35.
         red_is(&t, [0.5, 0.5, 0.5], 35.0);
         // u = v = w = 0: texel (0, 0, 0).
@@ -1328,22 +1483,49 @@ mod tests {
                 texels: Texels::Color(vec![[0; 4]; (w * h * d) as usize]),
             })
         };
-        let t2 = tex(Dim::D2, vec![img(64, 32, 1)], NEAREST, Filter::Nearest, Wrap::Repeat);
+        let t2 = tex(
+            Dim::D2,
+            vec![img(64, 32, 1)],
+            NEAREST,
+            Filter::Nearest,
+            Wrap::Repeat,
+        );
         // u = 64 s, v = 32 t: one texel per pixel in x and y: rho 1, lambda 0.
-        assert_eq!(lambda(&t2, [1.0 / 64.0, 0.0, 0.0], [0.0, 1.0 / 32.0, 0.0]), 0.0);
+        assert_eq!(
+            lambda(&t2, [1.0 / 64.0, 0.0, 0.0], [0.0, 1.0 / 32.0, 0.0]),
+            0.0
+        );
         // du/dx 4, dv/dx 3: |(4, 3)| = 5 beats dv/dy 2: log2 5.
         let l = lambda(&t2, [4.0 / 64.0, 3.0 / 32.0, 0.0], [0.0, 2.0 / 32.0, 0.0]);
         assert!((l - 5f32.log2()).abs() < 1e-6);
         // The y derivatives win: (0, 8) -> 3. r is ignored in 2D.
-        assert_eq!(lambda(&t2, [1.0 / 64.0, 0.0, 9.0], [0.0, 8.0 / 32.0, 9.0]), 3.0);
+        assert_eq!(
+            lambda(&t2, [1.0 / 64.0, 0.0, 9.0], [0.0, 8.0 / 32.0, 9.0]),
+            3.0
+        );
         // 1D (16 wide): only s: 0.5 * 16 = 8 -> 3.
-        let t1 = tex(Dim::D1, vec![img(16, 1, 1)], NEAREST, Filter::Nearest, Wrap::Repeat);
+        let t1 = tex(
+            Dim::D1,
+            vec![img(16, 1, 1)],
+            NEAREST,
+            Filter::Nearest,
+            Wrap::Repeat,
+        );
         assert_eq!(lambda(&t1, [0.5, 100.0, 100.0], [0.0, 100.0, 0.0]), 3.0);
         // 3D (16 cubed): dw/dx = 0.25 * 16 = 4 -> 2.
-        let t3 = tex(Dim::D3, vec![img(16, 16, 16)], NEAREST, Filter::Nearest, Wrap::Repeat);
+        let t3 = tex(
+            Dim::D3,
+            vec![img(16, 16, 16)],
+            NEAREST,
+            Filter::Nearest,
+            Wrap::Repeat,
+        );
         assert_eq!(lambda(&t3, [0.0, 0.0, 0.25], [0.0; 3]), 2.0);
         // Magnification by 4: -2; no change: -inf (then clamped by min_lod in sample).
-        assert_eq!(lambda(&t2, [1.0 / 256.0, 0.0, 0.0], [0.0, 1.0 / 128.0, 0.0]), -2.0);
+        assert_eq!(
+            lambda(&t2, [1.0 / 256.0, 0.0, 0.0], [0.0, 1.0 / 128.0, 0.0]),
+            -2.0
+        );
         assert_eq!(lambda(&t2, [0.0; 3], [0.0; 3]), f32::NEG_INFINITY);
     }
 
@@ -1358,13 +1540,19 @@ mod tests {
         // +X at (1, 0, 0): s = (-rz / rx + 1) / 2, t = (-ry / rx + 1) / 2.
         // drz/dx = 1/8: ds/dx = -1/16, times 16 = -1; dry/dy = 1/4: dt/dy = -1/8 -> -2.
         // rho = 2: lambda 1.
-        assert_eq!(lambda_cube(&t, [1.0, 0.0, 0.0], [0.0, 0.0, 0.125], [0.0, 0.25, 0.0]), 1.0);
+        assert_eq!(
+            lambda_cube(&t, [1.0, 0.0, 0.0], [0.0, 0.0, 0.125], [0.0, 0.25, 0.0]),
+            1.0
+        );
         // Along the major axis at (2, 0, 1): sc = -1, s = (-1 / rx + 1) / 2,
         // ds/drx = 1 / (2 rx^2) = 1/8, times 16 = 2: lambda 1.
         let l = lambda_cube(&t, [2.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0; 3]);
         assert!((l - 1.0).abs() < 1e-6, "{l}");
         // -Z at (0, 0, -4): s = (-rx / 4 + 1) / 2: drx/dx = 2 -> ds = -1/4, times 16: 4 -> 2.
-        assert_eq!(lambda_cube(&t, [0.0, 0.0, -4.0], [2.0, 0.0, 0.0], [0.0; 3]), 2.0);
+        assert_eq!(
+            lambda_cube(&t, [0.0, 0.0, -4.0], [2.0, 0.0, 0.0], [0.0; 3]),
+            2.0
+        );
         // The approximation of lambda: s and t derivatives times the face size: 16 * 1/4 -> 2.
         assert_eq!(lambda(&t, [0.25, 0.0, 5.0], [0.0; 3]), 2.0);
     }
@@ -1394,15 +1582,30 @@ mod tests {
         for (dir, face, s, t) in rows {
             let (f, fs, ft) = cube_face(dir);
             assert_eq!(f, face, "{dir:?}");
-            assert!((fs - s).abs() < 1e-6 && (ft - t).abs() < 1e-6, "{dir:?}: ({fs}, {ft})");
+            assert!(
+                (fs - s).abs() < 1e-6 && (ft - t).abs() < 1e-6,
+                "{dir:?}: ({fs}, {ft})"
+            );
         }
         // Sampling reads the selected face: each 1x1 face red 10 * (face + 1).
         let t = BoundTexture {
             dim: Dim::Cube,
             faces: (0..6)
-                .map(|f| vec![color_image(1, 1, 0, BaseFormat::Rgb, vec![[10 * (f + 1), 0, 0, 255]])])
+                .map(|f| {
+                    vec![color_image(
+                        1,
+                        1,
+                        0,
+                        BaseFormat::Rgb,
+                        vec![[10 * (f + 1), 0, 0, 255]],
+                    )]
+                })
                 .collect(),
-            sampler: Sampler { min: NEAREST, mag: Filter::Nearest, ..Sampler::default() },
+            sampler: Sampler {
+                min: NEAREST,
+                mag: Filter::Nearest,
+                ..Sampler::default()
+            },
         };
         for (dir, face, _, _) in rows {
             red_is(&t, dir, 10.0 * (face as f32 + 1.0));
@@ -1424,21 +1627,43 @@ mod tests {
             (Always, [1.0, 1.0, 1.0]),
         ];
         for (func, expected) in rows {
-            let mut t = tex(Dim::D2, vec![depth_image(1, 1, vec![0.5])], NEAREST, Filter::Nearest, Wrap::Repeat);
+            let mut t = tex(
+                Dim::D2,
+                vec![depth_image(1, 1, vec![0.5])],
+                NEAREST,
+                Filter::Nearest,
+                Wrap::Repeat,
+            );
             t.sampler.compare = Some(func);
             for (r, e) in [0.25, 0.5, 0.75].into_iter().zip(expected) {
-                assert_eq!(sample(&t, [0.5, 0.5, r], 0.0), [e, e, e, 1.0], "{func:?} r {r}");
+                assert_eq!(
+                    sample(&t, [0.5, 0.5, r], 0.0),
+                    [e, e, e, 1.0],
+                    "{func:?} r {r}"
+                );
             }
         }
         // r is clamped to [0, 1]: 1.5 > 1.0 would pass, 1.0 > 1.0 does not.
-        let mut t = tex(Dim::D2, vec![depth_image(1, 1, vec![1.0])], NEAREST, Filter::Nearest, Wrap::Repeat);
+        let mut t = tex(
+            Dim::D2,
+            vec![depth_image(1, 1, vec![1.0])],
+            NEAREST,
+            Filter::Nearest,
+            Wrap::Repeat,
+        );
         t.sampler.compare = Some(Greater);
         assert_eq!(sample(&t, [0.5, 0.5, 1.5], 0.0)[0], 0.0);
         t.sampler.compare = Some(GreaterEqual);
         assert_eq!(sample(&t, [0.5, 0.5, 1.5], 0.0)[0], 1.0);
         // The depth texture modes: Luminance (d, d, d, 1), Intensity (d, d, d, d),
         // Alpha (0, 0, 0, d); without comparison, the depth itself.
-        let mut t = tex(Dim::D2, vec![depth_image(1, 1, vec![0.25])], NEAREST, Filter::Nearest, Wrap::Repeat);
+        let mut t = tex(
+            Dim::D2,
+            vec![depth_image(1, 1, vec![0.25])],
+            NEAREST,
+            Filter::Nearest,
+            Wrap::Repeat,
+        );
         assert_eq!(sample(&t, [0.5, 0.5, 0.9], 0.0), [0.25, 0.25, 0.25, 1.0]);
         t.sampler.depth_mode = BaseFormat::Intensity;
         assert_eq!(sample(&t, [0.5, 0.5, 0.9], 0.0), [0.25; 4]);
@@ -1448,7 +1673,13 @@ mod tests {
         assert_eq!(sample(&t, [0.5, 0.5, 0.1], 0.0), [0.0, 0.0, 0.0, 1.0]);
         // LINEAR compares each texel, then weights the results: texels .2 and .8, r .5,
         // LEQUAL: 0 and 1; at s = .375 (u = .25): .25. Without comparison: .2 + .25 * .6.
-        let mut t = tex(Dim::D2, vec![depth_image(2, 1, vec![0.2, 0.8])], LINEAR, Filter::Linear, Wrap::ClampToEdge);
+        let mut t = tex(
+            Dim::D2,
+            vec![depth_image(2, 1, vec![0.2, 0.8])],
+            LINEAR,
+            Filter::Linear,
+            Wrap::ClampToEdge,
+        );
         t.sampler.compare = Some(LessEqual);
         assert!((sample(&t, [0.375, 0.5, 0.5], 0.0)[0] - 0.25).abs() < 1e-6);
         t.sampler.compare = None;
@@ -1457,7 +1688,13 @@ mod tests {
 
     #[test]
     fn non_finite_inputs_give_colors_in_range() {
-        let t = mipmapped(MinFilter { filter: Filter::Linear, mip: Some(Filter::Linear) }, Filter::Linear);
+        let t = mipmapped(
+            MinFilter {
+                filter: Filter::Linear,
+                mip: Some(Filter::Linear),
+            },
+            Filter::Linear,
+        );
         for c in [f32::NAN, f32::INFINITY, -f32::INFINITY, 1e30, -1e30] {
             for l in [f32::NAN, f32::INFINITY, -f32::INFINITY, 0.7] {
                 let v = sample(&t, [c, 0.5, c], l);
@@ -1481,7 +1718,9 @@ mod tests {
     }
 
     fn random_image(rng: &mut Rng, w: u32, h: u32) -> Arc<Image> {
-        let t = (0..w * h).map(|_| rng.next().to_le_bytes()[..4].try_into().unwrap()).collect();
+        let t = (0..w * h)
+            .map(|_| rng.next().to_le_bytes()[..4].try_into().unwrap())
+            .collect();
         color_image(w, h, 0, BaseFormat::Rgba, t)
     }
 
@@ -1489,8 +1728,26 @@ mod tests {
     /// huge and non-finite values.
     fn edge_coords(n: u32) -> Vec<f32> {
         let mut v = vec![
-            0.0, -0.0, 1.0, -1.0, 2.0, 0.5, 1e-7, -1e-7, 0.9999999, 1.0000001, 1e9, -1e9, 3e9,
-            -3e9, 1e30, -1e30, f32::NAN, f32::INFINITY, -f32::INFINITY, f32::MIN_POSITIVE,
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            2.0,
+            0.5,
+            1e-7,
+            -1e-7,
+            0.9999999,
+            1.0000001,
+            1e9,
+            -1e9,
+            3e9,
+            -3e9,
+            1e30,
+            -1e30,
+            f32::NAN,
+            f32::INFINITY,
+            -f32::INFINITY,
+            f32::MIN_POSITIVE,
         ];
         for k in -(2 * n as i32)..=(4 * n as i32) {
             v.push(k as f32 / (2 * n) as f32);
@@ -1503,12 +1760,27 @@ mod tests {
     fn fast_paths_equal_the_general_sampler_to_the_bit() {
         let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
         let mut variants = [false; 8];
-        for (w, h) in [(1, 1), (2, 2), (8, 4), (5, 3), (3, 8), (256, 256), (7, 1), (1, 6)] {
+        for (w, h) in [
+            (1, 1),
+            (2, 2),
+            (8, 4),
+            (5, 3),
+            (3, 8),
+            (256, 256),
+            (7, 1),
+            (1, 6),
+        ] {
             let img = random_image(&mut rng, w, h);
             for filter in [Filter::Nearest, Filter::Linear] {
                 for ws in [Wrap::Repeat, Wrap::ClampToEdge] {
                     for wt in [Wrap::Repeat, Wrap::ClampToEdge] {
-                        let mut t = tex(Dim::D2, vec![img.clone()], MinFilter { filter, mip: None }, filter, ws);
+                        let mut t = tex(
+                            Dim::D2,
+                            vec![img.clone()],
+                            MinFilter { filter, mip: None },
+                            filter,
+                            ws,
+                        );
                         t.sampler.wrap[1] = wt;
                         let fast = Fast2d::new(&t).expect("eligible");
                         variants[fast.code()] = true;
@@ -1518,7 +1790,8 @@ mod tests {
                             let a = fast.sample(s, tc);
                             let b = f(&t, [s, tc, 0.3], 0.7);
                             assert!(
-                                g.map(f32::to_bits) == a.map(f32::to_bits) && a.map(f32::to_bits) == b.map(f32::to_bits),
+                                g.map(f32::to_bits) == a.map(f32::to_bits)
+                                    && a.map(f32::to_bits) == b.map(f32::to_bits),
                                 "{w}x{h} {filter:?} {ws:?} {wt:?} at ({s}, {tc}): {g:?} {a:?} {b:?}"
                             );
                         };
@@ -1571,13 +1844,26 @@ mod tests {
             levels
         };
         use Filter::{Linear as L, Nearest as N};
-        let mins = [(N, None), (L, None), (N, Some(N)), (L, Some(N)), (N, Some(L)), (L, Some(L))];
+        let mins = [
+            (N, None),
+            (L, None),
+            (N, Some(N)),
+            (L, Some(N)),
+            (N, Some(L)),
+            (L, Some(L)),
+        ];
         for (w, h) in [(16, 8), (6, 5)] {
             let levels = mip(&mut rng, w, h);
             for (filter, m) in mins {
                 for mag in [N, L] {
                     for wrap in [Wrap::Repeat, Wrap::ClampToEdge, Wrap::Clamp] {
-                        let mut t = tex(Dim::D2, levels.clone(), MinFilter { filter, mip: m }, mag, wrap);
+                        let mut t = tex(
+                            Dim::D2,
+                            levels.clone(),
+                            MinFilter { filter, mip: m },
+                            mag,
+                            wrap,
+                        );
                         t.sampler.wrap[1] = Wrap::Repeat;
                         let mut cube = t.clone();
                         cube.dim = Dim::Cube;
@@ -1587,7 +1873,11 @@ mod tests {
                             let l = rng.f(-1.0, 5.0);
                             for t in [&t, &cube] {
                                 let (a, b) = (sample(t, c, l), sample_reference(t, c, l));
-                                assert!(a.map(f32::to_bits) == b.map(f32::to_bits), "{:?} {c:?} {l}: {a:?} {b:?}", t.sampler);
+                                assert!(
+                                    a.map(f32::to_bits) == b.map(f32::to_bits),
+                                    "{:?} {c:?} {l}: {a:?} {b:?}",
+                                    t.sampler
+                                );
                             }
                         }
                     }
@@ -1615,9 +1905,21 @@ mod tests {
         let mut t = base.clone();
         t.dim = Dim::D1;
         assert!(Fast2d::new(&t).is_none());
-        let t = tex(Dim::D2, vec![bordered_2x2()], LINEAR, Filter::Linear, Wrap::Repeat);
+        let t = tex(
+            Dim::D2,
+            vec![bordered_2x2()],
+            LINEAR,
+            Filter::Linear,
+            Wrap::Repeat,
+        );
         assert!(Fast2d::new(&t).is_none());
-        let t = tex(Dim::D2, vec![depth_image(1, 1, vec![0.5])], LINEAR, Filter::Linear, Wrap::Repeat);
+        let t = tex(
+            Dim::D2,
+            vec![depth_image(1, 1, vec![0.5])],
+            LINEAR,
+            Filter::Linear,
+            Wrap::Repeat,
+        );
         assert!(Fast2d::new(&t).is_none());
         // choose falls back to the general sampler.
         assert_eq!(choose(&t) as usize, sample as SampleFn as usize);
@@ -1643,16 +1945,16 @@ mod tests {
         let c0 = cpu();
         let mut acc = [0.0f32; 4];
         for _ in 0..reps {
-        for y in 0..h {
-            let tc = (y as f32 + 0.5) / h as f32;
-            for x in 0..w {
-                let s = (x as f32 + 0.5) / w as f32;
-                let v = fast.sample(s, tc);
-                for k in 0..4 {
-                    acc[k] += v[k];
+            for y in 0..h {
+                let tc = (y as f32 + 0.5) / h as f32;
+                for x in 0..w {
+                    let s = (x as f32 + 0.5) / w as f32;
+                    let v = fast.sample(s, tc);
+                    for k in 0..4 {
+                        acc[k] += v[k];
+                    }
                 }
             }
-        }
         }
         let ns = (cpu() - c0) / (reps * w * h) as f64;
         let c0 = cpu();
@@ -1691,7 +1993,16 @@ mod tests {
         for n in [256, 128, 64, 32, 16, 8, 4, 2, 1] {
             levels.push(random_image(&mut rng, n, n));
         }
-        let mm = tex(Dim::D2, levels, MinFilter { filter: Filter::Linear, mip: Some(Filter::Linear) }, Filter::Linear, Wrap::Repeat);
+        let mm = tex(
+            Dim::D2,
+            levels,
+            MinFilter {
+                filter: Filter::Linear,
+                mip: Some(Filter::Linear),
+            },
+            Filter::Linear,
+            Wrap::Repeat,
+        );
         let c0 = cpu();
         let mut acc3 = [0.0f32; 4];
         for y in 0..h / 4 {
@@ -1706,6 +2017,8 @@ mod tests {
         }
         let ns_mip = (cpu() - c0) / (w * h / 4) as f64;
         println!("sample, LINEAR_MIPMAP_LINEAR: {ns_mip:.2} ns/fragment ({acc3:?})");
-        println!("fast bilinear: {ns:.2} ns/fragment, four at once {ns4:.2} ns, general: {ns_general:.2} ns ({acc:?} {acc2:?})");
+        println!(
+            "fast bilinear: {ns:.2} ns/fragment, four at once {ns4:.2} ns, general: {ns_general:.2} ns ({acc:?} {acc2:?})"
+        );
     }
 }

@@ -53,7 +53,11 @@ fn tex_coords(d: &Derived, t: &TexCoordSetup, v: &VertexIn) -> [Vec4; MAX_UNITS]
             // The reflection vector of the unit vector towards the vertex (sphere and
             // reflection maps).
             let refl = || {
-                let e = if eye.w != 0.0 { eye.truncate() / eye.w } else { eye.truncate() };
+                let e = if eye.w != 0.0 {
+                    eye.truncate() / eye.w
+                } else {
+                    eye.truncate()
+                };
                 let uv = e.normalize_or_zero();
                 uv - 2.0 * normal * normal.dot(uv)
             };
@@ -169,7 +173,11 @@ fn varying(d: &Derived, v: &VertexIn, lit: Option<[Vec4; 2]>) -> Varying {
         var.secondary = match lit {
             Some(s) => s,
             None => {
-                let s = v.secondary.clamp(Vec4::ZERO, Vec4::ONE).truncate().extend(0.0);
+                let s = v
+                    .secondary
+                    .clamp(Vec4::ZERO, Vec4::ONE)
+                    .truncate()
+                    .extend(0.0);
                 [s, s]
             }
         };
