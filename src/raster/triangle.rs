@@ -751,14 +751,14 @@ fn span_tex_fast<const PERSP: bool>(
     let Some(fast) = texture::sample::Fast2d::new(&u.texture) else {
         return span_textured::<PERSP>(fb, ops, s, row, py, lo, hi);
     };
-    if ops.stencil.is_some() || ops.sample_counter != 0 {
-        return span_tex_tests::<PERSP>(fb, ops, s, row, py, lo, hi);
-    }
     let span = TexSpan {
         planes: &tp.units[u.index],
         fast,
         modulate: matches!(u.env.mode, texture::EnvMode::Modulate),
     };
+    if ops.stencil.is_some() || ops.sample_counter != 0 {
+        return span_tex_tests::<PERSP>(fb, ops, s, &span, row, py, lo, hi);
+    }
     // q/w constant (and neither zero nor infinite): Plane::at gives exactly its base at
     // every pixel, so 1/q is one division per span.
     let q = &span.planes[3];
@@ -790,24 +790,18 @@ fn span_tex_fast<const PERSP: bool>(
 /// depth tests and occlusion counting: s/q and t/q along the row, the fast sampler, the
 /// one environment, then the tests (first: nothing before them can discard the fragment)
 /// and the write. Equal to the bit to [`span_textured`].
+#[allow(clippy::too_many_arguments)]
 fn span_tex_tests<const PERSP: bool>(
     fb: &mut Target,
     ops: &RasterOps,
     s: &Setup,
+    span: &TexSpan,
     row: usize,
     py: i64,
     lo: i64,
     hi: i64,
 ) {
-    let (Some(t), Some(tp)) = (&ops.texture, &s.tex) else {
-        return span_general::<PERSP>(fb, ops, s, row, py, lo, hi);
-    };
-    let u = &t.0.units[0];
-    let Some(fast) = texture::sample::Fast2d::new(&u.texture) else {
-        return span_textured::<PERSP>(fb, ops, s, row, py, lo, hi);
-    };
-    let modulate = matches!(u.env.mode, texture::EnvMode::Modulate);
-    let p = &tp.units[u.index];
+    let (p, fast, modulate) = (span.planes, &span.fast, span.modulate);
     let (mut zf, q_row, c_row) = span_start(s, py, lo);
     let fy = (py as f64 + 0.5 - s.y0) as f32;
     let fx0 = (lo as f64 + 0.5 - s.x0) as f32;
