@@ -37,6 +37,8 @@ fn to_floats(v: &GetValue) -> Vec<f32> {
     v.to_doubles().iter().map(|&d| d as f32).collect()
 }
 
+// The GL_ARB_multitexture names, which the system gl.h declares (so programs link to
+// them), call their core functions.
 entry! {
     fn glGenTextures(n: i32, textures: *mut u32) {
         with_ctx(|c| {
@@ -236,13 +238,13 @@ entry! {
         call(|c| c.active_texture(texture));
     }
     fn glActiveTextureARB(texture: u32) {
-        call(|c| c.active_texture(texture));
+        glActiveTexture(texture);
     }
     fn glClientActiveTexture(texture: u32) {
         call(|c| c.client_active_texture(texture));
     }
     fn glClientActiveTextureARB(texture: u32) {
-        call(|c| c.client_active_texture(texture));
+        glClientActiveTexture(texture);
     }
     fn glMultiTexCoord1s(target: u32, s: i16) {
         call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
@@ -389,148 +391,100 @@ entry! {
         }
     }
     fn glMultiTexCoord1sARB(target: u32, s: i16) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+        glMultiTexCoord1s(target, s);
     }
     fn glMultiTexCoord1svARB(target: u32, v: *const i16) {
-        // SAFETY: GL requires v to point at 1 values.
-        if let Some(v) = unsafe { read_array::<i16, 1>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
-        }
+        glMultiTexCoord1sv(target, v);
     }
     fn glMultiTexCoord1iARB(target: u32, s: i32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+        glMultiTexCoord1i(target, s);
     }
     fn glMultiTexCoord1ivARB(target: u32, v: *const i32) {
-        // SAFETY: GL requires v to point at 1 values.
-        if let Some(v) = unsafe { read_array::<i32, 1>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
-        }
+        glMultiTexCoord1iv(target, v);
     }
     fn glMultiTexCoord1fARB(target: u32, s: f32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+        glMultiTexCoord1f(target, s);
     }
     fn glMultiTexCoord1fvARB(target: u32, v: *const f32) {
-        // SAFETY: GL requires v to point at 1 values.
-        if let Some(v) = unsafe { read_array::<f32, 1>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
-        }
+        glMultiTexCoord1fv(target, v);
     }
     fn glMultiTexCoord1dARB(target: u32, s: f64) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+        glMultiTexCoord1d(target, s);
     }
     fn glMultiTexCoord1dvARB(target: u32, v: *const f64) {
-        // SAFETY: GL requires v to point at 1 values.
-        if let Some(v) = unsafe { read_array::<f64, 1>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
-        }
+        glMultiTexCoord1dv(target, v);
     }
     fn glMultiTexCoord2sARB(target: u32, s: i16, t: i16) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+        glMultiTexCoord2s(target, s, t);
     }
     fn glMultiTexCoord2svARB(target: u32, v: *const i16) {
-        // SAFETY: GL requires v to point at 2 values.
-        if let Some(v) = unsafe { read_array::<i16, 2>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
-        }
+        glMultiTexCoord2sv(target, v);
     }
     fn glMultiTexCoord2iARB(target: u32, s: i32, t: i32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+        glMultiTexCoord2i(target, s, t);
     }
     fn glMultiTexCoord2ivARB(target: u32, v: *const i32) {
-        // SAFETY: GL requires v to point at 2 values.
-        if let Some(v) = unsafe { read_array::<i32, 2>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
-        }
+        glMultiTexCoord2iv(target, v);
     }
     fn glMultiTexCoord2fARB(target: u32, s: f32, t: f32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+        glMultiTexCoord2f(target, s, t);
     }
     fn glMultiTexCoord2fvARB(target: u32, v: *const f32) {
-        // SAFETY: GL requires v to point at 2 values.
-        if let Some(v) = unsafe { read_array::<f32, 2>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
-        }
+        glMultiTexCoord2fv(target, v);
     }
     fn glMultiTexCoord2dARB(target: u32, s: f64, t: f64) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+        glMultiTexCoord2d(target, s, t);
     }
     fn glMultiTexCoord2dvARB(target: u32, v: *const f64) {
-        // SAFETY: GL requires v to point at 2 values.
-        if let Some(v) = unsafe { read_array::<f64, 2>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
-        }
+        glMultiTexCoord2dv(target, v);
     }
     fn glMultiTexCoord3sARB(target: u32, s: i16, t: i16, r: i16) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+        glMultiTexCoord3s(target, s, t, r);
     }
     fn glMultiTexCoord3svARB(target: u32, v: *const i16) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
-        }
+        glMultiTexCoord3sv(target, v);
     }
     fn glMultiTexCoord3iARB(target: u32, s: i32, t: i32, r: i32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+        glMultiTexCoord3i(target, s, t, r);
     }
     fn glMultiTexCoord3ivARB(target: u32, v: *const i32) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
-        }
+        glMultiTexCoord3iv(target, v);
     }
     fn glMultiTexCoord3fARB(target: u32, s: f32, t: f32, r: f32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+        glMultiTexCoord3f(target, s, t, r);
     }
     fn glMultiTexCoord3fvARB(target: u32, v: *const f32) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
-        }
+        glMultiTexCoord3fv(target, v);
     }
     fn glMultiTexCoord3dARB(target: u32, s: f64, t: f64, r: f64) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+        glMultiTexCoord3d(target, s, t, r);
     }
     fn glMultiTexCoord3dvARB(target: u32, v: *const f64) {
-        // SAFETY: GL requires v to point at 3 values.
-        if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
-        }
+        glMultiTexCoord3dv(target, v);
     }
     fn glMultiTexCoord4sARB(target: u32, s: i16, t: i16, r: i16, q: i16) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+        glMultiTexCoord4s(target, s, t, r, q);
     }
     fn glMultiTexCoord4svARB(target: u32, v: *const i16) {
-        // SAFETY: GL requires v to point at 4 values.
-        if let Some(v) = unsafe { read_array::<i16, 4>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
-        }
+        glMultiTexCoord4sv(target, v);
     }
     fn glMultiTexCoord4iARB(target: u32, s: i32, t: i32, r: i32, q: i32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+        glMultiTexCoord4i(target, s, t, r, q);
     }
     fn glMultiTexCoord4ivARB(target: u32, v: *const i32) {
-        // SAFETY: GL requires v to point at 4 values.
-        if let Some(v) = unsafe { read_array::<i32, 4>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
-        }
+        glMultiTexCoord4iv(target, v);
     }
     fn glMultiTexCoord4fARB(target: u32, s: f32, t: f32, r: f32, q: f32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+        glMultiTexCoord4f(target, s, t, r, q);
     }
     fn glMultiTexCoord4fvARB(target: u32, v: *const f32) {
-        // SAFETY: GL requires v to point at 4 values.
-        if let Some(v) = unsafe { read_array::<f32, 4>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
-        }
+        glMultiTexCoord4fv(target, v);
     }
     fn glMultiTexCoord4dARB(target: u32, s: f64, t: f64, r: f64, q: f64) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+        glMultiTexCoord4d(target, s, t, r, q);
     }
     fn glMultiTexCoord4dvARB(target: u32, v: *const f64) {
-        // SAFETY: GL requires v to point at 4 values.
-        if let Some(v) = unsafe { read_array::<f64, 4>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
-        }
+        glMultiTexCoord4dv(target, v);
     }
     fn glSecondaryColor3b(r: i8, g: i8, b: i8) {
         with_ctx(|c| c.secondary_color3f(b2f(r), b2f(g), b2f(b)));
