@@ -20,7 +20,7 @@ const BITMAP_EPSILON: f32 = 1e-4;
 
 /// What a pixel rectangle read from the framebuffer holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum ReadKind {
+pub(super) enum ReadKind {
     Color,
     Depth,
     Stencil,
@@ -174,7 +174,7 @@ impl Context {
     /// Reads the part of the `width` x `height` rectangle at (x, y) that lies in the
     /// framebuffer, from the read buffer (colors) or the depth buffer, after drawing what
     /// is recorded: its offset in the rectangle, its size, and its values (in [0, 1]).
-    fn read_framebuffer_rect(
+    pub(super) fn read_framebuffer_rect(
         &mut self,
         kind: ReadKind,
         x: i32,

@@ -9,10 +9,10 @@
 use std::sync::Arc;
 
 use super::Context;
+use super::draw_pixels::ReadKind;
 use super::get::GetValue;
 use crate::error::{GlError, GlResult};
 use crate::fragment::to_unorm8;
-use crate::framebuffer::DEPTH_MAX;
 use crate::gl_enums as gl;
 use crate::pixel::{self, Pixels};
 use crate::state::texture::{
@@ -433,38 +433,42 @@ impl Context {
         if depth && !self.render.has_depth() {
             return Err(GlError::InvalidOperation);
         }
-        let plane = self.read_plane;
-        let transfer = self.transfer.clone();
-        let fb = self.render.sync();
-        let (fw, fh) = (fb.width() as i64, fb.height() as i64);
-        let inside = |sx: i64, sy: i64| sx >= 0 && sy >= 0 && sx < fw && sy < fh;
-        let mut colors = Vec::new();
-        let mut depths = Vec::new();
-        for row in 0..h as i64 {
-            let sy = y as i64 + row;
-            for col in 0..w as i64 {
-                let sx = x as i64 + col;
-                if depth {
-                    let d = if inside(sx, sy) {
-                        fb.depth_row(sy as usize)[sx as usize] as f32 / DEPTH_MAX as f32
-                    } else {
-                        0.0
-                    };
-                    depths.push(pixel::transfer::depth(&transfer, d));
-                } else {
-                    let c = if inside(sx, sy) {
-                        fb.plane_row(plane, sy as usize)[sx as usize].map(|c| c as f32 / 255.0)
-                    } else {
-                        [0.0; 4]
-                    };
-                    colors.push(pixel::transfer::color(&transfer, c));
-                }
-            }
-        }
-        Ok(if depth {
-            Pixels::Depth(depths)
+        let kind = if depth {
+            ReadKind::Depth
         } else {
-            Pixels::Color(colors)
+            ReadKind::Color
+        };
+        let ((dx, dy), (cw, ch), inside) = self.read_framebuffer_rect(kind, x, y, w, h);
+        let (w, h) = (w.max(0) as usize, h.max(0) as usize);
+        // The pixel at (col, row) of the rectangle, if inside the framebuffer: its index in
+        // `inside`.
+        let at = |col: usize, row: usize| {
+            (col >= dx && col < dx + cw && row >= dy && row < dy + ch)
+                .then(|| (row - dy) * cw + col - dx)
+        };
+        let t = &self.transfer;
+        Ok(match inside {
+            Pixels::Depth(d) => Pixels::Depth(
+                (0..w * h)
+                    .map(|i| {
+                        at(i % w, i / w)
+                            .and_then(|k| d.get(k).copied())
+                            .unwrap_or(0.0)
+                    })
+                    .map(|v| pixel::transfer::depth(t, v))
+                    .collect(),
+            ),
+            Pixels::Color(c) => Pixels::Color(
+                (0..w * h)
+                    .map(|i| {
+                        at(i % w, i / w)
+                            .and_then(|k| c.get(k).copied())
+                            .unwrap_or([0.0; 4])
+                    })
+                    .map(|v| pixel::transfer::color(t, v))
+                    .collect(),
+            ),
+            Pixels::Index(_) => return Err(GlError::InvalidOperation),
         })
     }
 

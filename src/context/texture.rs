@@ -1038,4 +1038,38 @@ mod tests {
             .unwrap();
         assert_eq!(l2, [35, 35, 35, 255]);
     }
+
+    #[test]
+    fn copies_from_the_framebuffer() {
+        // An 8x8 framebuffer cleared to (51, 102, 153, 255) in its left half, 0 elsewhere.
+        let mut c = ctx();
+        c.clear_color(0.2, 0.4, 0.6, 1.0).unwrap();
+        c.enable(gl::SCISSOR_TEST).unwrap();
+        c.scissor(0, 0, 4, 8).unwrap();
+        c.clear(gl::COLOR_BUFFER_BIT).unwrap();
+        c.disable(gl::SCISSOR_TEST).unwrap();
+        // A 4x1 copy from x = 2: two pixels of the clear color, two black; then a copy
+        // from x = -1, whose first pixel is outside the framebuffer (undefined: zero here).
+        c.copy_tex_image(2, gl::TEXTURE_2D, 0, gl::RGB, 2, 3, 4, 1, 0)
+            .unwrap();
+        let mut out = [0u8; 16];
+        c.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out)
+            .unwrap();
+        assert_eq!(
+            out,
+            [
+                51, 102, 153, 255, 51, 102, 153, 255, 0, 0, 0, 255, 0, 0, 0, 255
+            ]
+        );
+        c.copy_tex_sub_image(2, gl::TEXTURE_2D, 0, [1, 0, 0], -1, 0, 2, 1)
+            .unwrap();
+        c.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, &mut out)
+            .unwrap();
+        assert_eq!(out[4..12], [0, 0, 0, 255, 51, 102, 153, 255]);
+        // Depth needs a depth internal format and a depth buffer; 1..4 are no copy formats.
+        assert_eq!(
+            c.copy_tex_image(2, gl::TEXTURE_2D, 0, 3, 0, 0, 2, 2, 0),
+            Err(GlError::InvalidValue)
+        );
+    }
 }
