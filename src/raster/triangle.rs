@@ -1509,8 +1509,8 @@ mod tests {
                                 for t in &tris {
                                     let v = [&t[0].0, &t[1].0, &t[2].0];
                                     let var = Some([&t[0].1, &t[1].1, &t[2].1]);
-                                    let persp = !(v[0].inv_w == v[1].inv_w
-                                        && v[1].inv_w == v[2].inv_w)
+                                    let persp = (v[0].inv_w != v[1].inv_w
+                                        || v[1].inv_w != v[2].inv_w)
                                         && !(v[0].color == v[1].color && v[1].color == v[2].color);
                                     let force: Option<SpanFn> = match (general, persp) {
                                         (false, _) => None,
