@@ -37,8 +37,6 @@ fn vertices(n: usize) -> Vec<VertexIn> {
                 obj: n.extend(1.0),
                 normal: n,
                 color: Vec4::ONE,
-                tex: [Vec4::W; softgl::texture::MAX_UNITS],
-                secondary: Vec4::W,
                 edge: true,
                 fog_coord: 0.0,
             }
@@ -48,7 +46,7 @@ fn vertices(n: usize) -> Vec<VertexIn> {
 
 fn bench_vertex(c: &mut Criterion) {
     let input = vertices(1024);
-    let mut out = Vec::with_capacity(1024);
+    let mut out: Vec<vertex::VertexOut> = Vec::with_capacity(1024);
     let mut ctx = lit_context();
     // One begin/end validates the derived state the stage reads.
     ctx.begin(gl::POINTS).unwrap();
@@ -57,7 +55,7 @@ fn bench_vertex(c: &mut Criterion) {
     c.bench_function("vertex: transform + 2 lights, 1024 vertices", |b| {
         b.iter(|| {
             out.clear();
-            vertex::process(derived, lighting, black_box(&input), &mut out);
+            vertex::process(derived, lighting, black_box(&input), &[], &mut out);
         })
     });
     let unlit = Context::new(ContextConfig::new(16, 16));
@@ -65,7 +63,7 @@ fn bench_vertex(c: &mut Criterion) {
     c.bench_function("vertex: transform only, 1024 vertices", |b| {
         b.iter(|| {
             out.clear();
-            vertex::process(derived, lighting, black_box(&input), &mut out);
+            vertex::process(derived, lighting, black_box(&input), &[], &mut out);
         })
     });
 }

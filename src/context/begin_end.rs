@@ -6,7 +6,15 @@ use super::{Context, VERTEX_BATCH};
 use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
 use crate::primitive::{Assembler, Pipeline, PrimitiveType};
-use crate::vertex::{self, VertexIn};
+use crate::vertex::{self, TexVertex, VertexAux, VertexIn, VertexOut};
+
+/// Primitive assembly between glBegin and glEnd, over small untextured vertices or, when
+/// texturing is on (it cannot change inside glBegin/glEnd), vertices with varyings.
+#[derive(Debug)]
+pub(crate) enum Assembly {
+    Plain(Assembler<VertexOut>),
+    Tex(Assembler<TexVertex>),
+}
 
 impl Context {
     /// `glBegin(mode)`: GL_INVALID_ENUM for a bad mode, GL_INVALID_OPERATION when a
@@ -15,7 +23,11 @@ impl Context {
         self.outside_begin_end()?;
         let prim = PrimitiveType::from_gl(mode).ok_or(GlError::InvalidEnum)?;
         self.validate();
-        self.assembler = Some(Assembler::new(prim));
+        self.assembler = Some(if self.derived.textured() {
+            Assembly::Tex(Assembler::new(prim))
+        } else {
+            Assembly::Plain(Assembler::new(prim))
+        });
         Ok(())
     }
 
@@ -25,7 +37,7 @@ impl Context {
             return Err(GlError::InvalidOperation);
         }
         self.flush_vertices();
-        if let Some(mut asm) = self.assembler.take() {
+        if let Some(asm) = self.assembler.take() {
             let mut sink = Pipeline::new(
                 &self.derived,
                 &self.raster,
@@ -33,7 +45,10 @@ impl Context {
                 &mut self.render,
                 &mut self.clip_scratch,
             );
-            asm.finish(&mut sink);
+            match asm {
+                Assembly::Plain(mut a) => a.finish(&mut sink),
+                Assembly::Tex(mut a) => a.finish(&mut sink),
+            }
         }
         Ok(())
     }
@@ -47,16 +62,9 @@ impl Context {
         }
         let Some(asm) = self.assembler.as_mut() else {
             self.pending.clear();
+            self.pending_aux.clear();
             return;
         };
-        self.processed.clear();
-        vertex::process(
-            &self.derived,
-            &self.lighting,
-            &self.pending,
-            &mut self.processed,
-        );
-        self.pending.clear();
         let mut sink = Pipeline::new(
             &self.derived,
             &self.raster,
@@ -64,9 +72,32 @@ impl Context {
             &mut self.render,
             &mut self.clip_scratch,
         );
-        for v in &self.processed {
-            asm.vertex(*v, &mut sink);
+        match asm {
+            Assembly::Plain(asm) => {
+                self.processed.clear();
+                vertex::process(
+                    &self.derived,
+                    &self.lighting,
+                    &self.pending,
+                    &self.pending_aux,
+                    &mut self.processed,
+                );
+                asm.vertices(&self.processed, &mut sink);
+            }
+            Assembly::Tex(asm) => {
+                self.processed_tex.clear();
+                vertex::process(
+                    &self.derived,
+                    &self.lighting,
+                    &self.pending,
+                    &self.pending_aux,
+                    &mut self.processed_tex,
+                );
+                asm.vertices(&self.processed_tex, &mut sink);
+            }
         }
+        self.pending.clear();
+        self.pending_aux.clear();
     }
 
     /// `glVertex4f`. Outside glBegin/glEnd a vertex does nothing (the spec leaves it undefined).
@@ -78,11 +109,15 @@ impl Context {
             obj: Vec4::new(x, y, z, w),
             normal: self.current.normal,
             color: self.current.color,
-            tex: self.current.tex,
-            secondary: self.current.secondary,
             edge: self.current.edge,
             fog_coord: self.current.fog_coord,
         });
+        if self.derived.needs_aux() {
+            self.pending_aux.push(VertexAux {
+                tex: self.current.tex,
+                secondary: self.current.secondary,
+            });
+        }
         if self.pending.len() >= VERTEX_BATCH {
             self.flush_vertices();
         }

@@ -44,7 +44,7 @@ use glam::{Vec3, Vec4};
 
 use crate::error::{GlError, GlResult};
 use crate::framebuffer::{DrawPlanes, Framebuffer, Plane};
-use crate::primitive::{Assembler, clip};
+use crate::primitive::clip;
 use crate::raster::scene::Renderer;
 use crate::state::derived::Derived;
 use crate::state::{FragmentState, LightingState, PixelStore, RasterState, TransformState};
@@ -124,9 +124,13 @@ pub struct Context {
     /// The framebuffer and the primitives recorded for it (see [`Context::sync`]).
     pub(crate) render: Renderer,
     /// Some between glBegin and glEnd.
-    pub(crate) assembler: Option<Assembler>,
+    pub(crate) assembler: Option<begin_end::Assembly>,
     pending: Vec<VertexIn>,
+    /// The texture coordinates and secondary colors of `pending`, when
+    /// [`Derived::needs_aux`].
+    pending_aux: Vec<crate::vertex::VertexAux>,
     processed: Vec<VertexOut>,
+    processed_tex: Vec<crate::vertex::TexVertex>,
     clip_scratch: clip::Scratch,
     error: Option<GlError>,
     /// Capabilities glEnable accepts but softgl does not implement yet (recorded for
@@ -205,7 +209,9 @@ impl Context {
             ),
             assembler: None,
             pending: Vec::with_capacity(VERTEX_BATCH),
+            pending_aux: Vec::new(),
             processed: Vec::with_capacity(VERTEX_BATCH),
+            processed_tex: Vec::new(),
             clip_scratch: clip::Scratch::default(),
             error: None,
             unimplemented_caps: BTreeSet::new(),

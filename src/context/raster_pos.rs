@@ -8,7 +8,7 @@ use glam::{Vec3, Vec4};
 use super::Context;
 use crate::error::GlResult;
 use crate::primitive::clip;
-use crate::vertex::{self, VertexIn};
+use crate::vertex::{self, TexVertex, VertexAux, VertexIn};
 
 /// The current raster position and what goes with it (state table 6.7).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -52,14 +52,16 @@ impl Context {
             obj,
             normal: self.current.normal,
             color: self.current.color,
-            tex: self.current.tex,
-            secondary: self.current.secondary,
             edge: true,
             fog_coord: self.current.fog_coord,
         };
-        let mut out = Vec::with_capacity(1);
-        vertex::process(&self.derived, &self.lighting, &[input], &mut out);
-        let v = out[0];
+        let aux = VertexAux {
+            tex: self.current.tex,
+            secondary: self.current.secondary,
+        };
+        let mut out: Vec<TexVertex> = Vec::with_capacity(1);
+        vertex::process(&self.derived, &self.lighting, &[input], &[aux], &mut out);
+        let TexVertex { v, var } = out[0];
         if !clip::point_kept(v.clip, &self.derived.clip) {
             self.raster_pos.valid = false;
             return Ok(());
@@ -73,7 +75,7 @@ impl Context {
         // Texture coordinates as the vertex stage makes them (texgen, the texture matrix)
         // when texturing needs them; otherwise the current ones as they are.
         let tex = if self.derived.tex_coords.is_some() {
-            v.var.tex[0]
+            var.tex[0]
         } else {
             self.current.tex[0]
         };

@@ -12,21 +12,66 @@ use crate::raster::scene::{Command, Renderer};
 use crate::raster::{RasterVarying, RasterVertex};
 use crate::state::derived::Derived;
 use crate::state::raster::{CullMode, PolygonMode, RasterState};
-use crate::vertex::VertexOut;
+use crate::vertex::{TexVertex, VertexOut};
 use clip::ClipVertex;
 
 pub use assembly::{Assembler, PrimitiveType};
 
+/// A processed vertex as primitive assembly and the stages after it see it: a
+/// [`VertexOut`], untextured, or a [`TexVertex`] with its varyings.
+pub trait AssembledVertex: Copy {
+    /// A placeholder, never drawn.
+    const ZERO: Self;
+    /// Whether the vertex has varyings for the rasterizer.
+    const TEXTURED: bool;
+    /// Position, colors, edge flag and fog.
+    fn base(&self) -> &VertexOut;
+    /// The varyings for the face `side` (0 front, 1 back); zero when untextured.
+    fn varying(&self, side: usize) -> RasterVarying;
+}
+
+impl AssembledVertex for VertexOut {
+    const ZERO: Self = VertexOut::ZERO;
+    const TEXTURED: bool = false;
+    #[inline(always)]
+    fn base(&self) -> &VertexOut {
+        self
+    }
+    #[inline(always)]
+    fn varying(&self, _: usize) -> RasterVarying {
+        RasterVarying::default()
+    }
+}
+
+impl AssembledVertex for TexVertex {
+    const ZERO: Self = TexVertex {
+        v: VertexOut::ZERO,
+        var: crate::vertex::Varying::ZERO,
+    };
+    const TEXTURED: bool = true;
+    #[inline(always)]
+    fn base(&self) -> &VertexOut {
+        &self.v
+    }
+    #[inline(always)]
+    fn varying(&self, side: usize) -> RasterVarying {
+        RasterVarying {
+            tex: self.var.tex,
+            secondary: self.var.secondary[side],
+        }
+    }
+}
+
 /// Receives assembled primitives: the stage after assembly.
-pub trait PrimitiveSink {
+pub trait PrimitiveSink<V: AssembledVertex> {
     /// A point.
-    fn point(&mut self, v: &VertexOut);
+    fn point(&mut self, v: &V);
     /// A line segment; `pv` is the provoking vertex (for flat shading).
-    fn line(&mut self, a: &VertexOut, b: &VertexOut, pv: &VertexOut);
+    fn line(&mut self, a: &V, b: &V, pv: &V);
     /// A triangle in the order given; `pv` is the provoking vertex of the primitive it
     /// came from (not necessarily one of the three: a quad's v3 provokes both halves);
     /// `edges[i]` is the edge flag of the edge from vertex i to vertex i+1 (polygon mode).
-    fn triangle(&mut self, v: [&VertexOut; 3], pv: &VertexOut, edges: [bool; 3]);
+    fn triangle(&mut self, v: [&V; 3], pv: &V, edges: [bool; 3]);
     /// The line stipple counter restarts (GL 1.5 section 3.4.2): before each segment of
     /// `GL_LINES`, the first of a strip or loop, and each polygon (its edges in
     /// `GL_LINE` mode).
@@ -152,19 +197,6 @@ impl<'a> Pipeline<'a> {
         }
     }
 
-    /// The varyings of a vertex for the face `side` (0 front, 1 back), when textured.
-    #[inline(always)]
-    fn varying(&self, v: &VertexOut, side: usize) -> RasterVarying {
-        if self.derived.ops.texture.is_some() {
-            RasterVarying {
-                tex: v.var.tex,
-                secondary: v.var.secondary[side],
-            }
-        } else {
-            RasterVarying::default()
-        }
-    }
-
     fn emit_line(&mut self, a: ClipVertex, b: ClipVertex) {
         self.emit_offset_line(a, b, 0.0);
     }
@@ -225,50 +257,44 @@ impl Pipeline<'_> {
     }
 }
 
-impl PrimitiveSink for Pipeline<'_> {
-    fn point(&mut self, v: &VertexOut) {
+impl<V: AssembledVertex> PrimitiveSink<V> for Pipeline<'_> {
+    fn point(&mut self, v: &V) {
+        let (var, v) = (v.varying(0), v.base());
         if !clip::point_kept(v.clip, &self.derived.clip) {
             return;
         }
-        let rv = to_window(
-            self.derived,
-            &ClipVertex {
-                pos: v.clip,
-                color: v.colors[0],
-                fog: v.fog,
-                var: self.varying(v, 0),
-            },
-        );
-        self.record_point(rv, v.clip, self.varying(v, 0));
+        let rv = raster_vertex(v.win, v.colors[0], v.fog);
+        self.record_point(rv, v.clip, var);
     }
 
     fn reset_line_stipple(&mut self) {
         self.scratch.line_stipple = 0;
     }
 
-    fn line(&mut self, a: &VertexOut, b: &VertexOut, pv: &VertexOut) {
+    fn line(&mut self, a: &V, b: &V, pv: &V) {
         let (ca, cb) = if self.derived.ops.smooth {
-            (a.colors[0], b.colors[0])
+            (a.base().colors[0], b.base().colors[0])
         } else {
-            (pv.colors[0], pv.colors[0])
+            (pv.base().colors[0], pv.base().colors[0])
         };
         self.emit_line(
             ClipVertex {
-                pos: a.clip,
+                pos: a.base().clip,
                 color: ca,
-                fog: a.fog,
-                var: self.varying(a, 0),
+                fog: a.base().fog,
+                var: a.varying(0),
             },
             ClipVertex {
-                pos: b.clip,
+                pos: b.base().clip,
                 color: cb,
-                fog: b.fog,
-                var: self.varying(b, 0),
+                fog: b.base().fog,
+                var: b.varying(0),
             },
         );
     }
 
-    fn triangle(&mut self, v: [&VertexOut; 3], pv: &VertexOut, edges: [bool; 3]) {
+    fn triangle(&mut self, tv: [&V; 3], pv: &V, edges: [bool; 3]) {
+        let v = [tv[0].base(), tv[1].base(), tv[2].base()];
         // Facing from the homogeneous determinant: its sign is the sign of the window-space
         // area for any w, so it needs no division and works before clipping.
         let (p0, p1, p2) = (v[0].clip, v[1].clip, v[2].clip);
@@ -290,39 +316,76 @@ impl PrimitiveSink for Pipeline<'_> {
             }
         }
         let side = usize::from(!front && self.two_side);
+        let smooth = self.derived.ops.smooth;
         let color = |i: usize| -> Vec4 {
-            if self.derived.ops.smooth {
+            if smooth {
                 v[i].colors[side]
             } else {
-                pv.colors[side]
+                pv.base().colors[side]
             }
         };
-        let cv = [
-            ClipVertex {
-                pos: p0,
-                color: color(0),
-                fog: v[0].fog,
-                var: self.varying(v[0], side),
-            },
-            ClipVertex {
-                pos: p1,
-                color: color(1),
-                fog: v[1].fog,
-                var: self.varying(v[1], side),
-            },
-            ClipVertex {
-                pos: p2,
-                color: color(2),
-                fog: v[2].fog,
-                var: self.varying(v[2], side),
-            },
-        ];
-        let mode = self.raster.polygon_mode[usize::from(!front)];
-        let offset = if self.raster.offset_for(mode) {
-            self.offset_of(&cv)
-        } else {
-            0.0
+        let cv = |i: usize| ClipVertex {
+            pos: v[i].clip,
+            color: color(i),
+            fog: v[i].fog,
+            var: tv[i].varying(side),
         };
+        let mode = self.raster.polygon_mode[usize::from(!front)];
+        let d = self.derived;
+        let vol = &d.clip;
+        let offset = self.raster.offset_for(mode);
+        if mode == PolygonMode::Fill
+            && !offset
+            && v.iter().all(|c| clip::inside_guard_band(c.clip, vol))
+        {
+            // Nothing to clip or offset (the common case): straight to window
+            // coordinates, computed once per vertex; varyings only when textured.
+            let t = [
+                raster_vertex(v[0].win, color(0), v[0].fog),
+                raster_vertex(v[1].win, color(1), v[1].fog),
+                raster_vertex(v[2].win, color(2), v[2].fog),
+            ];
+            let y_min = t[0].y.min(t[1].y).min(t[2].y);
+            let y_max = t[0].y.max(t[1].y).max(t[2].y);
+            if V::TEXTURED {
+                let var = [
+                    tv[0].varying(side),
+                    tv[1].varying(side),
+                    tv[2].varying(side),
+                ];
+                self.render.record_varying(
+                    |at| Command::TexTriangle(t, at),
+                    &var,
+                    &d.ops,
+                    y_min,
+                    y_max,
+                );
+            } else {
+                self.record(Command::Triangle(t), y_min, y_max);
+            }
+            return;
+        }
+        self.general_triangle(
+            [cv(0), cv(1), cv(2)],
+            [v[0].win, v[1].win, v[2].win],
+            mode,
+            offset,
+            edges,
+        );
+    }
+}
+
+impl Pipeline<'_> {
+    /// A triangle with polygon offset, an unfilled polygon mode, or vertices to clip.
+    fn general_triangle(
+        &mut self,
+        cv: [ClipVertex; 3],
+        win: [Vec4; 3],
+        mode: PolygonMode,
+        offset: bool,
+        edges: [bool; 3],
+    ) {
+        let offset = if offset { self.offset_of(&cv) } else { 0.0 };
         if mode != PolygonMode::Fill {
             // Unfilled polygons: edges with their flag set become lines, or vertices points.
             for i in 0..3 {
@@ -342,12 +405,11 @@ impl PrimitiveSink for Pipeline<'_> {
         let d = self.derived;
         let vol = &d.clip;
         if cv.iter().all(|c| clip::inside_guard_band(c.pos, vol)) {
-            // Nothing to clip (the common case): straight to window coordinates.
-            // Window coordinates were computed once per vertex.
+            // Nothing to clip: window coordinates were computed once per vertex.
             let mut t = [
-                raster_vertex(v[0].win, cv[0].color, cv[0].fog),
-                raster_vertex(v[1].win, cv[1].color, cv[1].fog),
-                raster_vertex(v[2].win, cv[2].color, cv[2].fog),
+                raster_vertex(win[0], cv[0].color, cv[0].fog),
+                raster_vertex(win[1], cv[1].color, cv[1].fog),
+                raster_vertex(win[2], cv[2].color, cv[2].fog),
             ];
             for r in &mut t {
                 offset_depth(r, offset);

@@ -271,6 +271,20 @@ pub struct Sources<'a> {
 }
 
 impl Derived {
+    /// Whether vertices need their texture coordinates and secondary color
+    /// ([`crate::vertex::VertexAux`]): texturing or the color sum is on.
+    #[inline(always)]
+    pub fn needs_aux(&self) -> bool {
+        self.tex_coords.is_some() || self.secondary != Secondary::Off
+    }
+
+    /// Whether primitives carry varyings to the rasterizer (texturing is on; then
+    /// [`crate::vertex::TexVertex`]es are assembled).
+    #[inline(always)]
+    pub fn textured(&self) -> bool {
+        self.ops.texture.is_some()
+    }
+
     /// Recomputes everything from the state, if dirty.
     pub fn validate(&mut self, state: Sources<'_>, surface: Surface) {
         let Sources {

@@ -2,9 +2,11 @@
 //! eye and clip coordinates, normal transformation, then lighting (or the current color
 //! passed through) and color clamping.
 //!
-//! Input is a batch of [`VertexIn`] (what `glVertex` captured); output is [`VertexOut`],
-//! ready for primitive assembly. A batch is processed in one call so the loop stays tight
-//! and free of state decisions.
+//! Input is a batch of [`VertexIn`] (what `glVertex` captured), with a [`VertexAux`] per
+//! vertex when texturing or the color sum needs them; output is [`VertexOut`] (or, when
+//! textured, [`TexVertex`]: with its [`Varying`]), ready for primitive assembly. A batch is
+//! processed in one call so the loop stays tight and free of state decisions. Untextured
+//! vertices never carry texture coordinates: the copies would cost more than the work.
 
 pub mod lighting;
 
@@ -33,7 +35,7 @@ impl Varying {
 
 /// The texture coordinates of a vertex for each enabled unit (GL 1.5 section 2.11.4):
 /// generated where `glTexGen` says, then multiplied by the unit's texture matrix.
-fn tex_coords(d: &Derived, t: &TexCoordSetup, v: &VertexIn) -> [Vec4; MAX_UNITS] {
+fn tex_coords(d: &Derived, t: &TexCoordSetup, v: &VertexIn, aux: &VertexAux) -> [Vec4; MAX_UNITS] {
     let mut out = [Vec4::ZERO; MAX_UNITS];
     let (eye, normal) = if t.needs_eye {
         let eye = d.modelview * v.obj;
@@ -48,7 +50,7 @@ fn tex_coords(d: &Derived, t: &TexCoordSetup, v: &VertexIn) -> [Vec4; MAX_UNITS]
         (Vec4::ZERO, Vec3::ZERO)
     };
     for u in &t.units {
-        let mut c = v.tex[u.index];
+        let mut c = aux.tex[u.index];
         if u.generates {
             // The reflection vector of the unit vector towards the vertex (sphere and
             // reflection maps).
@@ -94,14 +96,50 @@ pub struct VertexIn {
     pub normal: Vec3,
     /// Current color.
     pub color: Vec4,
-    /// Current texture coordinates, per unit.
-    pub tex: [Vec4; MAX_UNITS],
-    /// Current secondary color.
-    pub secondary: Vec4,
     /// Current edge flag.
     pub edge: bool,
     /// Current fog coordinate (`glFogCoord`).
     pub fog_coord: f32,
+}
+
+/// The current attributes of a vertex only texturing and the color sum read, kept beside
+/// the [`VertexIn`]s only when [`Derived::needs_aux`] says so.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct VertexAux {
+    /// Current texture coordinates, per unit.
+    pub tex: [Vec4; MAX_UNITS],
+    /// Current secondary color.
+    pub secondary: Vec4,
+}
+
+/// A vertex after transformation and lighting, with what texturing needs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexVertex {
+    /// Position, colors, edge flag, fog.
+    pub v: VertexOut,
+    /// Texture coordinates and secondary colors.
+    pub var: Varying,
+}
+
+/// What [`process`] makes of a vertex: a [`VertexOut`] (whose varyings are dropped) or a
+/// [`TexVertex`].
+pub trait Processed: Copy {
+    /// The vertex from its parts.
+    fn make(v: VertexOut, var: Varying) -> Self;
+}
+
+impl Processed for VertexOut {
+    #[inline(always)]
+    fn make(v: VertexOut, _: Varying) -> Self {
+        v
+    }
+}
+
+impl Processed for TexVertex {
+    #[inline(always)]
+    fn make(v: VertexOut, var: Varying) -> Self {
+        TexVertex { v, var }
+    }
 }
 
 /// A vertex after transformation and lighting.
@@ -113,10 +151,6 @@ pub struct VertexOut {
     /// texturing, the (clamped) secondary color is added here; the sum is clamped per
     /// fragment, which is the spec's color sum.
     pub colors: [Vec4; 2],
-    /// Texture coordinates per unit (generated, then through the texture matrix), and
-    /// the secondary colors, when the fragment stage needs them (texturing on);
-    /// otherwise left zero.
-    pub var: Varying,
     /// Window coordinates (x, y, depth clamped to [0, 1]) and 1/w, computed once per
     /// vertex; meaningful when the vertex needs no clipping (w > 0).
     pub win: Vec4,
@@ -132,7 +166,6 @@ impl VertexOut {
     pub const ZERO: VertexOut = VertexOut {
         clip: Vec4::ZERO,
         colors: [Vec4::ZERO; 2],
-        var: Varying::ZERO,
         win: Vec4::ZERO,
         edge: false,
         fog: 0.0,
@@ -164,16 +197,16 @@ fn fog_coord(d: &Derived, v: &VertexIn) -> f32 {
 /// The texture coordinates and secondary colors of a vertex (`lit`: the secondary colors
 /// lighting computed, front and back), as far as the state needs them.
 #[inline(always)]
-fn varying(d: &Derived, v: &VertexIn, lit: Option<[Vec4; 2]>) -> Varying {
+fn varying(d: &Derived, v: &VertexIn, aux: &VertexAux, lit: Option<[Vec4; 2]>) -> Varying {
     let mut var = Varying::ZERO;
     if let Some(t) = &d.tex_coords {
-        var.tex = tex_coords(d, t, v);
+        var.tex = tex_coords(d, t, v, aux);
     }
     if d.secondary != Secondary::Off {
         var.secondary = match lit {
             Some(s) => s,
             None => {
-                let s = v
+                let s = aux
                     .secondary
                     .clamp(Vec4::ZERO, Vec4::ONE)
                     .truncate()
@@ -187,33 +220,40 @@ fn varying(d: &Derived, v: &VertexIn, lit: Option<[Vec4; 2]>) -> Varying {
 
 pub use crate::state::derived::Secondary;
 
-/// Transforms and lights `input`, appending to `out`.
-pub fn process(
+/// Transforms and lights `input`, appending to `out`. `aux` holds each vertex's
+/// [`VertexAux`] when [`Derived::needs_aux`]; otherwise it may be empty.
+pub fn process<V: Processed>(
     derived: &Derived,
     lighting: &LightingState,
     input: &[VertexIn],
-    out: &mut Vec<VertexOut>,
+    aux: &[VertexAux],
+    out: &mut Vec<V>,
 ) {
+    debug_assert!(aux.len() == input.len() || !derived.needs_aux());
+    let no_aux = VertexAux::default();
+    let aux_of = |i: usize| aux.get(i).unwrap_or(&no_aux);
     out.reserve(input.len());
     let mvp = derived.mvp;
     match &derived.lighting {
         None => {
-            for v in input {
+            for (i, v) in input.iter().enumerate() {
                 let clip = mvp * v.obj;
                 let c = v.color.clamp(Vec4::ZERO, Vec4::ONE);
-                let var = varying(derived, v, None);
+                let var = varying(derived, v, aux_of(i), None);
                 let c = match derived.secondary {
                     Secondary::AtVertex => c + var.secondary[0],
                     _ => c,
                 };
-                out.push(VertexOut {
-                    clip,
-                    win: window(derived, clip),
-                    colors: [c, c],
+                out.push(V::make(
+                    VertexOut {
+                        clip,
+                        win: window(derived, clip),
+                        colors: [c, c],
+                        edge: v.edge,
+                        fog: fog_coord(derived, v),
+                    },
                     var,
-                    edge: v.edge,
-                    fog: fog_coord(derived, v),
-                });
+                ));
             }
         }
         Some(setup) => {
@@ -231,7 +271,7 @@ pub fn process(
                 lighting.color_material && faces.back,
             ];
             let tracks_alpha = lighting.color_material_mode.tracked().diffuse;
-            for group in input.chunks(4) {
+            for (g, group) in input.chunks(4).enumerate() {
                 let at = |i: usize| &group[i.min(group.len() - 1)];
                 let eye: [Vec4; 4] = std::array::from_fn(|i| mv * at(i).obj);
                 let normal: [Vec3; 4] = std::array::from_fn(|i| {
@@ -278,20 +318,22 @@ pub fn process(
                     let spec = |c: &[[f32; 4]; 3]| Vec4::new(c[0][i], c[1][i], c[2][i], 0.0);
                     let sf = spec(&front_spec);
                     let sb = back_spec.as_ref().map_or(sf, spec);
-                    let var = varying(derived, v, Some([sf, sb]));
+                    let var = varying(derived, v, aux_of(g * 4 + i), Some([sf, sb]));
                     if derived.secondary == Secondary::AtVertex {
                         f += sf;
                         b += sb;
                     }
                     let clip = mvp * v.obj;
-                    out.push(VertexOut {
-                        clip,
-                        win: window(derived, clip),
-                        colors: [f, b],
+                    out.push(V::make(
+                        VertexOut {
+                            clip,
+                            win: window(derived, clip),
+                            colors: [f, b],
+                            edge: v.edge,
+                            fog: fog_coord(derived, v),
+                        },
                         var,
-                        edge: v.edge,
-                        fog: fog_coord(derived, v),
-                    });
+                    ));
                 }
             }
         }
