@@ -13,7 +13,7 @@ use crate::vertex::{self, TexVertex, VertexAux, VertexIn, VertexOut};
 #[derive(Debug)]
 pub(crate) enum Assembly {
     Plain(Assembler<VertexOut>),
-    Tex(Assembler<TexVertex>),
+    Tex(Box<Assembler<TexVertex>>),
 }
 
 impl Context {
@@ -24,7 +24,7 @@ impl Context {
         let prim = PrimitiveType::from_gl(mode).ok_or(GlError::InvalidEnum)?;
         self.validate();
         self.assembler = Some(if self.derived.textured() {
-            Assembly::Tex(Assembler::new(prim))
+            Assembly::Tex(Box::new(Assembler::new(prim)))
         } else {
             Assembly::Plain(Assembler::new(prim))
         });
