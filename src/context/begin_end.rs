@@ -10,10 +10,13 @@ use crate::vertex::{self, TexVertex, VertexAux, VertexIn, VertexOut};
 
 /// Primitive assembly between glBegin and glEnd, over small untextured vertices or, when
 /// texturing is on (it cannot change inside glBegin/glEnd), vertices with varyings.
+/// (Both variants are large; one lives in the context between glBegin and glEnd, and
+/// boxing either would allocate at every glBegin.)
 #[derive(Debug)]
+#[allow(clippy::large_enum_variant)]
 pub(crate) enum Assembly {
     Plain(Assembler<VertexOut>),
-    Tex(Box<Assembler<TexVertex>>),
+    Tex(Assembler<TexVertex>),
 }
 
 impl Context {
@@ -24,7 +27,7 @@ impl Context {
         let prim = PrimitiveType::from_gl(mode).ok_or(GlError::InvalidEnum)?;
         self.validate();
         self.assembler = Some(if self.derived.textured() {
-            Assembly::Tex(Box::new(Assembler::new(prim)))
+            Assembly::Tex(Assembler::new(prim))
         } else {
             Assembly::Plain(Assembler::new(prim))
         });
