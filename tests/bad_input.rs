@@ -17,6 +17,8 @@ mod compare;
 // * `begin_end.c`: every call not allowed between glBegin and glEnd gives
 //   GL_INVALID_OPERATION and is ignored, the allowed ones work; glGetError inside; the
 //   first error sticks;
+// * `display_lists.c`: which commands a display list compiles and which execute at once,
+//   client memory copied when compiled, and the display-list errors (Mesa passes it too);
 // * `null_pointers.c`, `glut_init_null.c`: NULL for every pointer argument;
 // * `no_context.c`, `failed_flush.c`: calls before any context exists, and failed
 //   glFlush/glFinish, end no frame;
@@ -272,6 +274,11 @@ fn invalid_values_give_invalid_value_and_stacks_overflow_and_underflow() {
 #[test]
 fn calls_between_begin_and_end() {
     run("begin_end", &[], &[]).assert_checks_pass();
+}
+
+#[test]
+fn display_lists_compile_what_the_spec_compiles() {
+    run("display_lists", &[], &[]).assert_checks_pass();
 }
 
 #[test]

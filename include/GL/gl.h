@@ -1189,6 +1189,16 @@ GLAPI void GLAPIENTRY glPopMatrix (void);
 GLAPI void GLAPIENTRY glViewport (GLint x, GLint y, GLsizei width, GLsizei height);
 GLAPI void GLAPIENTRY glDepthRange (GLclampd near_val, GLclampd far_val);
 
+/* Display lists */
+GLAPI GLboolean GLAPIENTRY glIsList (GLuint list);
+GLAPI void GLAPIENTRY glDeleteLists (GLuint list, GLsizei range);
+GLAPI GLuint GLAPIENTRY glGenLists (GLsizei range);
+GLAPI void GLAPIENTRY glNewList (GLuint list, GLenum mode);
+GLAPI void GLAPIENTRY glEndList (void);
+GLAPI void GLAPIENTRY glCallList (GLuint list);
+GLAPI void GLAPIENTRY glCallLists (GLsizei n, GLenum type, const GLvoid *lists);
+GLAPI void GLAPIENTRY glListBase (GLuint base);
+
 /* Buffers, capabilities and rasterization state */
 GLAPI void GLAPIENTRY glClear (GLbitfield mask);
 GLAPI void GLAPIENTRY glClearColor (GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);

@@ -19,6 +19,7 @@ mod enable;
 mod fog;
 mod get;
 mod lighting;
+mod list;
 mod matrix;
 mod pixel_transfer;
 mod pixels;
@@ -32,6 +33,7 @@ mod texture;
 pub use fog::fog_param_count;
 pub use get::GetValue;
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
+pub use list::{ListCommand, MAX_LIST_NESTING, call_lists_offsets, call_lists_size};
 pub use pixel_transfer::MapType;
 pub use raster_pos::RasterPos;
 pub use style::{BitmapLayout, point_parameter_count};
@@ -152,6 +154,8 @@ pub struct Context {
     pub(crate) accum_clear: [f32; 4],
     /// Occlusion query objects (GL 1.5 section 4.1.6).
     pub(crate) queries: query::Queries,
+    /// Display lists.
+    pub(crate) lists: list::Lists,
 }
 
 /// Where the front buffer of a double-buffered context is. A context that never selects
@@ -224,6 +228,7 @@ impl Context {
             accum: Context::new_accum_buffer(&config),
             accum_clear: [0.0; 4],
             queries: query::Queries::default(),
+            lists: list::Lists::default(),
         }
     }
 
@@ -475,6 +480,8 @@ impl Context {
 mod buffer_tests;
 #[cfg(test)]
 mod fragops_tests;
+#[cfg(test)]
+mod list_tests;
 #[cfg(test)]
 mod pixel_tests;
 #[cfg(test)]

@@ -10,7 +10,9 @@
 
 use std::ffi::c_void;
 
-use super::{call, entry, read_array, slice, slice_mut, with_ctx};
+use super::{
+    call, cmd, cmd_client_data, cmd0, copy_params, entry, read_array, slice, slice_mut, with_ctx,
+};
 use crate::context::Context;
 use crate::context::{
     fog_param_count, light_model_param_count, light_param_count, material_param_count,
@@ -94,586 +96,586 @@ pub(super) fn write_out<T: Copy>(dst: *mut T, values: &[T]) {
 entry! {
     /// `glBegin`
     fn glBegin(mode: u32) {
-        call(|c| c.begin(mode));
+        cmd(move |c| c.begin(mode));
     }
     /// `glEnd`
     fn glEnd() {
-        call(|c| c.end());
+        cmd(move |c| c.end());
     }
     fn glVertex2d(x: f64, y: f64) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, 0.0, 1.0));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, 0.0, 1.0));
     }
     fn glVertex2dv(v: *const f64) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<f64, 2>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glVertex2f(x: f32, y: f32) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, 0.0, 1.0));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, 0.0, 1.0));
     }
     fn glVertex2fv(v: *const f32) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<f32, 2>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glVertex2i(x: i32, y: i32) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, 0.0, 1.0));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, 0.0, 1.0));
     }
     fn glVertex2iv(v: *const i32) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<i32, 2>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glVertex2s(x: i16, y: i16) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, 0.0, 1.0));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, 0.0, 1.0));
     }
     fn glVertex2sv(v: *const i16) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<i16, 2>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glVertex3d(x: f64, y: f64, z: f64) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, z as f32, 1.0));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, z as f32, 1.0));
     }
     fn glVertex3dv(v: *const f64) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glVertex3f(x: f32, y: f32, z: f32) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, z as f32, 1.0));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, z as f32, 1.0));
     }
     fn glVertex3fv(v: *const f32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glVertex3i(x: i32, y: i32, z: i32) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, z as f32, 1.0));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, z as f32, 1.0));
     }
     fn glVertex3iv(v: *const i32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glVertex3s(x: i16, y: i16, z: i16) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, z as f32, 1.0));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, z as f32, 1.0));
     }
     fn glVertex3sv(v: *const i16) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glVertex4d(x: f64, y: f64, z: f64, w: f64) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, z as f32, w as f32));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, z as f32, w as f32));
     }
     fn glVertex4dv(v: *const f64) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<f64, 4>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glVertex4f(x: f32, y: f32, z: f32, w: f32) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, z as f32, w as f32));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, z as f32, w as f32));
     }
     fn glVertex4fv(v: *const f32) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<f32, 4>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glVertex4i(x: i32, y: i32, z: i32, w: i32) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, z as f32, w as f32));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, z as f32, w as f32));
     }
     fn glVertex4iv(v: *const i32) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<i32, 4>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glVertex4s(x: i16, y: i16, z: i16, w: i16) {
-        with_ctx(|c| c.vertex4f(x as f32, y as f32, z as f32, w as f32));
+        cmd0(move |c| c.vertex4f(x as f32, y as f32, z as f32, w as f32));
     }
     fn glVertex4sv(v: *const i16) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<i16, 4>(v) } {
-            with_ctx(|c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd0(move |c| c.vertex4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glColor3b(r: i8, g: i8, b: i8) {
-        with_ctx(|c| c.color4f(b2f(r), b2f(g), b2f(b), 1.0));
+        cmd0(move |c| c.color4f(b2f(r), b2f(g), b2f(b), 1.0));
     }
     fn glColor3bv(v: *const i8) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i8, 3>(v) } {
-            with_ctx(|c| c.color4f(b2f(v[0]), b2f(v[1]), b2f(v[2]), 1.0));
+            cmd0(move |c| c.color4f(b2f(v[0]), b2f(v[1]), b2f(v[2]), 1.0));
         }
     }
     fn glColor3d(r: f64, g: f64, b: f64) {
-        with_ctx(|c| c.color4f(d2f(r), d2f(g), d2f(b), 1.0));
+        cmd0(move |c| c.color4f(d2f(r), d2f(g), d2f(b), 1.0));
     }
     fn glColor3dv(v: *const f64) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
-            with_ctx(|c| c.color4f(d2f(v[0]), d2f(v[1]), d2f(v[2]), 1.0));
+            cmd0(move |c| c.color4f(d2f(v[0]), d2f(v[1]), d2f(v[2]), 1.0));
         }
     }
     fn glColor3f(r: f32, g: f32, b: f32) {
-        with_ctx(|c| c.color4f(f2f(r), f2f(g), f2f(b), 1.0));
+        cmd0(move |c| c.color4f(f2f(r), f2f(g), f2f(b), 1.0));
     }
     fn glColor3fv(v: *const f32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
-            with_ctx(|c| c.color4f(f2f(v[0]), f2f(v[1]), f2f(v[2]), 1.0));
+            cmd0(move |c| c.color4f(f2f(v[0]), f2f(v[1]), f2f(v[2]), 1.0));
         }
     }
     fn glColor3i(r: i32, g: i32, b: i32) {
-        with_ctx(|c| c.color4f(i2f(r), i2f(g), i2f(b), 1.0));
+        cmd0(move |c| c.color4f(i2f(r), i2f(g), i2f(b), 1.0));
     }
     fn glColor3iv(v: *const i32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
-            with_ctx(|c| c.color4f(i2f(v[0]), i2f(v[1]), i2f(v[2]), 1.0));
+            cmd0(move |c| c.color4f(i2f(v[0]), i2f(v[1]), i2f(v[2]), 1.0));
         }
     }
     fn glColor3s(r: i16, g: i16, b: i16) {
-        with_ctx(|c| c.color4f(s2f(r), s2f(g), s2f(b), 1.0));
+        cmd0(move |c| c.color4f(s2f(r), s2f(g), s2f(b), 1.0));
     }
     fn glColor3sv(v: *const i16) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
-            with_ctx(|c| c.color4f(s2f(v[0]), s2f(v[1]), s2f(v[2]), 1.0));
+            cmd0(move |c| c.color4f(s2f(v[0]), s2f(v[1]), s2f(v[2]), 1.0));
         }
     }
     fn glColor3ub(r: u8, g: u8, b: u8) {
-        with_ctx(|c| c.color4f(ub2f(r), ub2f(g), ub2f(b), 1.0));
+        cmd0(move |c| c.color4f(ub2f(r), ub2f(g), ub2f(b), 1.0));
     }
     fn glColor3ubv(v: *const u8) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<u8, 3>(v) } {
-            with_ctx(|c| c.color4f(ub2f(v[0]), ub2f(v[1]), ub2f(v[2]), 1.0));
+            cmd0(move |c| c.color4f(ub2f(v[0]), ub2f(v[1]), ub2f(v[2]), 1.0));
         }
     }
     fn glColor3ui(r: u32, g: u32, b: u32) {
-        with_ctx(|c| c.color4f(ui2f(r), ui2f(g), ui2f(b), 1.0));
+        cmd0(move |c| c.color4f(ui2f(r), ui2f(g), ui2f(b), 1.0));
     }
     fn glColor3uiv(v: *const u32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<u32, 3>(v) } {
-            with_ctx(|c| c.color4f(ui2f(v[0]), ui2f(v[1]), ui2f(v[2]), 1.0));
+            cmd0(move |c| c.color4f(ui2f(v[0]), ui2f(v[1]), ui2f(v[2]), 1.0));
         }
     }
     fn glColor3us(r: u16, g: u16, b: u16) {
-        with_ctx(|c| c.color4f(us2f(r), us2f(g), us2f(b), 1.0));
+        cmd0(move |c| c.color4f(us2f(r), us2f(g), us2f(b), 1.0));
     }
     fn glColor3usv(v: *const u16) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<u16, 3>(v) } {
-            with_ctx(|c| c.color4f(us2f(v[0]), us2f(v[1]), us2f(v[2]), 1.0));
+            cmd0(move |c| c.color4f(us2f(v[0]), us2f(v[1]), us2f(v[2]), 1.0));
         }
     }
     fn glColor4b(r: i8, g: i8, b: i8, a: i8) {
-        with_ctx(|c| c.color4f(b2f(r), b2f(g), b2f(b), b2f(a)));
+        cmd0(move |c| c.color4f(b2f(r), b2f(g), b2f(b), b2f(a)));
     }
     fn glColor4bv(v: *const i8) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<i8, 4>(v) } {
-            with_ctx(|c| c.color4f(b2f(v[0]), b2f(v[1]), b2f(v[2]), b2f(v[3])));
+            cmd0(move |c| c.color4f(b2f(v[0]), b2f(v[1]), b2f(v[2]), b2f(v[3])));
         }
     }
     fn glColor4d(r: f64, g: f64, b: f64, a: f64) {
-        with_ctx(|c| c.color4f(d2f(r), d2f(g), d2f(b), d2f(a)));
+        cmd0(move |c| c.color4f(d2f(r), d2f(g), d2f(b), d2f(a)));
     }
     fn glColor4dv(v: *const f64) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<f64, 4>(v) } {
-            with_ctx(|c| c.color4f(d2f(v[0]), d2f(v[1]), d2f(v[2]), d2f(v[3])));
+            cmd0(move |c| c.color4f(d2f(v[0]), d2f(v[1]), d2f(v[2]), d2f(v[3])));
         }
     }
     fn glColor4f(r: f32, g: f32, b: f32, a: f32) {
-        with_ctx(|c| c.color4f(f2f(r), f2f(g), f2f(b), f2f(a)));
+        cmd0(move |c| c.color4f(f2f(r), f2f(g), f2f(b), f2f(a)));
     }
     fn glColor4fv(v: *const f32) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<f32, 4>(v) } {
-            with_ctx(|c| c.color4f(f2f(v[0]), f2f(v[1]), f2f(v[2]), f2f(v[3])));
+            cmd0(move |c| c.color4f(f2f(v[0]), f2f(v[1]), f2f(v[2]), f2f(v[3])));
         }
     }
     fn glColor4i(r: i32, g: i32, b: i32, a: i32) {
-        with_ctx(|c| c.color4f(i2f(r), i2f(g), i2f(b), i2f(a)));
+        cmd0(move |c| c.color4f(i2f(r), i2f(g), i2f(b), i2f(a)));
     }
     fn glColor4iv(v: *const i32) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<i32, 4>(v) } {
-            with_ctx(|c| c.color4f(i2f(v[0]), i2f(v[1]), i2f(v[2]), i2f(v[3])));
+            cmd0(move |c| c.color4f(i2f(v[0]), i2f(v[1]), i2f(v[2]), i2f(v[3])));
         }
     }
     fn glColor4s(r: i16, g: i16, b: i16, a: i16) {
-        with_ctx(|c| c.color4f(s2f(r), s2f(g), s2f(b), s2f(a)));
+        cmd0(move |c| c.color4f(s2f(r), s2f(g), s2f(b), s2f(a)));
     }
     fn glColor4sv(v: *const i16) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<i16, 4>(v) } {
-            with_ctx(|c| c.color4f(s2f(v[0]), s2f(v[1]), s2f(v[2]), s2f(v[3])));
+            cmd0(move |c| c.color4f(s2f(v[0]), s2f(v[1]), s2f(v[2]), s2f(v[3])));
         }
     }
     fn glColor4ub(r: u8, g: u8, b: u8, a: u8) {
-        with_ctx(|c| c.color4f(ub2f(r), ub2f(g), ub2f(b), ub2f(a)));
+        cmd0(move |c| c.color4f(ub2f(r), ub2f(g), ub2f(b), ub2f(a)));
     }
     fn glColor4ubv(v: *const u8) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<u8, 4>(v) } {
-            with_ctx(|c| c.color4f(ub2f(v[0]), ub2f(v[1]), ub2f(v[2]), ub2f(v[3])));
+            cmd0(move |c| c.color4f(ub2f(v[0]), ub2f(v[1]), ub2f(v[2]), ub2f(v[3])));
         }
     }
     fn glColor4ui(r: u32, g: u32, b: u32, a: u32) {
-        with_ctx(|c| c.color4f(ui2f(r), ui2f(g), ui2f(b), ui2f(a)));
+        cmd0(move |c| c.color4f(ui2f(r), ui2f(g), ui2f(b), ui2f(a)));
     }
     fn glColor4uiv(v: *const u32) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<u32, 4>(v) } {
-            with_ctx(|c| c.color4f(ui2f(v[0]), ui2f(v[1]), ui2f(v[2]), ui2f(v[3])));
+            cmd0(move |c| c.color4f(ui2f(v[0]), ui2f(v[1]), ui2f(v[2]), ui2f(v[3])));
         }
     }
     fn glColor4us(r: u16, g: u16, b: u16, a: u16) {
-        with_ctx(|c| c.color4f(us2f(r), us2f(g), us2f(b), us2f(a)));
+        cmd0(move |c| c.color4f(us2f(r), us2f(g), us2f(b), us2f(a)));
     }
     fn glColor4usv(v: *const u16) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<u16, 4>(v) } {
-            with_ctx(|c| c.color4f(us2f(v[0]), us2f(v[1]), us2f(v[2]), us2f(v[3])));
+            cmd0(move |c| c.color4f(us2f(v[0]), us2f(v[1]), us2f(v[2]), us2f(v[3])));
         }
     }
     fn glNormal3b(nx: i8, ny: i8, nz: i8) {
-        with_ctx(|c| c.normal3f(b2f(nx), b2f(ny), b2f(nz)));
+        cmd0(move |c| c.normal3f(b2f(nx), b2f(ny), b2f(nz)));
     }
     fn glNormal3bv(v: *const i8) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i8, 3>(v) } {
-            with_ctx(|c| c.normal3f(b2f(v[0]), b2f(v[1]), b2f(v[2])));
+            cmd0(move |c| c.normal3f(b2f(v[0]), b2f(v[1]), b2f(v[2])));
         }
     }
     fn glNormal3d(nx: f64, ny: f64, nz: f64) {
-        with_ctx(|c| c.normal3f(d2f(nx), d2f(ny), d2f(nz)));
+        cmd0(move |c| c.normal3f(d2f(nx), d2f(ny), d2f(nz)));
     }
     fn glNormal3dv(v: *const f64) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
-            with_ctx(|c| c.normal3f(d2f(v[0]), d2f(v[1]), d2f(v[2])));
+            cmd0(move |c| c.normal3f(d2f(v[0]), d2f(v[1]), d2f(v[2])));
         }
     }
     fn glNormal3f(nx: f32, ny: f32, nz: f32) {
-        with_ctx(|c| c.normal3f(f2f(nx), f2f(ny), f2f(nz)));
+        cmd0(move |c| c.normal3f(f2f(nx), f2f(ny), f2f(nz)));
     }
     fn glNormal3fv(v: *const f32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
-            with_ctx(|c| c.normal3f(f2f(v[0]), f2f(v[1]), f2f(v[2])));
+            cmd0(move |c| c.normal3f(f2f(v[0]), f2f(v[1]), f2f(v[2])));
         }
     }
     fn glNormal3i(nx: i32, ny: i32, nz: i32) {
-        with_ctx(|c| c.normal3f(i2f(nx), i2f(ny), i2f(nz)));
+        cmd0(move |c| c.normal3f(i2f(nx), i2f(ny), i2f(nz)));
     }
     fn glNormal3iv(v: *const i32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
-            with_ctx(|c| c.normal3f(i2f(v[0]), i2f(v[1]), i2f(v[2])));
+            cmd0(move |c| c.normal3f(i2f(v[0]), i2f(v[1]), i2f(v[2])));
         }
     }
     fn glNormal3s(nx: i16, ny: i16, nz: i16) {
-        with_ctx(|c| c.normal3f(s2f(nx), s2f(ny), s2f(nz)));
+        cmd0(move |c| c.normal3f(s2f(nx), s2f(ny), s2f(nz)));
     }
     fn glNormal3sv(v: *const i16) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
-            with_ctx(|c| c.normal3f(s2f(v[0]), s2f(v[1]), s2f(v[2])));
+            cmd0(move |c| c.normal3f(s2f(v[0]), s2f(v[1]), s2f(v[2])));
         }
     }
     fn glTexCoord1d(s: f64) {
-        with_ctx(|c| c.tex_coord4f(s as f32, 0.0, 0.0, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, 0.0, 0.0, 1.0));
     }
     fn glTexCoord1dv(v: *const f64) {
         // SAFETY: GL requires v to point at 1 values.
         if let Some(v) = unsafe { read_array::<f64, 1>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, 0.0, 0.0, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, 0.0, 0.0, 1.0));
         }
     }
     fn glTexCoord1f(s: f32) {
-        with_ctx(|c| c.tex_coord4f(s as f32, 0.0, 0.0, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, 0.0, 0.0, 1.0));
     }
     fn glTexCoord1fv(v: *const f32) {
         // SAFETY: GL requires v to point at 1 values.
         if let Some(v) = unsafe { read_array::<f32, 1>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, 0.0, 0.0, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, 0.0, 0.0, 1.0));
         }
     }
     fn glTexCoord1i(s: i32) {
-        with_ctx(|c| c.tex_coord4f(s as f32, 0.0, 0.0, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, 0.0, 0.0, 1.0));
     }
     fn glTexCoord1iv(v: *const i32) {
         // SAFETY: GL requires v to point at 1 values.
         if let Some(v) = unsafe { read_array::<i32, 1>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, 0.0, 0.0, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, 0.0, 0.0, 1.0));
         }
     }
     fn glTexCoord1s(s: i16) {
-        with_ctx(|c| c.tex_coord4f(s as f32, 0.0, 0.0, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, 0.0, 0.0, 1.0));
     }
     fn glTexCoord1sv(v: *const i16) {
         // SAFETY: GL requires v to point at 1 values.
         if let Some(v) = unsafe { read_array::<i16, 1>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, 0.0, 0.0, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, 0.0, 0.0, 1.0));
         }
     }
     fn glTexCoord2d(s: f64, t: f64) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, 0.0, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, 0.0, 1.0));
     }
     fn glTexCoord2dv(v: *const f64) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<f64, 2>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glTexCoord2f(s: f32, t: f32) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, 0.0, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, 0.0, 1.0));
     }
     fn glTexCoord2fv(v: *const f32) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<f32, 2>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glTexCoord2i(s: i32, t: i32) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, 0.0, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, 0.0, 1.0));
     }
     fn glTexCoord2iv(v: *const i32) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<i32, 2>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glTexCoord2s(s: i16, t: i16) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, 0.0, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, 0.0, 1.0));
     }
     fn glTexCoord2sv(v: *const i16) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<i16, 2>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glTexCoord3d(s: f64, t: f64, r: f64) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, r as f32, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, r as f32, 1.0));
     }
     fn glTexCoord3dv(v: *const f64) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glTexCoord3f(s: f32, t: f32, r: f32) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, r as f32, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, r as f32, 1.0));
     }
     fn glTexCoord3fv(v: *const f32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glTexCoord3i(s: i32, t: i32, r: i32) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, r as f32, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, r as f32, 1.0));
     }
     fn glTexCoord3iv(v: *const i32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glTexCoord3s(s: i16, t: i16, r: i16) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, r as f32, 1.0));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, r as f32, 1.0));
     }
     fn glTexCoord3sv(v: *const i16) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glTexCoord4d(s: f64, t: f64, r: f64, q: f64) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, r as f32, q as f32));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, r as f32, q as f32));
     }
     fn glTexCoord4dv(v: *const f64) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<f64, 4>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glTexCoord4f(s: f32, t: f32, r: f32, q: f32) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, r as f32, q as f32));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, r as f32, q as f32));
     }
     fn glTexCoord4fv(v: *const f32) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<f32, 4>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glTexCoord4i(s: i32, t: i32, r: i32, q: i32) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, r as f32, q as f32));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, r as f32, q as f32));
     }
     fn glTexCoord4iv(v: *const i32) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<i32, 4>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glTexCoord4s(s: i16, t: i16, r: i16, q: i16) {
-        with_ctx(|c| c.tex_coord4f(s as f32, t as f32, r as f32, q as f32));
+        cmd0(move |c| c.tex_coord4f(s as f32, t as f32, r as f32, q as f32));
     }
     fn glTexCoord4sv(v: *const i16) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<i16, 4>(v) } {
-            with_ctx(|c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd0(move |c| c.tex_coord4f(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glRectd(x1: f64, y1: f64, x2: f64, y2: f64) {
-        call(|c| c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
+        cmd(move |c| c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
     }
     fn glRectdv(v1: *const f64, v2: *const f64) {
         // SAFETY: GL requires v1 and v2 to point at 2 values each.
         let (a, b) = unsafe { (read_array::<f64, 2>(v1), read_array::<f64, 2>(v2)) };
         if let (Some(a), Some(b)) = (a, b) {
-            call(|c| c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32));
+            cmd(move |c| c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32));
         }
     }
     fn glRectf(x1: f32, y1: f32, x2: f32, y2: f32) {
-        call(|c| c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
+        cmd(move |c| c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
     }
     fn glRectfv(v1: *const f32, v2: *const f32) {
         // SAFETY: GL requires v1 and v2 to point at 2 values each.
         let (a, b) = unsafe { (read_array::<f32, 2>(v1), read_array::<f32, 2>(v2)) };
         if let (Some(a), Some(b)) = (a, b) {
-            call(|c| c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32));
+            cmd(move |c| c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32));
         }
     }
     fn glRecti(x1: i32, y1: i32, x2: i32, y2: i32) {
-        call(|c| c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
+        cmd(move |c| c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
     }
     fn glRectiv(v1: *const i32, v2: *const i32) {
         // SAFETY: GL requires v1 and v2 to point at 2 values each.
         let (a, b) = unsafe { (read_array::<i32, 2>(v1), read_array::<i32, 2>(v2)) };
         if let (Some(a), Some(b)) = (a, b) {
-            call(|c| c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32));
+            cmd(move |c| c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32));
         }
     }
     fn glRects(x1: i16, y1: i16, x2: i16, y2: i16) {
-        call(|c| c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
+        cmd(move |c| c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32));
     }
     fn glRectsv(v1: *const i16, v2: *const i16) {
         // SAFETY: GL requires v1 and v2 to point at 2 values each.
         let (a, b) = unsafe { (read_array::<i16, 2>(v1), read_array::<i16, 2>(v2)) };
         if let (Some(a), Some(b)) = (a, b) {
-            call(|c| c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32));
+            cmd(move |c| c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32));
         }
     }
     /// `glEdgeFlag`
     fn glEdgeFlag(flag: u8) {
-        with_ctx(|c| c.edge_flag(flag != 0));
+        cmd0(move |c| c.edge_flag(flag != 0));
     }
     /// `glEdgeFlagv`
     fn glEdgeFlagv(flag: *const u8) {
         // SAFETY: GL requires flag to point at one GLboolean.
         if let Some([f]) = unsafe { read_array::<u8, 1>(flag) } {
-            with_ctx(|c| c.edge_flag(f != 0));
+            cmd0(move |c| c.edge_flag(f != 0));
         }
     }
 
     fn glMatrixMode(mode: u32) {
-        call(|c| c.matrix_mode(mode));
+        cmd(move |c| c.matrix_mode(mode));
     }
     fn glLoadIdentity() {
-        call(|c| c.load_identity());
+        cmd(move |c| c.load_identity());
     }
     fn glLoadMatrixf(m: *const f32) {
         // SAFETY: GL requires m to point at 16 floats.
         if let Some(m) = unsafe { read_array::<f32, 16>(m) } {
-            call(|c| c.load_matrix(&m));
+            cmd(move |c| c.load_matrix(&m));
         }
     }
     fn glLoadMatrixd(m: *const f64) {
         // SAFETY: GL requires m to point at 16 doubles.
         if let Some(m) = unsafe { read_array::<f64, 16>(m) } {
-            call(|c| c.load_matrix(&m.map(|v| v as f32)));
+            cmd(move |c| c.load_matrix(&m.map(|v| v as f32)));
         }
     }
     fn glMultMatrixf(m: *const f32) {
         // SAFETY: GL requires m to point at 16 floats.
         if let Some(m) = unsafe { read_array::<f32, 16>(m) } {
-            call(|c| c.mult_matrix(&m));
+            cmd(move |c| c.mult_matrix(&m));
         }
     }
     fn glMultMatrixd(m: *const f64) {
         // SAFETY: GL requires m to point at 16 doubles.
         if let Some(m) = unsafe { read_array::<f64, 16>(m) } {
-            call(|c| c.mult_matrix_d(&glam::DMat4::from_cols_array(&m)));
+            cmd(move |c| c.mult_matrix_d(&glam::DMat4::from_cols_array(&m)));
         }
     }
     fn glTranslatef(x: f32, y: f32, z: f32) {
-        call(|c| c.translate(x, y, z));
+        cmd(move |c| c.translate(x, y, z));
     }
     fn glTranslated(x: f64, y: f64, z: f64) {
-        call(|c| c.translate(x as f32, y as f32, z as f32));
+        cmd(move |c| c.translate(x as f32, y as f32, z as f32));
     }
     fn glRotatef(angle: f32, x: f32, y: f32, z: f32) {
-        call(|c| c.rotate(angle, x, y, z));
+        cmd(move |c| c.rotate(angle, x, y, z));
     }
     fn glRotated(angle: f64, x: f64, y: f64, z: f64) {
-        call(|c| c.rotate(angle as f32, x as f32, y as f32, z as f32));
+        cmd(move |c| c.rotate(angle as f32, x as f32, y as f32, z as f32));
     }
     fn glScalef(x: f32, y: f32, z: f32) {
-        call(|c| c.scale(x, y, z));
+        cmd(move |c| c.scale(x, y, z));
     }
     fn glScaled(x: f64, y: f64, z: f64) {
-        call(|c| c.scale(x as f32, y as f32, z as f32));
+        cmd(move |c| c.scale(x as f32, y as f32, z as f32));
     }
     fn glFrustum(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
-        call(|c| c.frustum(l, r, b, t, n, f));
+        cmd(move |c| c.frustum(l, r, b, t, n, f));
     }
     fn glOrtho(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
-        call(|c| c.ortho(l, r, b, t, n, f));
+        cmd(move |c| c.ortho(l, r, b, t, n, f));
     }
     fn glPushMatrix() {
-        call(|c| c.push_matrix());
+        cmd(move |c| c.push_matrix());
     }
     fn glPopMatrix() {
-        call(|c| c.pop_matrix());
+        cmd(move |c| c.pop_matrix());
     }
     fn glViewport(x: i32, y: i32, width: i32, height: i32) {
-        call(|c| c.viewport(x, y, width, height));
+        cmd(move |c| c.viewport(x, y, width, height));
     }
     fn glDepthRange(near: f64, far: f64) {
-        call(|c| c.depth_range(near, far));
+        cmd(move |c| c.depth_range(near, far));
     }
 
     fn glClear(mask: u32) {
-        call(|c| c.clear(mask));
+        cmd(move |c| c.clear(mask));
     }
     fn glClearColor(r: f32, g: f32, b: f32, a: f32) {
-        call(|c| c.clear_color(r, g, b, a));
+        cmd(move |c| c.clear_color(r, g, b, a));
     }
     fn glClearDepth(depth: f64) {
-        call(|c| c.clear_depth(depth));
+        cmd(move |c| c.clear_depth(depth));
     }
     fn glEnable(cap: u32) {
-        call(|c| c.enable(cap));
+        cmd(move |c| c.enable(cap));
     }
     fn glDisable(cap: u32) {
-        call(|c| c.disable(cap));
+        cmd(move |c| c.disable(cap));
     }
     fn glIsEnabled(cap: u32) -> u8 {
         with_ctx(|c| {
@@ -682,60 +684,63 @@ entry! {
         })
     }
     fn glDepthFunc(func: u32) {
-        call(|c| c.depth_func(func));
+        cmd(move |c| c.depth_func(func));
     }
     fn glDepthMask(flag: u8) {
-        call(|c| c.depth_mask(flag != 0));
+        cmd(move |c| c.depth_mask(flag != 0));
     }
     fn glShadeModel(mode: u32) {
-        call(|c| c.shade_model(mode));
+        cmd(move |c| c.shade_model(mode));
     }
     fn glCullFace(mode: u32) {
-        call(|c| c.cull_face(mode));
+        cmd(move |c| c.cull_face(mode));
     }
     fn glFrontFace(mode: u32) {
-        call(|c| c.front_face(mode));
+        cmd(move |c| c.front_face(mode));
     }
     fn glColorMask(r: u8, g: u8, b: u8, a: u8) {
-        call(|c| c.color_mask(r != 0, g != 0, b != 0, a != 0));
+        cmd(move |c| c.color_mask(r != 0, g != 0, b != 0, a != 0));
     }
     fn glScissor(x: i32, y: i32, width: i32, height: i32) {
-        call(|c| c.scissor(x, y, width, height));
+        cmd(move |c| c.scissor(x, y, width, height));
     }
     fn glPointSize(size: f32) {
-        call(|c| c.point_size(size));
+        cmd(move |c| c.point_size(size));
     }
     fn glLineWidth(width: f32) {
-        call(|c| c.line_width(width));
+        cmd(move |c| c.line_width(width));
     }
     fn glHint(target: u32, mode: u32) {
-        call(|c| c.hint(target, mode));
+        cmd(move |c| c.hint(target, mode));
     }
     fn glDrawBuffer(mode: u32) {
-        call(|c| c.draw_buffer(mode));
+        cmd(move |c| c.draw_buffer(mode));
         super::glut::front_from_window();
     }
     fn glReadBuffer(mode: u32) {
-        call(|c| c.read_buffer(mode));
+        cmd(move |c| c.read_buffer(mode));
         super::glut::front_from_window();
     }
     fn glPolygonMode(face: u32, mode: u32) {
-        call(|c| c.polygon_mode(face, mode));
+        cmd(move |c| c.polygon_mode(face, mode));
     }
     fn glLineStipple(factor: i32, pattern: u16) {
-        call(|c| c.line_stipple(factor, pattern));
+        cmd(move |c| c.line_stipple(factor, pattern));
     }
     fn glPolygonStipple(mask: *const u8) {
-        call(|c| {
-            let n = c.polygon_stipple_size();
-            if mask.is_null() {
-                eprintln!("softgl: glPolygonStipple: NULL mask; ignored");
-                return Ok(());
-            }
-            // SAFETY: GL requires mask to hold the 32x32 bitmap the unpack parameters
-            // describe, which spans `n` bytes (not NULL: checked above).
-            c.polygon_stipple(unsafe { slice(mask, n) })
-        });
+        if mask.is_null() {
+            eprintln!("softgl: glPolygonStipple: NULL mask; ignored");
+            return;
+        }
+        // SAFETY: GL requires mask to hold the 32x32 bitmap the unpack parameters
+        // describe, the bytes `polygon_stipple_size` computes (not NULL: checked above).
+        unsafe {
+            cmd_client_data(
+                mask,
+                |c| Ok(c.polygon_stipple_size()),
+                |c, data| c.polygon_stipple(data.unwrap_or(&[])),
+            )
+        }
     }
     fn glGetPolygonStipple(mask: *mut u8) {
         call(|c| {
@@ -749,20 +754,20 @@ entry! {
         });
     }
     fn glPointParameterf(pname: u32, param: f32) {
-        call(|c| c.point_parameter(pname, &[param], false));
+        cmd(move |c| c.point_parameter(pname, &[param], false));
     }
     fn glPointParameteri(pname: u32, param: i32) {
-        call(|c| c.point_parameter(pname, &[param as f32], false));
+        cmd(move |c| c.point_parameter(pname, &[param as f32], false));
     }
     fn glPointParameterfv(pname: u32, params: *const f32) {
         let n = crate::context::point_parameter_count(pname);
         // SAFETY: GL requires params to hold as many values as pname takes (NULL: none).
-        let p = unsafe { slice(params, n) };
+        let p = unsafe { copy_params(params, n) };
         if params.is_null() && n > 0 {
             eprintln!("softgl: glPointParameterfv: NULL params; ignored");
             return;
         }
-        call(|c| c.point_parameter(pname, p, true));
+        cmd(move |c| c.point_parameter(pname, &p, true));
     }
     fn glPointParameteriv(pname: u32, params: *const i32) {
         let n = crate::context::point_parameter_count(pname);
@@ -772,13 +777,13 @@ entry! {
             eprintln!("softgl: glPointParameteriv: NULL params; ignored");
             return;
         }
-        call(|c| c.point_parameter(pname, &p, true));
+        cmd(move |c| c.point_parameter(pname, &p, true));
     }
     fn glClipPlane(plane: u32, equation: *const f64) {
         // SAFETY: GL requires equation to point at four doubles (read unaligned; NULL:
         // nothing to read, the call is ignored).
         match unsafe { read_array::<f64, 4>(equation) } {
-            Some(eq) => call(|c| c.clip_plane(plane, eq)),
+            Some(eq) => cmd(move |c| c.clip_plane(plane, eq)),
             None => eprintln!("softgl: glClipPlane: NULL equation; ignored"),
         }
     }
@@ -791,120 +796,120 @@ entry! {
         });
     }
     fn glFogf(pname: u32, param: f32) {
-        call(|c| c.fog(pname, &[param]));
+        cmd(move |c| c.fog(pname, &[param]));
     }
     fn glFogi(pname: u32, param: i32) {
-        call(|c| c.fog(pname, &[param as f32]));
+        cmd(move |c| c.fog(pname, &[param as f32]));
     }
     fn glFogfv(pname: u32, params: *const f32) {
         let n = fog_param_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
-        let p = unsafe { slice(params, n) };
-        call(|c| c.fog(pname, p));
+        let p = unsafe { copy_params(params, n) };
+        cmd(move |c| c.fog(pname, &p));
     }
     fn glFogiv(pname: u32, params: *const i32) {
         let n = fog_param_count(pname).unwrap_or(0);
         // The fog color maps integers onto [-1, 1] (table 2.9); the rest convert.
         // SAFETY: GL requires params to hold as many values as pname takes.
         let p = int_params(pname, unsafe { slice(params, n) });
-        call(|c| c.fog(pname, &p));
+        cmd(move |c| c.fog(pname, &p));
     }
     fn glFogCoordf(coord: f32) {
-        with_ctx(|c| c.fog_coord(coord));
+        cmd0(move |c| c.fog_coord(coord));
     }
     fn glFogCoordfv(coord: *const f32) {
         // SAFETY: GL requires coord to point at one float (NULL: nothing to read).
         if let Some([v]) = unsafe { read_array::<f32, 1>(coord) } {
-            with_ctx(|c| c.fog_coord(v));
+            cmd0(move |c| c.fog_coord(v));
         }
     }
     fn glFogCoordd(coord: f64) {
-        with_ctx(|c| c.fog_coord(coord as f32));
+        cmd0(move |c| c.fog_coord(coord as f32));
     }
     fn glFogCoorddv(coord: *const f64) {
         // SAFETY: GL requires coord to point at one double (NULL: nothing to read).
         if let Some([v]) = unsafe { read_array::<f64, 1>(coord) } {
-            with_ctx(|c| c.fog_coord(v as f32));
+            cmd0(move |c| c.fog_coord(v as f32));
         }
     }
     fn glAlphaFunc(func: u32, reference: f32) {
-        call(|c| c.alpha_func(func, reference));
+        cmd(move |c| c.alpha_func(func, reference));
     }
     fn glBlendFunc(sfactor: u32, dfactor: u32) {
-        call(|c| c.blend_func(sfactor, dfactor));
+        cmd(move |c| c.blend_func(sfactor, dfactor));
     }
     fn glBlendFuncSeparate(src_rgb: u32, dst_rgb: u32, src_alpha: u32, dst_alpha: u32) {
-        call(|c| c.blend_func_separate(src_rgb, dst_rgb, src_alpha, dst_alpha));
+        cmd(move |c| c.blend_func_separate(src_rgb, dst_rgb, src_alpha, dst_alpha));
     }
     fn glBlendEquation(mode: u32) {
-        call(|c| c.blend_equation(mode));
+        cmd(move |c| c.blend_equation(mode));
     }
     fn glBlendColor(red: f32, green: f32, blue: f32, alpha: f32) {
-        call(|c| c.blend_color(red, green, blue, alpha));
+        cmd(move |c| c.blend_color(red, green, blue, alpha));
     }
     fn glLogicOp(opcode: u32) {
-        call(|c| c.logic_op(opcode));
+        cmd(move |c| c.logic_op(opcode));
     }
     fn glPolygonOffset(factor: f32, units: f32) {
-        call(|c| c.polygon_offset(factor, units));
+        cmd(move |c| c.polygon_offset(factor, units));
     }
 
     fn glLightf(light: u32, pname: u32, param: f32) {
-        call(|c| c.light_f(light, pname, param));
+        cmd(move |c| c.light_f(light, pname, param));
     }
     fn glLighti(light: u32, pname: u32, param: i32) {
-        call(|c| c.light_f(light, pname, param as f32));
+        cmd(move |c| c.light_f(light, pname, param as f32));
     }
     fn glLightfv(light: u32, pname: u32, params: *const f32) {
         let n = light_param_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
-        let p = unsafe { slice(params, n) };
-        call(|c| c.light(light, pname, p));
+        let p = unsafe { copy_params(params, n) };
+        cmd(move |c| c.light(light, pname, &p));
     }
     fn glLightiv(light: u32, pname: u32, params: *const i32) {
         let n = light_param_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
         let p = int_params(pname, unsafe { slice(params, n) });
-        call(|c| c.light(light, pname, &p));
+        cmd(move |c| c.light(light, pname, &p));
     }
     fn glLightModelf(pname: u32, param: f32) {
-        call(|c| c.light_model_f(pname, param));
+        cmd(move |c| c.light_model_f(pname, param));
     }
     fn glLightModeli(pname: u32, param: i32) {
-        call(|c| c.light_model_f(pname, param as f32));
+        cmd(move |c| c.light_model_f(pname, param as f32));
     }
     fn glLightModelfv(pname: u32, params: *const f32) {
         let n = light_model_param_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
-        let p = unsafe { slice(params, n) };
-        call(|c| c.light_model(pname, p));
+        let p = unsafe { copy_params(params, n) };
+        cmd(move |c| c.light_model(pname, &p));
     }
     fn glLightModeliv(pname: u32, params: *const i32) {
         let n = light_model_param_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
         let p = int_params(pname, unsafe { slice(params, n) });
-        call(|c| c.light_model(pname, &p));
+        cmd(move |c| c.light_model(pname, &p));
     }
     fn glMaterialf(face: u32, pname: u32, param: f32) {
-        call(|c| c.material_f(face, pname, param));
+        cmd(move |c| c.material_f(face, pname, param));
     }
     fn glMateriali(face: u32, pname: u32, param: i32) {
-        call(|c| c.material_f(face, pname, param as f32));
+        cmd(move |c| c.material_f(face, pname, param as f32));
     }
     fn glMaterialfv(face: u32, pname: u32, params: *const f32) {
         let n = material_param_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
-        let p = unsafe { slice(params, n) };
-        call(|c| c.material(face, pname, p));
+        let p = unsafe { copy_params(params, n) };
+        cmd(move |c| c.material(face, pname, &p));
     }
     fn glMaterialiv(face: u32, pname: u32, params: *const i32) {
         let n = material_param_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
         let p = int_params(pname, unsafe { slice(params, n) });
-        call(|c| c.material(face, pname, &p));
+        cmd(move |c| c.material(face, pname, &p));
     }
     fn glColorMaterial(face: u32, mode: u32) {
-        call(|c| c.color_material(face, mode));
+        cmd(move |c| c.color_material(face, mode));
     }
     fn glGetLightfv(light: u32, pname: u32, params: *mut f32) {
         with_ctx(|c| {

@@ -4,32 +4,32 @@
 //! `gl.rs`, each converts its C arguments and calls one [`crate::Context`] method,
 //! recording any error in GL's sticky flag.
 
-use super::{call, entry, slice, slice_mut, with_ctx};
+use super::{call, cmd, entry, slice, slice_mut, with_ctx};
 use crate::error::GlError;
 
 entry! {
     fn glStencilFunc(func: u32, reference: i32, mask: u32) {
-        call(|c| c.stencil_func(func, reference, mask));
+        cmd(move |c| c.stencil_func(func, reference, mask));
     }
     fn glStencilOp(fail: u32, zfail: u32, zpass: u32) {
-        call(|c| c.stencil_op(fail, zfail, zpass));
+        cmd(move |c| c.stencil_op(fail, zfail, zpass));
     }
     fn glStencilMask(mask: u32) {
-        call(|c| c.stencil_mask(mask));
+        cmd(move |c| c.stencil_mask(mask));
     }
     fn glClearStencil(s: i32) {
-        call(|c| c.clear_stencil(s));
+        cmd(move |c| c.clear_stencil(s));
     }
     /// `glIndexMask`: color-index writes; softgl has only RGBA mode, where it changes
     /// nothing (between glBegin and glEnd: GL_INVALID_OPERATION).
     fn glIndexMask(mask: u32) {
-        call(|c| c.index_mask(mask));
+        cmd(move |c| c.index_mask(mask));
     }
     fn glAccum(op: u32, value: f32) {
-        call(|c| c.accum(op, value));
+        cmd(move |c| c.accum(op, value));
     }
     fn glClearAccum(red: f32, green: f32, blue: f32, alpha: f32) {
-        call(|c| c.clear_accum(red, green, blue, alpha));
+        cmd(move |c| c.clear_accum(red, green, blue, alpha));
     }
     fn glGenQueries(n: i32, ids: *mut u32) {
         call(|c| {
@@ -64,10 +64,10 @@ entry! {
         })
     }
     fn glBeginQuery(target: u32, id: u32) {
-        call(|c| c.begin_query(target, id));
+        cmd(move |c| c.begin_query(target, id));
     }
     fn glEndQuery(target: u32) {
-        call(|c| c.end_query(target));
+        cmd(move |c| c.end_query(target));
     }
     fn glGetQueryiv(target: u32, pname: u32, params: *mut i32) {
         call(|c| {

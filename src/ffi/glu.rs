@@ -1,6 +1,6 @@
 //! GLU entry points over [`crate::glu`].
 
-use super::{call, entry, read_array, slice, slice_mut, with_ctx};
+use super::{cmd, entry, read_array, slice, slice_mut, with_ctx};
 use crate::glu;
 use crate::glu::mipmap;
 use crate::state::PixelStore;
@@ -61,13 +61,13 @@ fn write(p: *mut f64, v: f64) {
 
 entry! {
     fn gluPerspective(fovy: f64, aspect: f64, near: f64, far: f64) {
-        call(|c| glu::perspective(c, fovy, aspect, near, far));
+        cmd(move |c| glu::perspective(c, fovy, aspect, near, far));
     }
     fn gluLookAt(ex: f64, ey: f64, ez: f64, cx: f64, cy: f64, cz: f64, ux: f64, uy: f64, uz: f64) {
-        call(|c| glu::look_at(c, ex, ey, ez, cx, cy, cz, ux, uy, uz));
+        cmd(move |c| glu::look_at(c, ex, ey, ez, cx, cy, cz, ux, uy, uz));
     }
     fn gluOrtho2D(left: f64, right: f64, bottom: f64, top: f64) {
-        call(|c| glu::ortho_2d(c, left, right, bottom, top));
+        cmd(move |c| glu::ortho_2d(c, left, right, bottom, top));
     }
     fn gluErrorString(code: u32) -> *const u8 {
         c_string(glu::error_string(code))

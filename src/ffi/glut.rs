@@ -6,7 +6,7 @@ use std::cell::RefCell;
 use std::collections::HashMap;
 use std::ffi::{CStr, c_char, c_int, c_uchar, c_uint};
 
-use super::{call, entry, swap_current, with_ctx};
+use super::{call, cmd, entry, swap_current, with_ctx};
 use crate::glut::{self, Action, Capture, FrameEnd, Glut, OnClose, WindowCallbacks, shapes};
 
 type DisplayFn = extern "C" fn();
@@ -499,10 +499,10 @@ fn draw(kind: u8, args: [u64; 4], make: impl FnOnce() -> Vec<shapes::Batch>) {
     let batches = match cached {
         Some(b) => b,
         None => {
-            let b = std::rc::Rc::new(make());
+            let b = std::sync::Arc::new(make());
             let vertices: usize = b.iter().map(|x| x.vertices.len()).sum();
             if vertices > SHAPE_CACHE_VERTICES {
-                call(|c| glut::draw_batches(c, &b));
+                cmd(move |c| glut::draw_batches(c, &b));
                 return;
             }
             SHAPES.with(|c| {
@@ -515,7 +515,8 @@ fn draw(kind: u8, args: [u64; 4], make: impl FnOnce() -> Vec<shapes::Batch>) {
             b
         }
     };
-    call(|c| glut::draw_batches(c, &batches));
+    // One command: in a display list, the shape is drawn again at each glCallList.
+    cmd(move |c| glut::draw_batches(c, &batches));
 }
 
 /// Shapes kept by [`draw`].
@@ -524,7 +525,7 @@ const SHAPE_CACHE: usize = 8;
 const SHAPE_CACHE_VERTICES: usize = 1 << 16;
 
 thread_local! {
-    static SHAPES: RefCell<Vec<(ShapeKey, std::rc::Rc<Vec<shapes::Batch>>)>> = const { RefCell::new(Vec::new()) };
+    static SHAPES: RefCell<Vec<(ShapeKey, std::sync::Arc<Vec<shapes::Batch>>)>> = const { RefCell::new(Vec::new()) };
 }
 
 /// The window system for glutInit: none with `SOFTGL_HEADLESS` set (to anything but 0)

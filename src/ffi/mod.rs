@@ -13,6 +13,7 @@
 
 pub mod gl;
 pub mod gl_fragment;
+pub mod gl_lists;
 pub mod gl_pixels;
 pub mod glu;
 pub mod glut;
@@ -106,6 +107,59 @@ pub fn call(f: impl FnOnce(&mut Context) -> GlResult) {
     })
 }
 
+/// Runs a GL command on the current context, or compiles it into the display list being
+/// made (see [`Context::command`]), recording any error. The closure owns its arguments:
+/// it may run again at every glCallList.
+pub fn cmd(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
+    with_ctx(|ctx| {
+        let r = ctx.command(f);
+        ctx.record(r);
+    })
+}
+
+/// [`cmd`] for a command that generates no error.
+pub fn cmd0(f: impl Fn(&mut Context) + Send + Sync + 'static) {
+    with_ctx(|ctx| {
+        let r = ctx.command(move |c| {
+            f(c);
+            Ok(())
+        });
+        ctx.record(r);
+    })
+}
+
+/// A command reading `size` bytes of client memory at `data` (an image or bitmap laid
+/// out by the unpack pixel store modes; `size` computes its extent from them, and its
+/// error is the command's): run at once reading the memory in place or, while a display
+/// list is compiled, with a copy made now and replayed under the unpack modes of now
+/// (GL 1.5 section 5.4). `f` gets None for a null `data`.
+///
+/// # Safety
+/// `data` must be null or point at the `size` bytes `size` computes.
+pub unsafe fn cmd_client_data(
+    data: *const u8,
+    size: impl FnOnce(&Context) -> GlResult<usize>,
+    f: impl Fn(&mut Context, Option<&[u8]>) -> GlResult + Send + Sync + 'static,
+) {
+    with_ctx(|c| {
+        let r = match size(c) {
+            Err(e) => c.command(move |_| Err(e)),
+            Ok(n) => {
+                // SAFETY: the caller guarantees `n` readable bytes at `data` (or null).
+                let bytes = (!data.is_null()).then(|| unsafe { slice(data, n) });
+                if c.compiling_list() {
+                    let owned: Option<std::sync::Arc<[u8]>> = bytes.map(Into::into);
+                    let store = *c.unpack_store();
+                    c.command(move |c| c.with_unpack(store, |c| f(c, owned.as_deref())))
+                } else {
+                    f(c, bytes)
+                }
+            }
+        };
+        c.record(r);
+    })
+}
+
 /// Replaces the current context, returning the previous one.
 pub fn swap_current(ctx: Option<Context>) -> Option<Context> {
     CURRENT.with(|c| std::mem::replace(&mut *c.borrow_mut(), ctx))
@@ -135,6 +189,40 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> &'a [T] {
     }
     // SAFETY: the caller guarantees n valid, aligned values at p for the borrow.
     unsafe { std::slice::from_raw_parts(p, n) }
+}
+
+/// Up to [`Params::MAX`] values copied from a C array: a parameter vector owned by the
+/// command it belongs to, which a display list may keep (no allocation).
+#[derive(Clone, Copy, Debug)]
+pub struct Params<T: Copy + Default> {
+    v: [T; Params::<f32>::MAX],
+    n: usize,
+}
+
+impl<T: Copy + Default> Params<T> {
+    /// The most values a parameter vector (glLight, glMaterial, glFog, glTexEnv, ...)
+    /// takes.
+    pub const MAX: usize = 16;
+}
+
+impl<T: Copy + Default> std::ops::Deref for Params<T> {
+    type Target = [T];
+    fn deref(&self) -> &[T] {
+        &self.v[..self.n]
+    }
+}
+
+/// Copies `n` (at most [`Params::MAX`]) values of a C array (none for null).
+///
+/// # Safety
+/// As [`slice`].
+pub unsafe fn copy_params<T: Copy + Default>(p: *const T, n: usize) -> Params<T> {
+    let n = n.min(Params::<T>::MAX);
+    // SAFETY: the caller guarantees n valid, aligned values at p (or null).
+    let s = unsafe { slice(p, n) };
+    let mut v = [T::default(); Params::<f32>::MAX];
+    v[..s.len()].copy_from_slice(s);
+    Params { v, n: s.len() }
 }
 
 /// Borrows `n` values of a C array mutably (None for null).

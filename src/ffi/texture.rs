@@ -8,7 +8,9 @@
 use std::ffi::c_void;
 
 use super::gl::{b2f, f2i_color, i2f, s2f, ub2f, ui2f, us2f, write_out};
-use super::{call, entry, read_array, slice, slice_mut, with_ctx};
+use super::{
+    call, cmd, cmd_client_data, cmd0, copy_params, entry, read_array, slice, slice_mut, with_ctx,
+};
 use crate::context::{GetValue, is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
 
 /// Integer texture parameters as floats: colors mapped to [0, 1], the rest converted.
@@ -57,7 +59,7 @@ entry! {
         call(|c| c.delete_textures(names));
     }
     fn glBindTexture(target: u32, texture: u32) {
-        call(|c| c.bind_texture(target, texture));
+        cmd(move |c| c.bind_texture(target, texture));
     }
     fn glIsTexture(texture: u32) -> u8 {
         with_ctx(|c| {
@@ -67,11 +69,12 @@ entry! {
     }
     fn glPrioritizeTextures(n: i32, textures: *const u32, priorities: *const f32) {
         if n < 0 {
-            return call(|_| Err(crate::error::GlError::InvalidValue));
+            return cmd(|_| Err(crate::error::GlError::InvalidValue));
         }
         // SAFETY: GL requires both arrays to hold n values.
         let (names, p) = unsafe { (slice(textures, n as usize), slice(priorities, n as usize)) };
-        call(|c| c.prioritize_textures(names, p));
+        let (names, p) = (names.to_vec(), p.to_vec());
+        cmd(move |c| c.prioritize_textures(&names, &p));
     }
     fn glAreTexturesResident(n: i32, textures: *const u32, residences: *mut u8) -> u8 {
         if n < 0 {
@@ -89,29 +92,29 @@ entry! {
     }
     fn glTexParameterf(target: u32, pname: u32, param: f32) {
         if tex_parameter_count(pname) == Some(1) {
-            call(|c| c.tex_parameter(target, pname, &[param]));
+            cmd(move |c| c.tex_parameter(target, pname, &[param]));
         } else {
-            call(|_| Err(crate::error::GlError::InvalidEnum));
+            cmd(|_| Err(crate::error::GlError::InvalidEnum));
         }
     }
     fn glTexParameteri(target: u32, pname: u32, param: i32) {
         if tex_parameter_count(pname) == Some(1) {
-            call(|c| c.tex_parameter(target, pname, &[param as f32]));
+            cmd(move |c| c.tex_parameter(target, pname, &[param as f32]));
         } else {
-            call(|_| Err(crate::error::GlError::InvalidEnum));
+            cmd(|_| Err(crate::error::GlError::InvalidEnum));
         }
     }
     fn glTexParameterfv(target: u32, pname: u32, params: *const f32) {
         let n = tex_parameter_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
-        let p = unsafe { slice(params, n) };
-        call(|c| c.tex_parameter(target, pname, p));
+        let p = unsafe { copy_params(params, n) };
+        cmd(move |c| c.tex_parameter(target, pname, &p));
     }
     fn glTexParameteriv(target: u32, pname: u32, params: *const i32) {
         let n = tex_parameter_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
         let p = int_params(pname, unsafe { slice(params, n) });
-        call(|c| c.tex_parameter(target, pname, &p));
+        cmd(move |c| c.tex_parameter(target, pname, &p));
     }
     fn glGetTexParameterfv(target: u32, pname: u32, params: *mut f32) {
         with_ctx(|c| {
@@ -131,29 +134,29 @@ entry! {
     }
     fn glTexEnvf(target: u32, pname: u32, param: f32) {
         if tex_env_count(pname) == Some(1) {
-            call(|c| c.tex_env_param(target, pname, &[param]));
+            cmd(move |c| c.tex_env_param(target, pname, &[param]));
         } else {
-            call(|_| Err(crate::error::GlError::InvalidEnum));
+            cmd(|_| Err(crate::error::GlError::InvalidEnum));
         }
     }
     fn glTexEnvi(target: u32, pname: u32, param: i32) {
         if tex_env_count(pname) == Some(1) {
-            call(|c| c.tex_env_param(target, pname, &[param as f32]));
+            cmd(move |c| c.tex_env_param(target, pname, &[param as f32]));
         } else {
-            call(|_| Err(crate::error::GlError::InvalidEnum));
+            cmd(|_| Err(crate::error::GlError::InvalidEnum));
         }
     }
     fn glTexEnvfv(target: u32, pname: u32, params: *const f32) {
         let n = tex_env_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
-        let p = unsafe { slice(params, n) };
-        call(|c| c.tex_env_param(target, pname, p));
+        let p = unsafe { copy_params(params, n) };
+        cmd(move |c| c.tex_env_param(target, pname, &p));
     }
     fn glTexEnviv(target: u32, pname: u32, params: *const i32) {
         let n = tex_env_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
         let p = int_params(pname, unsafe { slice(params, n) });
-        call(|c| c.tex_env_param(target, pname, &p));
+        cmd(move |c| c.tex_env_param(target, pname, &p));
     }
     fn glGetTexEnvfv(target: u32, pname: u32, params: *mut f32) {
         with_ctx(|c| {
@@ -173,42 +176,42 @@ entry! {
     }
     fn glTexGeni(coord: u32, pname: u32, param: i32) {
         if tex_gen_count(pname) == Some(1) {
-            call(|c| c.tex_gen(coord, pname, &[param as f64]));
+            cmd(move |c| c.tex_gen(coord, pname, &[param as f64]));
         } else {
-            call(|_| Err(crate::error::GlError::InvalidEnum));
+            cmd(|_| Err(crate::error::GlError::InvalidEnum));
         }
     }
     fn glTexGenf(coord: u32, pname: u32, param: f32) {
         if tex_gen_count(pname) == Some(1) {
-            call(|c| c.tex_gen(coord, pname, &[param as f64]));
+            cmd(move |c| c.tex_gen(coord, pname, &[param as f64]));
         } else {
-            call(|_| Err(crate::error::GlError::InvalidEnum));
+            cmd(|_| Err(crate::error::GlError::InvalidEnum));
         }
     }
     fn glTexGend(coord: u32, pname: u32, param: f64) {
         if tex_gen_count(pname) == Some(1) {
-            call(|c| c.tex_gen(coord, pname, &[param]));
+            cmd(move |c| c.tex_gen(coord, pname, &[param]));
         } else {
-            call(|_| Err(crate::error::GlError::InvalidEnum));
+            cmd(|_| Err(crate::error::GlError::InvalidEnum));
         }
     }
     fn glTexGeniv(coord: u32, pname: u32, params: *const i32) {
         let n = tex_gen_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
         let p: Vec<f64> = unsafe { slice(params, n) }.iter().map(|&v| v as f64).collect();
-        call(|c| c.tex_gen(coord, pname, &p));
+        cmd(move |c| c.tex_gen(coord, pname, &p));
     }
     fn glTexGenfv(coord: u32, pname: u32, params: *const f32) {
         let n = tex_gen_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
         let p: Vec<f64> = unsafe { slice(params, n) }.iter().map(|&v| v as f64).collect();
-        call(|c| c.tex_gen(coord, pname, &p));
+        cmd(move |c| c.tex_gen(coord, pname, &p));
     }
     fn glTexGendv(coord: u32, pname: u32, params: *const f64) {
         let n = tex_gen_count(pname).unwrap_or(0);
         // SAFETY: GL requires params to hold as many values as pname takes.
-        let p = unsafe { slice(params, n) };
-        call(|c| c.tex_gen(coord, pname, p));
+        let p = unsafe { copy_params(params, n) };
+        cmd(move |c| c.tex_gen(coord, pname, &p));
     }
     fn glGetTexGeniv(coord: u32, pname: u32, params: *mut i32) {
         with_ctx(|c| {
@@ -235,7 +238,7 @@ entry! {
         });
     }
     fn glActiveTexture(texture: u32) {
-        call(|c| c.active_texture(texture));
+        cmd(move |c| c.active_texture(texture));
     }
     fn glActiveTextureARB(texture: u32) {
         glActiveTexture(texture);
@@ -247,147 +250,147 @@ entry! {
         glClientActiveTexture(texture);
     }
     fn glMultiTexCoord1s(target: u32, s: i16) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
     }
     fn glMultiTexCoord1sv(target: u32, v: *const i16) {
         // SAFETY: GL requires v to point at 1 values.
         if let Some(v) = unsafe { read_array::<i16, 1>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
         }
     }
     fn glMultiTexCoord1i(target: u32, s: i32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
     }
     fn glMultiTexCoord1iv(target: u32, v: *const i32) {
         // SAFETY: GL requires v to point at 1 values.
         if let Some(v) = unsafe { read_array::<i32, 1>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
         }
     }
     fn glMultiTexCoord1f(target: u32, s: f32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
     }
     fn glMultiTexCoord1fv(target: u32, v: *const f32) {
         // SAFETY: GL requires v to point at 1 values.
         if let Some(v) = unsafe { read_array::<f32, 1>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
         }
     }
     fn glMultiTexCoord1d(target: u32, s: f64) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, 0.0, 0.0, 1.0));
     }
     fn glMultiTexCoord1dv(target: u32, v: *const f64) {
         // SAFETY: GL requires v to point at 1 values.
         if let Some(v) = unsafe { read_array::<f64, 1>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, 0.0, 0.0, 1.0));
         }
     }
     fn glMultiTexCoord2s(target: u32, s: i16, t: i16) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
     }
     fn glMultiTexCoord2sv(target: u32, v: *const i16) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<i16, 2>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glMultiTexCoord2i(target: u32, s: i32, t: i32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
     }
     fn glMultiTexCoord2iv(target: u32, v: *const i32) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<i32, 2>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glMultiTexCoord2f(target: u32, s: f32, t: f32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
     }
     fn glMultiTexCoord2fv(target: u32, v: *const f32) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<f32, 2>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glMultiTexCoord2d(target: u32, s: f64, t: f64) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, 0.0, 1.0));
     }
     fn glMultiTexCoord2dv(target: u32, v: *const f64) {
         // SAFETY: GL requires v to point at 2 values.
         if let Some(v) = unsafe { read_array::<f64, 2>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, 0.0, 1.0));
         }
     }
     fn glMultiTexCoord3s(target: u32, s: i16, t: i16, r: i16) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
     }
     fn glMultiTexCoord3sv(target: u32, v: *const i16) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glMultiTexCoord3i(target: u32, s: i32, t: i32, r: i32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
     }
     fn glMultiTexCoord3iv(target: u32, v: *const i32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glMultiTexCoord3f(target: u32, s: f32, t: f32, r: f32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
     }
     fn glMultiTexCoord3fv(target: u32, v: *const f32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glMultiTexCoord3d(target: u32, s: f64, t: f64, r: f64) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, 1.0));
     }
     fn glMultiTexCoord3dv(target: u32, v: *const f64) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, 1.0));
         }
     }
     fn glMultiTexCoord4s(target: u32, s: i16, t: i16, r: i16, q: i16) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
     }
     fn glMultiTexCoord4sv(target: u32, v: *const i16) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<i16, 4>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glMultiTexCoord4i(target: u32, s: i32, t: i32, r: i32, q: i32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
     }
     fn glMultiTexCoord4iv(target: u32, v: *const i32) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<i32, 4>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glMultiTexCoord4f(target: u32, s: f32, t: f32, r: f32, q: f32) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
     }
     fn glMultiTexCoord4fv(target: u32, v: *const f32) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<f32, 4>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glMultiTexCoord4d(target: u32, s: f64, t: f64, r: f64, q: f64) {
-        call(|c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
+        cmd(move |c| c.multi_tex_coord4f(target, s as f32, t as f32, r as f32, q as f32));
     }
     fn glMultiTexCoord4dv(target: u32, v: *const f64) {
         // SAFETY: GL requires v to point at 4 values.
         if let Some(v) = unsafe { read_array::<f64, 4>(v) } {
-            call(|c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
+            cmd(move |c| c.multi_tex_coord4f(target, v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32));
         }
     }
     fn glMultiTexCoord1sARB(target: u32, s: i16) {
@@ -487,75 +490,75 @@ entry! {
         glMultiTexCoord4dv(target, v);
     }
     fn glSecondaryColor3b(r: i8, g: i8, b: i8) {
-        with_ctx(|c| c.secondary_color3f(b2f(r), b2f(g), b2f(b)));
+        cmd0(move |c| c.secondary_color3f(b2f(r), b2f(g), b2f(b)));
     }
     fn glSecondaryColor3bv(v: *const i8) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i8, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(b2f(v[0]), b2f(v[1]), b2f(v[2])));
+            cmd0(move |c| c.secondary_color3f(b2f(v[0]), b2f(v[1]), b2f(v[2])));
         }
     }
     fn glSecondaryColor3s(r: i16, g: i16, b: i16) {
-        with_ctx(|c| c.secondary_color3f(s2f(r), s2f(g), s2f(b)));
+        cmd0(move |c| c.secondary_color3f(s2f(r), s2f(g), s2f(b)));
     }
     fn glSecondaryColor3sv(v: *const i16) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i16, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(s2f(v[0]), s2f(v[1]), s2f(v[2])));
+            cmd0(move |c| c.secondary_color3f(s2f(v[0]), s2f(v[1]), s2f(v[2])));
         }
     }
     fn glSecondaryColor3i(r: i32, g: i32, b: i32) {
-        with_ctx(|c| c.secondary_color3f(i2f(r), i2f(g), i2f(b)));
+        cmd0(move |c| c.secondary_color3f(i2f(r), i2f(g), i2f(b)));
     }
     fn glSecondaryColor3iv(v: *const i32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<i32, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(i2f(v[0]), i2f(v[1]), i2f(v[2])));
+            cmd0(move |c| c.secondary_color3f(i2f(v[0]), i2f(v[1]), i2f(v[2])));
         }
     }
     fn glSecondaryColor3f(r: f32, g: f32, b: f32) {
-        with_ctx(|c| c.secondary_color3f(r, g, b));
+        cmd0(move |c| c.secondary_color3f(r, g, b));
     }
     fn glSecondaryColor3fv(v: *const f32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f32, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(v[0], v[1], v[2]));
+            cmd0(move |c| c.secondary_color3f(v[0], v[1], v[2]));
         }
     }
     fn glSecondaryColor3d(r: f64, g: f64, b: f64) {
-        with_ctx(|c| c.secondary_color3f(r as f32, g as f32, b as f32));
+        cmd0(move |c| c.secondary_color3f(r as f32, g as f32, b as f32));
     }
     fn glSecondaryColor3dv(v: *const f64) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<f64, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(v[0] as f32, v[1] as f32, v[2] as f32));
+            cmd0(move |c| c.secondary_color3f(v[0] as f32, v[1] as f32, v[2] as f32));
         }
     }
     fn glSecondaryColor3ub(r: u8, g: u8, b: u8) {
-        with_ctx(|c| c.secondary_color3f(ub2f(r), ub2f(g), ub2f(b)));
+        cmd0(move |c| c.secondary_color3f(ub2f(r), ub2f(g), ub2f(b)));
     }
     fn glSecondaryColor3ubv(v: *const u8) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<u8, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(ub2f(v[0]), ub2f(v[1]), ub2f(v[2])));
+            cmd0(move |c| c.secondary_color3f(ub2f(v[0]), ub2f(v[1]), ub2f(v[2])));
         }
     }
     fn glSecondaryColor3us(r: u16, g: u16, b: u16) {
-        with_ctx(|c| c.secondary_color3f(us2f(r), us2f(g), us2f(b)));
+        cmd0(move |c| c.secondary_color3f(us2f(r), us2f(g), us2f(b)));
     }
     fn glSecondaryColor3usv(v: *const u16) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<u16, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(us2f(v[0]), us2f(v[1]), us2f(v[2])));
+            cmd0(move |c| c.secondary_color3f(us2f(v[0]), us2f(v[1]), us2f(v[2])));
         }
     }
     fn glSecondaryColor3ui(r: u32, g: u32, b: u32) {
-        with_ctx(|c| c.secondary_color3f(ui2f(r), ui2f(g), ui2f(b)));
+        cmd0(move |c| c.secondary_color3f(ui2f(r), ui2f(g), ui2f(b)));
     }
     fn glSecondaryColor3uiv(v: *const u32) {
         // SAFETY: GL requires v to point at 3 values.
         if let Some(v) = unsafe { read_array::<u32, 3>(v) } {
-            with_ctx(|c| c.secondary_color3f(ui2f(v[0]), ui2f(v[1]), ui2f(v[2])));
+            cmd0(move |c| c.secondary_color3f(ui2f(v[0]), ui2f(v[1]), ui2f(v[2])));
         }
     }
     fn glTexImage1D(
@@ -649,7 +652,7 @@ entry! {
         width: i32,
         border: i32,
     ) {
-        call(|c| c.copy_tex_image(1, target, level, internalformat, x, y, width, 1, border));
+        cmd(move |c| c.copy_tex_image(1, target, level, internalformat, x, y, width, 1, border));
     }
     fn glCopyTexImage2D(
         target: u32,
@@ -661,10 +664,10 @@ entry! {
         height: i32,
         border: i32,
     ) {
-        call(|c| c.copy_tex_image(2, target, level, internalformat, x, y, width, height, border));
+        cmd(move |c| c.copy_tex_image(2, target, level, internalformat, x, y, width, height, border));
     }
     fn glCopyTexSubImage1D(target: u32, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
-        call(|c| c.copy_tex_sub_image(1, target, level, [xoffset, 0, 0], x, y, width, 1));
+        cmd(move |c| c.copy_tex_sub_image(1, target, level, [xoffset, 0, 0], x, y, width, 1));
     }
     fn glCopyTexSubImage2D(
         target: u32,
@@ -677,7 +680,7 @@ entry! {
         height: i32,
     ) {
         let offset = [xoffset, yoffset, 0];
-        call(|c| c.copy_tex_sub_image(2, target, level, offset, x, y, width, height));
+        cmd(move |c| c.copy_tex_sub_image(2, target, level, offset, x, y, width, height));
     }
     fn glCopyTexSubImage3D(
         target: u32,
@@ -691,7 +694,7 @@ entry! {
         height: i32,
     ) {
         let offset = [xoffset, yoffset, zoffset];
-        call(|c| c.copy_tex_sub_image(3, target, level, offset, x, y, width, height));
+        cmd(move |c| c.copy_tex_sub_image(3, target, level, offset, x, y, width, height));
     }
     fn glGetTexImage(target: u32, level: i32, format: u32, ty: u32, pixels: *mut c_void) {
         with_ctx(|c| {
@@ -733,7 +736,7 @@ entry! {
         data: *const c_void,
     ) {
         let _ = (level, internalformat, width, border, image_size, data);
-        call(|c| c.compressed_tex_image(1, target));
+        cmd(move |c| c.compressed_tex_image(1, target));
     }
     fn glCompressedTexImage2D(
         target: u32,
@@ -746,7 +749,7 @@ entry! {
         data: *const c_void,
     ) {
         let _ = (level, internalformat, width, height, border, image_size, data);
-        call(|c| c.compressed_tex_image(2, target));
+        cmd(move |c| c.compressed_tex_image(2, target));
     }
     fn glCompressedTexImage3D(
         target: u32,
@@ -760,7 +763,7 @@ entry! {
         data: *const c_void,
     ) {
         let _ = (level, internalformat, width, height, depth, border, image_size, data);
-        call(|c| c.compressed_tex_image(3, target));
+        cmd(move |c| c.compressed_tex_image(3, target));
     }
     fn glCompressedTexSubImage1D(
         target: u32,
@@ -772,7 +775,7 @@ entry! {
         data: *const c_void,
     ) {
         let _ = (level, xoffset, width, format, image_size, data);
-        call(|c| c.compressed_tex_sub_image(1, target));
+        cmd(move |c| c.compressed_tex_sub_image(1, target));
     }
     fn glCompressedTexSubImage2D(
         target: u32,
@@ -786,7 +789,7 @@ entry! {
         data: *const c_void,
     ) {
         let _ = (level, xoffset, yoffset, width, height, format, image_size, data);
-        call(|c| c.compressed_tex_sub_image(2, target));
+        cmd(move |c| c.compressed_tex_sub_image(2, target));
     }
     fn glCompressedTexSubImage3D(
         target: u32,
@@ -802,7 +805,7 @@ entry! {
         data: *const c_void,
     ) {
         let _ = (level, xoffset, yoffset, zoffset, width, height, depth, format, image_size, data);
-        call(|c| c.compressed_tex_sub_image(3, target));
+        cmd(move |c| c.compressed_tex_sub_image(3, target));
     }
     fn glGetCompressedTexImage(target: u32, level: i32, img: *mut c_void) {
         let _ = (level, img);
@@ -810,7 +813,9 @@ entry! {
     }
 }
 
-/// Makes the source slice of a glTexImage call (None for a null pointer) and calls it.
+/// Makes the source slice of a glTexImage call (None for a null pointer) and calls it
+/// (compiled into a display list with a copy of the image, except for proxy targets,
+/// which execute at once).
 #[allow(clippy::too_many_arguments)]
 fn tex_image(
     dims: u8,
@@ -823,19 +828,36 @@ fn tex_image(
     ty: u32,
     pixels: *const c_void,
 ) {
-    call(|c| {
-        let data = if pixels.is_null() {
-            None
+    use crate::gl_enums as gl;
+    if matches!(
+        target,
+        gl::PROXY_TEXTURE_1D
+            | gl::PROXY_TEXTURE_2D
+            | gl::PROXY_TEXTURE_3D
+            | gl::PROXY_TEXTURE_CUBE_MAP
+    ) {
+        return call(|c| {
+            c.tex_image(
+                dims, target, level, internal, size, border, format, ty, None,
+            )
+        });
+    }
+    let extent = move |c: &crate::context::Context| {
+        if pixels.is_null() {
+            Ok(0)
         } else {
-            let n = c.unpack_size(dims, size, format, ty)?;
-            // SAFETY: GL requires pixels to hold the image the unpack modes describe,
-            // n bytes (computed by the same rules).
-            Some(unsafe { slice(pixels.cast::<u8>(), n) })
-        };
-        c.tex_image(
-            dims, target, level, internal, size, border, format, ty, data,
-        )
-    });
+            c.unpack_size(dims, size, format, ty)
+        }
+    };
+    // SAFETY: GL requires pixels to hold the image the unpack modes describe, the bytes
+    // `extent` computes by the same rules.
+    unsafe {
+        cmd_client_data(pixels.cast::<u8>(), extent, move |c, data| {
+            c.tex_image(
+                dims, target, level, internal, size, border, format, ty, data,
+            )
+        })
+    }
 }
 
 /// Makes the source slice of a glTexSubImage call and calls it (a null pointer is
@@ -851,14 +873,24 @@ fn tex_sub_image(
     ty: u32,
     pixels: *const c_void,
 ) {
-    call(|c| {
-        let n = c.unpack_size(dims, size, format, ty)?;
-        if pixels.is_null() && n > 0 {
-            return Err(crate::error::GlError::InvalidValue);
-        }
-        // SAFETY: GL requires pixels to hold the image the unpack modes describe, n
-        // bytes (computed by the same rules).
-        let data = unsafe { slice(pixels.cast::<u8>(), n) };
-        c.tex_sub_image(dims, target, level, offset, size, format, ty, data)
-    });
+    let extent = move |c: &crate::context::Context| c.unpack_size(dims, size, format, ty);
+    // SAFETY: GL requires pixels to hold the image the unpack modes describe, the bytes
+    // `extent` computes by the same rules.
+    unsafe {
+        cmd_client_data(pixels.cast::<u8>(), extent, move |c, data| match data {
+            None if !matches!(c.unpack_size(dims, size, format, ty), Ok(0)) => {
+                Err(crate::error::GlError::InvalidValue)
+            }
+            data => c.tex_sub_image(
+                dims,
+                target,
+                level,
+                offset,
+                size,
+                format,
+                ty,
+                data.unwrap_or(&[]),
+            ),
+        })
+    }
 }
