@@ -110,21 +110,39 @@ pub fn call(f: impl FnOnce(&mut Context) -> GlResult) {
 /// Runs a GL command on the current context, or compiles it into the display list being
 /// made (see [`Context::command`]), recording any error. The closure owns its arguments:
 /// it may run again at every glCallList.
+#[inline(always)]
 pub fn cmd(f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
     with_ctx(|ctx| {
-        let r = ctx.command(f);
-        ctx.record(r);
+        if ctx.compiling_list() {
+            compile(ctx, f)
+        } else {
+            let r = f(ctx);
+            ctx.record(r);
+        }
     })
 }
 
-/// [`cmd`] for a command that generates no error.
+/// Compiles a command (out of line: immediate mode's path stays short).
+#[cold]
+#[inline(never)]
+fn compile(ctx: &mut Context, f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
+    let r = ctx.command(f);
+    ctx.record(r);
+}
+
+/// [`cmd`] for a command that generates no error (the vertex attributes: kept as short
+/// as a direct call when no list is being compiled).
+#[inline(always)]
 pub fn cmd0(f: impl Fn(&mut Context) + Send + Sync + 'static) {
     with_ctx(|ctx| {
-        let r = ctx.command(move |c| {
-            f(c);
-            Ok(())
-        });
-        ctx.record(r);
+        if ctx.compiling_list() {
+            compile(ctx, move |c| {
+                f(c);
+                Ok(())
+            })
+        } else {
+            f(ctx)
+        }
     })
 }
 
