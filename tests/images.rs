@@ -64,6 +64,7 @@ const EXAMPLES: &[&str] = &[
     "smooth",
     "spot_attenuation",
     "stencil",
+    "stencil_pixels",
     "stipple",
     "tex_cube_3d",
     "tex_env",
@@ -240,6 +241,14 @@ fn copy_pixels_equal_mesa_pixel_for_pixel() {
     assert_equals_mesa_exactly("copy_pixels");
 }
 
+/// Stencil indices drawn and copied (zoomed, flipped, masked, scissored, past the
+/// stencil and depth tests) land where Mesa's do, with the same values. (The index
+/// shift, offset and map, which llvmpipe leaves out, are checked by unit tests.)
+#[test]
+fn stencil_pixels_equal_mesa_pixel_for_pixel() {
+    assert_equals_mesa_exactly("stencil_pixels");
+}
+
 macro_rules! example_tests {
     ($headers:expr; $($name:ident),* $(,)?) => {
         $(
@@ -259,7 +268,7 @@ mod ours {
         flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
-        single_buffer, smooth, spot_attenuation, stencil, stipple, tex_cube_3d, tex_env,
+        single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
         tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
     );
 }
@@ -272,7 +281,7 @@ mod system_headers {
         flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
-        single_buffer, smooth, spot_attenuation, stencil, stipple, tex_cube_3d, tex_env,
+        single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
         tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
     );
 }
@@ -316,6 +325,7 @@ fn output_is_identical_for_1_2_and_7_threads() {
         "clipping",
         "depth_funcs",
         "wire_shapes",
+        "stencil_pixels",
     ] {
         let dir = common::scratch(&format!("threads-{name}"));
         let exe = dir.join(name);

@@ -108,10 +108,13 @@ impl Context {
     /// raster position, each group a zoomed block (glPixelZoom), through the per-fragment
     /// operations. Color formats (and GL_COLOR_INDEX, through the I_TO_* maps) draw
     /// colors at the raster depth; GL_DEPTH_COMPONENT draws depths with the raster color.
+    /// GL_STENCIL_INDEX (after the index shift and offset and GL_MAP_STENCIL) replaces the
+    /// stencil values of the zoomed rectangle's pixels inside the scissor box, through the
+    /// stencil write mask, with no other per-fragment operation (section 4.3.1).
     /// Nothing is drawn at an invalid raster position. Errors: GL_INVALID_ENUM and
     /// GL_INVALID_OPERATION for bad formats and types as [`pixel::image_size`];
-    /// GL_INVALID_OPERATION for GL_DEPTH_COMPONENT without a depth buffer and for
-    /// GL_STENCIL_INDEX (no stencil buffer yet), and between glBegin and glEnd;
+    /// GL_INVALID_OPERATION for GL_DEPTH_COMPONENT without a depth buffer, for
+    /// GL_STENCIL_INDEX without a stencil buffer, and between glBegin and glEnd;
     /// GL_INVALID_VALUE for a negative size or a short `data`.
     pub fn draw_pixels(
         &mut self,
@@ -127,9 +130,9 @@ impl Context {
             gl::DEPTH_COMPONENT if !self.render.has_depth() => {
                 return Err(GlError::InvalidOperation);
             }
-            // TODO(stencil merge): with a stencil buffer, unpack to Pixels::Index and draw
-            // stencil values (a RectData::Stencil) through the stencil/depth tests.
-            gl::STENCIL_INDEX => return Err(GlError::InvalidOperation),
+            gl::STENCIL_INDEX if !self.render.has_stencil() => {
+                return Err(GlError::InvalidOperation);
+            }
             _ => {}
         }
         let store = self.unpack.without_images();
@@ -140,11 +143,21 @@ impl Context {
         let data = match pixels {
             Pixels::Color(c) => RectData::Color(c),
             Pixels::Depth(d) => RectData::Depth(d),
-            Pixels::Index(_) => return Err(GlError::InvalidOperation),
+            Pixels::Index(i) => self.stencil_rect(i),
         };
         let (x, y) = (self.raster_pos.window.x, self.raster_pos.window.y);
         self.draw_rect(data, width as usize, height as usize, x, y);
         Ok(())
+    }
+
+    /// Stencil indices after the pixel transfer as a rectangle for the stencil buffer:
+    /// masked to its 8 bits (section 3.6.4, "Final Conversion": the index masked by
+    /// 2^s - 1), written through the current stencil write mask.
+    fn stencil_rect(&self, indices: Vec<u32>) -> RectData {
+        RectData::Stencil {
+            values: indices.into_iter().map(|i| i as u8).collect(),
+            write_mask: self.fragment.stencil.write_mask as u8,
+        }
     }
 
     /// Records a rectangle of groups drawn with its first group's corner at window (x, y),
@@ -227,26 +240,28 @@ impl Context {
     }
 
     /// `glCopyPixels`: the `width` x `height` rectangle at window (x, y) of the read buffer
-    /// (GL_COLOR) or the depth buffer (GL_DEPTH) is read, then drawn as glDrawPixels would
+    /// (GL_COLOR), the depth buffer (GL_DEPTH) or the stencil buffer (GL_STENCIL) is read,
+    /// then drawn as glDrawPixels would
     /// draw it (pixel transfer operations, zoom, per-fragment operations) at the raster
     /// position. The source is read whole before anything is drawn, so the rectangles may
     /// overlap. Pixels outside the framebuffer are not copied (their destinations are left
     /// alone, as Mesa does). Errors: GL_INVALID_ENUM for another type; GL_INVALID_VALUE for
     /// a negative size; GL_INVALID_OPERATION for GL_DEPTH without a depth buffer, for
-    /// GL_STENCIL (no stencil buffer yet) and between glBegin and glEnd.
+    /// GL_STENCIL without a stencil buffer, and between glBegin and glEnd.
     pub fn copy_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, ty: u32) -> GlResult {
         self.outside_begin_end()?;
         let kind = match ty {
             gl::COLOR => ReadKind::Color,
             gl::DEPTH => ReadKind::Depth,
-            // TODO(stencil merge): read the stencil plane and draw a stencil rectangle.
-            gl::STENCIL => return Err(GlError::InvalidOperation),
+            gl::STENCIL => ReadKind::Stencil,
             _ => return Err(GlError::InvalidEnum),
         };
         if width < 0 || height < 0 {
             return Err(GlError::InvalidValue);
         }
-        if kind == ReadKind::Depth && !self.render.has_depth() {
+        if (kind == ReadKind::Depth && !self.render.has_depth())
+            || (kind == ReadKind::Stencil && !self.render.has_stencil())
+        {
             return Err(GlError::InvalidOperation);
         }
         if !self.raster_pos.valid || width == 0 || height == 0 {
@@ -264,7 +279,10 @@ impl Context {
             Pixels::Depth(d) => {
                 RectData::Depth(d.into_iter().map(|d| transfer::depth(t, d)).collect())
             }
-            Pixels::Index(_) => unreachable!("no stencil reads"),
+            Pixels::Index(i) => {
+                let i = i.into_iter().map(|i| transfer::stencil(t, i as i64) as u32);
+                self.stencil_rect(i.collect())
+            }
         };
         // The part read starts (dx, dy) groups into the rectangle: zoomed from the raster
         // position.
@@ -294,7 +312,7 @@ impl Context {
     /// LSB_FIRST included), after the pixel transfer operations. Rows go bottom first, as
     /// GL; pixels outside the framebuffer are left untouched. Errors: GL_INVALID_ENUM and
     /// GL_INVALID_OPERATION for bad formats and types; GL_INVALID_OPERATION for
-    /// GL_COLOR_INDEX (an RGBA context), GL_STENCIL_INDEX (no stencil buffer yet),
+    /// GL_COLOR_INDEX (an RGBA context), GL_STENCIL_INDEX without a stencil buffer,
     /// GL_DEPTH_COMPONENT without a depth buffer, and between glBegin and glEnd;
     /// GL_INVALID_VALUE for a negative size.
     #[allow(clippy::too_many_arguments)]

@@ -476,3 +476,250 @@ fn textured_spans_take_the_stencil_test_and_count() {
         assert_eq!(c.read_stencil(3, 0, 4, 1).unwrap(), [2, 2, 0, 0]);
     }
 }
+
+/// glDrawPixels(GL_STENCIL_INDEX) at window (2, 1): the values land where the rectangle
+/// is, read back as glReadPixels(GL_STENCIL_INDEX) does; nothing else changes.
+#[test]
+fn draw_pixels_of_stencil_indices() {
+    let mut c = ctx(true, false);
+    c.clear_stencil(9).unwrap();
+    c.clear(gl::STENCIL_BUFFER_BIT | gl::COLOR_BUFFER_BIT)
+        .unwrap();
+    c.window_pos(2.0, 1.0, 0.0).unwrap();
+    // Rows of 3 bytes, padded to the unpack alignment of 4.
+    let v = [1u8, 2, 3, 0, 4, 5, 6];
+    c.draw_pixels(3, 2, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &v)
+        .unwrap();
+    assert_eq!(
+        c.read_stencil(1, 1, 5, 2).unwrap(),
+        [9, 1, 2, 3, 9, 9, 4, 5, 6, 9]
+    );
+    assert_eq!(c.read_stencil(2, 0, 3, 1).unwrap(), [9; 3]);
+    assert_eq!(c.read_stencil(2, 3, 3, 1).unwrap(), [9; 3]);
+    // Read back through the pixel path too.
+    let mut out = [0u8; 7];
+    c.read_pixels(2, 1, 3, 2, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &mut out)
+        .unwrap();
+    assert_eq!([&out[..3], &out[4..]], [&v[..3], &v[4..]]);
+    // The color buffer is not touched.
+    assert_eq!(pixel(&mut c, 2, 1), [0, 0, 0, 0]);
+    // Other types: GL_UNSIGNED_SHORT 0x1234 keeps its low 8 bits (section 3.6.4, the
+    // final conversion masks the index by 2^8 - 1); GL_FLOAT 7.0 is index 7.
+    c.window_pos(10.0, 5.0, 0.0).unwrap();
+    c.draw_pixels(
+        1,
+        1,
+        gl::STENCIL_INDEX,
+        gl::UNSIGNED_SHORT,
+        &0x1234u16.to_ne_bytes(),
+    )
+    .unwrap();
+    c.window_pos(11.0, 5.0, 0.0).unwrap();
+    c.draw_pixels(1, 1, gl::STENCIL_INDEX, gl::FLOAT, &7.0f32.to_ne_bytes())
+        .unwrap();
+    // GL_BITMAP: bits as indices 0 and 1 (MSB first).
+    c.window_pos(12.0, 5.0, 0.0).unwrap();
+    c.draw_pixels(4, 1, gl::STENCIL_INDEX, gl::BITMAP, &[0b1010_0000])
+        .unwrap();
+    assert_eq!(c.read_stencil(10, 5, 6, 1).unwrap(), [0x34, 7, 1, 0, 1, 0]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+/// The stencil write mask, the scissor box and zoom apply; the stencil and depth tests,
+/// the color mask and an occlusion query do not (GL 1.5 section 4.3.1: the stencil
+/// indices bypass every per-fragment operation but the scissor and ownership tests).
+#[test]
+fn stencil_pixels_take_the_write_mask_scissor_and_zoom_but_no_tests() {
+    let mut c = ctx(true, false);
+    c.clear_stencil(0xF0).unwrap();
+    c.clear(gl::STENCIL_BUFFER_BIT | gl::DEPTH_BUFFER_BIT)
+        .unwrap();
+    // Tests that would reject (or change) every fragment.
+    c.enable(gl::STENCIL_TEST).unwrap();
+    c.stencil_func(gl::NEVER, 0, 0xFF).unwrap();
+    c.stencil_op(gl::ZERO, gl::ZERO, gl::ZERO).unwrap();
+    c.enable(gl::DEPTH_TEST).unwrap();
+    c.depth_func(gl::NEVER).unwrap();
+    c.color_mask(false, false, false, false).unwrap();
+    // Write mask 0x0F: (0xF0 & !0x0F) | (0xAB & 0x0F) = 0xFB.
+    c.stencil_mask(0x0F).unwrap();
+    c.window_pos(0.0, 0.0, 0.0).unwrap();
+    c.draw_pixels(1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[0xAB])
+        .unwrap();
+    assert_eq!(c.read_stencil(0, 0, 2, 1).unwrap(), [0xFB, 0xF0]);
+    // Mask 0: nothing written.
+    c.stencil_mask(0).unwrap();
+    c.window_pos(1.0, 0.0, 0.0).unwrap();
+    c.draw_pixels(1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[0x00])
+        .unwrap();
+    assert_eq!(c.read_stencil(1, 0, 1, 1).unwrap(), [0xF0]);
+    // Zoom 2 x 3 of a 2 x 1 image at (4, 2), scissored to x < 6 and y < 4.
+    c.stencil_mask(0xFF).unwrap();
+    c.pixel_zoom(2.0, 3.0).unwrap();
+    c.enable(gl::SCISSOR_TEST).unwrap();
+    c.scissor(0, 0, 7, 4).unwrap();
+    c.window_pos(4.0, 2.0, 0.0).unwrap();
+    c.draw_pixels(2, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[1, 2])
+        .unwrap();
+    c.disable(gl::SCISSOR_TEST).unwrap();
+    c.disable(gl::STENCIL_TEST).unwrap();
+    for y in 1..6 {
+        let want: &[u8] = match y {
+            2 | 3 => &[0xF0, 1, 1, 2, 0xF0, 0xF0],
+            _ => &[0xF0; 6],
+        };
+        assert_eq!(c.read_stencil(3, y, 6, 1).unwrap(), want, "row {y}");
+    }
+    // Negative zoom flips: at (10, 1) with zoom (-1, 1) the image goes left of x = 10.
+    c.pixel_zoom(-1.0, 1.0).unwrap();
+    c.window_pos(10.0, 1.0, 0.0).unwrap();
+    c.draw_pixels(3, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[7, 8, 9])
+        .unwrap();
+    assert_eq!(c.read_stencil(6, 1, 5, 1).unwrap(), [0xF0, 9, 8, 7, 0xF0]);
+    // The depth buffer was not written (the depth test did not run on them).
+    c.pixel_zoom(1.0, 1.0).unwrap();
+    c.depth_func(gl::LESS).unwrap();
+    c.color_mask(true, true, true, true).unwrap();
+    c.color3f(1.0, 0.0, 0.0);
+    c.window_pos(4.0, 2.0, 0.5).unwrap();
+    c.draw_pixels(1, 1, gl::RED, gl::UNSIGNED_BYTE, &[255])
+        .unwrap();
+    assert_eq!(pixel(&mut c, 4, 2)[0], 255);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+/// The index shift and offset, then GL_MAP_STENCIL (section 3.6.4), on drawn and copied
+/// indices.
+#[test]
+fn stencil_pixels_go_through_shift_offset_and_map() {
+    let mut c = ctx(true, false);
+    c.clear(gl::STENCIL_BUFFER_BIT).unwrap();
+    c.window_pos(0.0, 0.0, 0.0).unwrap();
+    // 5 << 1 + 3 = 13; 200 << 1 + 3 = 403, masked to 8 bits: 147.
+    c.pixel_transfer(gl::INDEX_SHIFT, 1.0).unwrap();
+    c.pixel_transfer(gl::INDEX_OFFSET, 3.0).unwrap();
+    c.draw_pixels(2, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[5, 200])
+        .unwrap();
+    assert_eq!(c.read_stencil(0, 0, 2, 1).unwrap(), [13, 147]);
+    // Shift -2, offset -1: 13 >> 2 - 1 = 2.
+    c.pixel_transfer(gl::INDEX_SHIFT, -2.0).unwrap();
+    c.pixel_transfer(gl::INDEX_OFFSET, -1.0).unwrap();
+    c.window_pos(2.0, 0.0, 0.0).unwrap();
+    c.draw_pixels(1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[13])
+        .unwrap();
+    assert_eq!(c.read_stencil(2, 0, 1, 1).unwrap(), [2]);
+    // The map S_TO_S of 4 entries, looked up by index & 3 after shift and offset.
+    c.pixel_transfer(gl::INDEX_SHIFT, 0.0).unwrap();
+    c.pixel_transfer(gl::INDEX_OFFSET, 1.0).unwrap();
+    c.pixel_map(
+        gl::PIXEL_MAP_S_TO_S,
+        MapType::Float,
+        &[10.0, 20.0, 30.0, 40.0],
+    )
+    .unwrap();
+    c.pixel_transfer(gl::MAP_STENCIL, 1.0).unwrap();
+    c.window_pos(3.0, 0.0, 0.0).unwrap();
+    // 0 + 1 = 1: 20; 6 + 1 = 7, 7 & 3 = 3: 40.
+    c.draw_pixels(2, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[0, 6])
+        .unwrap();
+    assert_eq!(c.read_stencil(3, 0, 2, 1).unwrap(), [20, 40]);
+    // glCopyPixels(GL_STENCIL) of (0..5, 0) to (10, 2) through the same transfer: the
+    // values read (13, 147, 2, 20, 40) plus 1, mapped: 147+1 = 148 & 3 = 0 -> 10 ...
+    c.window_pos(10.0, 2.0, 0.0).unwrap();
+    c.copy_pixels(0, 0, 5, 1, gl::STENCIL).unwrap();
+    assert_eq!(c.read_stencil(10, 2, 5, 1).unwrap(), [30, 10, 40, 20, 20]);
+    // Without the transfer: a plain copy.
+    c.pixel_transfer(gl::MAP_STENCIL, 0.0).unwrap();
+    c.pixel_transfer(gl::INDEX_OFFSET, 0.0).unwrap();
+    c.window_pos(10.0, 3.0, 0.0).unwrap();
+    c.copy_pixels(0, 0, 5, 1, gl::STENCIL).unwrap();
+    assert_eq!(c.read_stencil(10, 3, 5, 1).unwrap(), [13, 147, 2, 20, 40]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+/// glCopyPixels(GL_STENCIL): the source is read whole first (overlapping rectangles),
+/// zoomed, through the write mask; parts outside the window are not copied.
+#[test]
+fn copy_pixels_of_stencil_overlap_zoom_and_mask() {
+    let mut c = ctx(true, false);
+    c.clear(gl::STENCIL_BUFFER_BIT).unwrap();
+    c.window_pos(0.0, 0.0, 0.0).unwrap();
+    c.draw_pixels(4, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[1, 2, 3, 4])
+        .unwrap();
+    // Overlapping copy one to the right.
+    c.window_pos(1.0, 0.0, 0.0).unwrap();
+    c.copy_pixels(0, 0, 4, 1, gl::STENCIL).unwrap();
+    assert_eq!(c.read_stencil(0, 0, 6, 1).unwrap(), [1, 1, 2, 3, 4, 0]);
+    // Zoom 2 x 2 with write mask 0x02: 1 -> 0, 2 -> 2.
+    c.stencil_mask(0x02).unwrap();
+    c.pixel_zoom(2.0, 2.0).unwrap();
+    c.window_pos(8.0, 4.0, 0.0).unwrap();
+    c.copy_pixels(1, 0, 2, 1, gl::STENCIL).unwrap();
+    for y in [4, 5] {
+        assert_eq!(c.read_stencil(7, y, 6, 1).unwrap(), [0, 0, 0, 2, 2, 0]);
+    }
+    assert_eq!(c.read_stencil(8, 6, 4, 1).unwrap(), [0; 4]);
+    // A source partly left of the window: only the part inside is copied, where it goes.
+    c.stencil_mask(0xFF).unwrap();
+    c.pixel_zoom(1.0, 1.0).unwrap();
+    c.window_pos(14.0, 8.0, 0.0).unwrap();
+    c.copy_pixels(-2, 0, 4, 1, gl::STENCIL).unwrap();
+    assert_eq!(c.read_stencil(14, 8, 4, 1).unwrap(), [0, 0, 1, 1]);
+    assert_eq!(c.get_error(), gl::NO_ERROR);
+}
+
+/// Without a stencil buffer, drawing or copying stencil indices is GL_INVALID_OPERATION
+/// and changes nothing; so is either between glBegin and glEnd. An invalid raster
+/// position draws nothing.
+#[test]
+fn stencil_pixels_errors() {
+    let mut none = ctx(false, false);
+    none.window_pos(0.0, 0.0, 0.0).unwrap();
+    assert_eq!(
+        none.draw_pixels(1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[1]),
+        Err(GlError::InvalidOperation)
+    );
+    assert_eq!(
+        none.copy_pixels(0, 0, 1, 1, gl::STENCIL),
+        Err(GlError::InvalidOperation)
+    );
+    let mut c = ctx(true, false);
+    c.clear(gl::STENCIL_BUFFER_BIT).unwrap();
+    // Bad sizes and types, as for the other formats.
+    assert_eq!(
+        c.draw_pixels(-1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[1]),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.draw_pixels(2, 2, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[1]),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.draw_pixels(1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_SHORT_5_6_5, &[1, 2]),
+        Err(GlError::InvalidOperation)
+    );
+    assert_eq!(
+        c.copy_pixels(0, 0, -1, 1, gl::STENCIL),
+        Err(GlError::InvalidValue)
+    );
+    c.begin(gl::POINTS).unwrap();
+    assert_eq!(
+        c.draw_pixels(1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[1]),
+        Err(GlError::InvalidOperation)
+    );
+    assert_eq!(
+        c.copy_pixels(0, 0, 1, 1, gl::STENCIL),
+        Err(GlError::InvalidOperation)
+    );
+    c.end().unwrap();
+    // An invalid raster position (outside the view volume): nothing drawn.
+    c.raster_pos(0.0, 0.0, 5.0, 1.0).unwrap();
+    c.draw_pixels(1, 1, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, &[1])
+        .unwrap();
+    c.copy_pixels(0, 0, 1, 1, gl::STENCIL).unwrap();
+    assert_eq!(c.read_stencil(0, 0, 1, 1).unwrap(), [0]);
+    assert_eq!(
+        none.read_stencil(0, 0, 1, 1),
+        Err(GlError::InvalidOperation)
+    );
+}

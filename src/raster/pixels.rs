@@ -1,7 +1,8 @@
 //! Rasterization of bitmaps and pixel rectangles (GL 1.5 sections 3.7 and 3.6.4-3.6.5):
 //! glBitmap, glDrawPixels and glCopyPixels become fragments at the raster position, which
 //! go through the per-fragment operations as any other ([`fragment::fragment`]).
-//! Texturing of these fragments is not done yet; fog is (from the raster distance).
+//! Stencil rectangles write the stencil buffer directly. Texturing of these fragments is
+//! not done yet; fog is (from the raster distance).
 //!
 //! The commands carry their image in an `Arc`, so recording one costs no copy of it and a
 //! band draws only its own rows.
@@ -72,6 +73,16 @@ pub enum RectData {
     Color(Vec<[f32; 4]>),
     /// Depths, drawn with the raster color.
     Depth(Vec<f32>),
+    /// Stencil indices (after the pixel transfer, masked to the buffer's 8 bits): written
+    /// straight to the stencil buffer through `write_mask`, past every per-fragment
+    /// operation but the scissor and ownership tests (GL 1.5 section 4.3.1, "Writing to
+    /// the Stencil Buffer").
+    Stencil {
+        /// The indices.
+        values: Vec<u8>,
+        /// `GL_STENCIL_WRITEMASK`'s low 8 bits when the command was given.
+        write_mask: u8,
+    },
 }
 
 /// Which source column (or row) each window column (row) of a zoomed rectangle shows.
@@ -163,6 +174,22 @@ impl RectCommand {
         let y1 = self.rows.end().min(b[3]);
         let x0 = self.cols.first.max(b[0]);
         let x1 = self.cols.end().min(b[2]);
+        if let RectData::Stencil { values, write_mask } = &self.data {
+            if t.stencil.is_empty() || *write_mask == 0 {
+                return;
+            }
+            let m = *write_mask;
+            for y in y0..y1 {
+                let base = self.rows.source[(y - self.rows.first) as usize] as usize * self.width;
+                for x in x0..x1 {
+                    let i = base + self.cols.source[(x - self.cols.first) as usize] as usize;
+                    let idx = t.index(x, y);
+                    let s = &mut t.stencil[idx];
+                    *s = (*s & !m) | (values[i] & m);
+                }
+            }
+            return;
+        }
         for y in y0..y1 {
             let base = self.rows.source[(y - self.rows.first) as usize] as usize * self.width;
             for x in x0..x1 {
@@ -174,6 +201,7 @@ impl RectCommand {
                     RectData::Depth(d) => {
                         fragment::fragment(t, o, x, y, d[i] as f64, self.color, self.fog)
                     }
+                    RectData::Stencil { .. } => {} // written above
                 }
             }
         }
