@@ -29,6 +29,7 @@
  * tests in src/context/fragops_tests.rs check them against hand-computed values. Nor is
  * GL_STENCIL_INDEX with GL_BITMAP, which llvmpipe refuses ("Unsupported format/type")
  * and draws nothing for (the unit tests check softgl's: bits as indices 0 and 1). */
+#define GL_GLEXT_PROTOTYPES /* glWindowPos (GL 1.4) is declared in glext.h */
 #include <GL/glut.h>
 
 #define N 24

@@ -70,6 +70,7 @@ const EXAMPLES: &[&str] = &[
     "tex_env",
     "tex_filters",
     "tex_mipmap",
+    "tex_pixels",
     "texgen",
     "two_sided",
     "wire_shapes",
@@ -249,6 +250,14 @@ fn stencil_pixels_equal_mesa_pixel_for_pixel() {
     assert_equals_mesa_exactly("stencil_pixels");
 }
 
+/// Textured bitmaps and pixel rectangles (texel picked by the raster texture
+/// coordinates, env modes, fog, blending, the alpha test) have Mesa's colors at Mesa's
+/// pixels. (Where llvmpipe departs from the spec, unit tests check softgl's.)
+#[test]
+fn tex_pixels_equal_mesa_pixel_for_pixel() {
+    assert_equals_mesa_exactly("tex_pixels");
+}
+
 macro_rules! example_tests {
     ($headers:expr; $($name:ident),* $(,)?) => {
         $(
@@ -269,7 +278,7 @@ mod ours {
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
-        tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
+        tex_filters, tex_mipmap, tex_pixels, texgen, two_sided, wire_shapes,
     );
 }
 
@@ -282,7 +291,7 @@ mod system_headers {
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
-        tex_filters, tex_mipmap, texgen, two_sided, wire_shapes,
+        tex_filters, tex_mipmap, tex_pixels, texgen, two_sided, wire_shapes,
     );
 }
 
@@ -326,6 +335,7 @@ fn output_is_identical_for_1_2_and_7_threads() {
         "depth_funcs",
         "wire_shapes",
         "stencil_pixels",
+        "tex_pixels",
     ] {
         let dir = common::scratch(&format!("threads-{name}"));
         let exe = dir.join(name);

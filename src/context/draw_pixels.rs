@@ -41,8 +41,8 @@ impl Context {
 
     /// `glBitmap`: where the bits of the `width` x `height` bitmap `data` (unpacked with
     /// the unpack store modes, as GL_COLOR_INDEX GL_BITMAP) are 1, fragments with the
-    /// raster color and depth at (floor(xr - xorig) + i, floor(yr - yorig) + j), through
-    /// the per-fragment operations; then the raster position moves by (xmove, ymove).
+    /// raster color, depth and texture coordinates at (floor(xr - xorig) + i,
+    /// floor(yr - yorig) + j), through texturing, fog and the per-fragment operations; then the raster position moves by (xmove, ymove).
     /// `data` None (a NULL bitmap) draws nothing but still moves. Nothing happens at an
     /// invalid raster position. Errors: GL_INVALID_VALUE for a negative size or a short
     /// `data`; GL_INVALID_OPERATION between glBegin and glEnd.
@@ -72,6 +72,7 @@ impl Context {
         };
         let r = self.raster_pos;
         if let Some(bits) = bits.filter(|b| b.iter().any(|&x| x)) {
+            let ops = self.pixel_ops();
             let cmd = BitmapCommand {
                 x: (r.window.x - xorig + BITMAP_EPSILON).floor() as i32,
                 y: (r.window.y - yorig + BITMAP_EPSILON).floor() as i32,
@@ -81,8 +82,8 @@ impl Context {
                 color: r.color.to_array(),
                 fog: r.distance,
                 bits: bits.into(),
+                var: ops.texture.as_ref().map(|_| Box::new(r.varying())),
             };
-            let ops = self.pixel_ops();
             let (y0, y1) = cmd.rows();
             self.render.record(Command::Bitmap(cmd), &ops, y0, y1);
         }
@@ -103,18 +104,18 @@ impl Context {
         pixel::image_size(&self.unpack.without_images(), width, height, 1, format, ty)
     }
 
-    /// `glDrawPixels`: the `width` x `height` image `data` (laid out as the unpack store
-    /// modes say) goes through the pixel transfer operations and becomes fragments at the
-    /// raster position, each group a zoomed block (glPixelZoom), through the per-fragment
-    /// operations. Color formats (and GL_COLOR_INDEX, through the I_TO_* maps) draw
-    /// colors at the raster depth; GL_DEPTH_COMPONENT draws depths with the raster color.
-    /// GL_STENCIL_INDEX (after the index shift and offset and GL_MAP_STENCIL) replaces the
-    /// stencil values of the zoomed rectangle's pixels inside the scissor box, through the
-    /// stencil write mask, with no other per-fragment operation (section 4.3.1).
-    /// Nothing is drawn at an invalid raster position. Errors: GL_INVALID_ENUM and
-    /// GL_INVALID_OPERATION for bad formats and types as [`pixel::image_size`];
-    /// GL_INVALID_OPERATION for GL_DEPTH_COMPONENT without a depth buffer, for
-    /// GL_STENCIL_INDEX without a stencil buffer, and between glBegin and glEnd;
+    /// `glDrawPixels`: the `width` x `height` image `data` (laid out as the unpack store modes
+    /// say) goes through the pixel transfer operations and becomes fragments at the raster
+    /// position, each group a zoomed block (glPixelZoom), with the raster texture coordinates,
+    /// through texturing, fog and the per-fragment operations. Color formats (and
+    /// GL_COLOR_INDEX, through the I_TO_* maps) draw colors at the raster depth;
+    /// GL_DEPTH_COMPONENT draws depths with the raster color. GL_STENCIL_INDEX (after the index
+    /// shift and offset and GL_MAP_STENCIL) replaces the stencil values of the zoomed
+    /// rectangle's pixels inside the scissor box, through the stencil write mask, with no other
+    /// per-fragment operation (section 4.3.1). Nothing is drawn at an invalid raster position.
+    /// Errors: GL_INVALID_ENUM and GL_INVALID_OPERATION for bad formats and types as
+    /// [`pixel::image_size`]; GL_INVALID_OPERATION for GL_DEPTH_COMPONENT without a depth
+    /// buffer, for GL_STENCIL_INDEX without a stencil buffer, and between glBegin and glEnd;
     /// GL_INVALID_VALUE for a negative size or a short `data`.
     pub fn draw_pixels(
         &mut self,
@@ -175,6 +176,7 @@ impl Context {
             z: r.window.z,
             color: r.color.to_array(),
             fog: r.distance,
+            var: ops.texture.as_ref().map(|_| r.varying()),
         };
         if cmd.cols.source.is_empty() || cmd.rows.source.is_empty() {
             return;

@@ -738,3 +738,254 @@ fn pixel_transfer_and_map_state() {
         Ok(vec![1.0])
     );
 }
+
+/// Binds to texture unit `unit` a 2 x 2 RGBA texture (texels bottom row first), GL_NEAREST,
+/// enabled, with environment `mode`.
+fn texture_2x2(c: &mut Context, unit: u32, texels: [[u8; 4]; 4], mode: u32) {
+    c.active_texture(gl::TEXTURE0 + unit).unwrap();
+    let name = c.gen_textures(1).unwrap()[0];
+    c.bind_texture(gl::TEXTURE_2D, name).unwrap();
+    let data: Vec<u8> = texels.concat();
+    c.tex_image(
+        2,
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        [2, 2, 1],
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        Some(&data),
+    )
+    .unwrap();
+    for p in [gl::TEXTURE_MIN_FILTER, gl::TEXTURE_MAG_FILTER] {
+        c.tex_parameter(gl::TEXTURE_2D, p, &[gl::NEAREST as f32])
+            .unwrap();
+    }
+    c.tex_env_param(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &[mode as f32])
+        .unwrap();
+    c.enable(gl::TEXTURE_2D).unwrap();
+    c.active_texture(gl::TEXTURE0).unwrap();
+}
+
+const TEXELS: [[u8; 4]; 4] = [
+    [255, 0, 0, 255],     // (0, 0)
+    [0, 255, 0, 255],     // (1, 0)
+    [0, 0, 255, 255],     // (0, 1)
+    [255, 255, 255, 128], // (1, 1)
+];
+
+/// glBitmap fragments take the raster position's texture coordinates (GL 1.5 section
+/// 3.7), latched at glRasterPos: a later glTexCoord changes nothing; through the texture
+/// matrix as a vertex's.
+#[test]
+fn textured_bitmaps_take_the_raster_texture_coordinates() {
+    let mut c = ctx();
+    texture_2x2(&mut c, 0, TEXELS, gl::MODULATE);
+    c.color4f(1.0, 0.5, 1.0, 1.0);
+    c.tex_coord4f(0.75, 0.25, 0.0, 1.0); // texel (1, 0): green
+    c.raster_pos(2.0, 2.0, 0.0, 1.0).unwrap();
+    c.tex_coord4f(0.25, 0.25, 0.0, 1.0); // not the raster position's
+    c.bitmap(2, 1, 0.0, 0.0, 3.0, 0.0, Some(&[0xC0])).unwrap();
+    // Green modulated by the raster color (1, 0.5, 1): (0, 128, 0).
+    assert_eq!(px(&mut c, 2, 2), [0, 128, 0, 255]);
+    assert_eq!(px(&mut c, 3, 2), [0, 128, 0, 255]);
+    // The moved raster position keeps its texture coordinates.
+    c.bitmap(1, 1, 0.0, 0.0, 0.0, 0.0, Some(&[0x80])).unwrap();
+    assert_eq!(px(&mut c, 5, 2), [0, 128, 0, 255]);
+    // The texture matrix scales s by 0.5 at glRasterPos: (0.75, 0.75) -> (0.375, 0.75),
+    // texel (0, 1): blue; REPLACE ignores the raster color.
+    c.matrix_mode(gl::TEXTURE).unwrap();
+    c.scale(0.5, 1.0, 1.0).unwrap();
+    c.matrix_mode(gl::MODELVIEW).unwrap();
+    c.tex_env_param(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &[gl::REPLACE as f32])
+        .unwrap();
+    c.tex_coord4f(0.75, 0.75, 0.0, 1.0);
+    c.raster_pos(8.0, 4.0, 0.0, 1.0).unwrap();
+    assert_eq!(
+        floats(&mut c, gl::CURRENT_RASTER_TEXTURE_COORDS),
+        [0.375, 0.75, 0.0, 1.0]
+    );
+    c.bitmap(1, 1, 0.0, 0.0, 0.0, 0.0, Some(&[0x80])).unwrap();
+    assert_eq!(px(&mut c, 8, 4), [0, 0, 255, 255]);
+    // Texturing off: the raster color.
+    c.disable(gl::TEXTURE_2D).unwrap();
+    c.raster_pos(10.0, 4.0, 0.0, 1.0).unwrap();
+    c.bitmap(1, 1, 0.0, 0.0, 0.0, 0.0, Some(&[0x80])).unwrap();
+    assert_eq!(px(&mut c, 10, 4), [255, 128, 255, 255]);
+}
+
+/// Every texture unit takes its own raster texture coordinates (glMultiTexCoord before
+/// glRasterPos), on glDrawPixels fragments; GL_CURRENT_RASTER_TEXTURE_COORDS answers for
+/// the active unit.
+#[test]
+fn textured_draw_pixels_use_every_units_raster_coordinates() {
+    let mut c = ctx();
+    texture_2x2(&mut c, 0, TEXELS, gl::MODULATE);
+    // Unit 1: a grey level per texel, modulating.
+    let greys = [
+        [64, 64, 64, 255],
+        [128, 128, 128, 255],
+        [192, 192, 192, 255],
+        [255; 4],
+    ];
+    texture_2x2(&mut c, 1, greys, gl::MODULATE);
+    c.multi_tex_coord4f(gl::TEXTURE0, 0.25, 0.75, 0.0, 1.0)
+        .unwrap(); // blue
+    c.multi_tex_coord4f(gl::TEXTURE1, 0.75, 0.25, 0.0, 1.0)
+        .unwrap(); // 128
+    c.raster_pos(1.0, 1.0, 0.0, 1.0).unwrap();
+    c.active_texture(gl::TEXTURE1).unwrap();
+    assert_eq!(
+        floats(&mut c, gl::CURRENT_RASTER_TEXTURE_COORDS),
+        [0.75, 0.25, 0.0, 1.0]
+    );
+    c.active_texture(gl::TEXTURE0).unwrap();
+    // Two pixels (200, 100, 255) and (255, 255, 255): times blue, times 128/255.
+    c.draw_pixels(
+        2,
+        1,
+        gl::RGB,
+        gl::UNSIGNED_BYTE,
+        &[200, 100, 255, 255, 255, 255, 0, 0],
+    )
+    .unwrap();
+    assert_eq!(px(&mut c, 1, 1), [0, 0, 128, 255]);
+    assert_eq!(px(&mut c, 2, 1), [0, 0, 128, 255]);
+    // Unit 0 GL_REPLACE, unit 1 GL_ADD of 128: (0, 0, 255) + 128.
+    c.tex_env_param(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &[gl::REPLACE as f32])
+        .unwrap();
+    c.active_texture(gl::TEXTURE1).unwrap();
+    c.tex_env_param(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &[gl::ADD as f32])
+        .unwrap();
+    c.active_texture(gl::TEXTURE0).unwrap();
+    c.draw_pixels(1, 1, gl::RGB, gl::UNSIGNED_BYTE, &[10, 20, 30, 0])
+        .unwrap();
+    assert_eq!(px(&mut c, 1, 1), [128, 128, 255, 255]);
+}
+
+/// glCopyPixels color fragments are textured too (GL 1.5 section 4.3.3: they are
+/// processed as glDrawPixels' are), and depth rectangles textured from the raster color.
+#[test]
+fn textured_copy_pixels_and_depth_rectangles() {
+    let mut c = ctx();
+    c.clear_color(0.0, 0.0, 0.0, 0.0).unwrap();
+    c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT)
+        .unwrap();
+    c.window_pos(0.0, 0.0, 0.0).unwrap();
+    c.draw_pixels(1, 1, gl::RGB, gl::UNSIGNED_BYTE, &[200, 100, 50, 0])
+        .unwrap();
+    texture_2x2(&mut c, 0, TEXELS, gl::MODULATE);
+    c.tex_coord4f(0.75, 0.75, 0.0, 1.0); // (255, 255, 255, 128)
+    c.window_pos(4.0, 0.0, 0.0).unwrap();
+    c.copy_pixels(0, 0, 1, 1, gl::COLOR).unwrap();
+    assert_eq!(px(&mut c, 4, 0), [200, 100, 50, 128]);
+    c.tex_coord4f(0.75, 0.25, 0.0, 1.0); // green
+    c.window_pos(5.0, 0.0, 0.0).unwrap();
+    c.copy_pixels(0, 0, 1, 1, gl::COLOR).unwrap();
+    assert_eq!(px(&mut c, 5, 0), [0, 100, 0, 255]);
+    // A depth rectangle: the raster color (1, 0.5, 0.5) times green.
+    c.color3f(1.0, 0.5, 0.5);
+    c.window_pos(6.0, 0.0, 0.0).unwrap();
+    c.draw_pixels(1, 1, gl::DEPTH_COMPONENT, gl::FLOAT, &0.5f32.to_ne_bytes())
+        .unwrap();
+    assert_eq!(px(&mut c, 6, 0), [0, 128, 0, 255]);
+}
+
+/// After texturing: the color sum adds the raster secondary color, then fog blends with
+/// the raster distance as the fog coordinate (GL 1.5 sections 3.9, 3.10).
+#[test]
+fn textured_pixels_take_the_color_sum_and_fog() {
+    let mut c = ctx();
+    texture_2x2(&mut c, 0, TEXELS, gl::MODULATE);
+    c.enable(gl::COLOR_SUM).unwrap();
+    c.secondary_color3f(0.0, 0.0, 0.5);
+    c.tex_coord4f(0.25, 0.25, 0.0, 1.0); // red
+    c.raster_pos(1.0, 1.0, 0.0, 1.0).unwrap();
+    c.bitmap(1, 1, 0.0, 0.0, 0.0, 0.0, Some(&[0x80])).unwrap();
+    assert_eq!(px(&mut c, 1, 1), [255, 0, 128, 255]);
+    c.disable(gl::COLOR_SUM).unwrap();
+    // Linear fog from 0 to 4, glFogCoord 1: a quarter fog color (0, 0, 1) on red.
+    c.enable(gl::FOG).unwrap();
+    c.fog(gl::FOG_MODE, &[gl::LINEAR as f32]).unwrap();
+    c.fog(gl::FOG_START, &[0.0]).unwrap();
+    c.fog(gl::FOG_END, &[4.0]).unwrap();
+    c.fog(gl::FOG_COLOR, &[0.0, 0.0, 1.0, 1.0]).unwrap();
+    c.fog(gl::FOG_COORDINATE_SOURCE, &[gl::FOG_COORDINATE as f32])
+        .unwrap();
+    c.fog_coord(1.0);
+    c.raster_pos(3.0, 1.0, 0.0, 1.0).unwrap();
+    c.draw_pixels(1, 1, gl::RGB, gl::UNSIGNED_BYTE, &[255, 255, 255, 0])
+        .unwrap();
+    c.bitmap(1, 1, 0.0, 0.0, 0.0, 0.0, Some(&[0x80])).unwrap();
+    // f = (4 - 1) / 4: 0.75 * 255 = 191.25, 0.25 * 255 = 63.75.
+    assert_eq!(px(&mut c, 3, 1), [191, 0, 64, 255]);
+    c.window_pos(4.0, 1.0, 0.0).unwrap(); // keeps the fog coordinate as the distance
+    c.bitmap(1, 1, 0.0, 0.0, 0.0, 0.0, Some(&[0x80])).unwrap();
+    assert_eq!(px(&mut c, 4, 1), [191, 0, 64, 255]);
+}
+
+/// The raster texture coordinates are the same for every fragment, so the derivatives are
+/// 0 and lambda is minus infinity, clamped to GL_TEXTURE_MIN_LOD (section 3.8.8): the
+/// magnification filter, or the level MIN_LOD picks, whatever the LOD bias.
+#[test]
+fn textured_pixels_take_the_minimum_level_of_detail() {
+    let mut c = ctx();
+    let name = c.gen_textures(1).unwrap()[0];
+    c.bind_texture(gl::TEXTURE_2D, name).unwrap();
+    // Level 0 red (2 x 2), level 1 green (1 x 1).
+    let red = [255u8, 0, 0, 255].repeat(4);
+    c.tex_image(
+        2,
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        [2, 2, 1],
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        Some(&red),
+    )
+    .unwrap();
+    c.tex_image(
+        2,
+        gl::TEXTURE_2D,
+        1,
+        gl::RGBA as i32,
+        [1, 1, 1],
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        Some(&[0, 255, 0, 255]),
+    )
+    .unwrap();
+    c.tex_parameter(
+        gl::TEXTURE_2D,
+        gl::TEXTURE_MIN_FILTER,
+        &[gl::NEAREST_MIPMAP_NEAREST as f32],
+    )
+    .unwrap();
+    c.tex_parameter(
+        gl::TEXTURE_2D,
+        gl::TEXTURE_MAG_FILTER,
+        &[gl::NEAREST as f32],
+    )
+    .unwrap();
+    c.tex_env_param(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, &[gl::REPLACE as f32])
+        .unwrap();
+    c.enable(gl::TEXTURE_2D).unwrap();
+    // A bias of 3 does not make minus infinity a minification.
+    c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_LOD_BIAS, &[3.0])
+        .unwrap();
+    c.raster_pos(1.0, 1.0, 0.0, 1.0).unwrap();
+    c.bitmap(1, 1, 0.0, 0.0, 0.0, 0.0, Some(&[0x80])).unwrap();
+    assert_eq!(px(&mut c, 1, 1), [255, 0, 0, 255]);
+    // MIN_LOD 1: lambda 1, level 1.
+    c.tex_parameter(gl::TEXTURE_2D, gl::TEXTURE_MIN_LOD, &[1.0])
+        .unwrap();
+    c.raster_pos(2.0, 1.0, 0.0, 1.0).unwrap();
+    c.bitmap(1, 1, 0.0, 0.0, 0.0, 0.0, Some(&[0x80])).unwrap();
+    c.draw_pixels(1, 1, gl::RGB, gl::UNSIGNED_BYTE, &[9, 9, 9, 0])
+        .unwrap();
+    assert_eq!(px(&mut c, 2, 1), [0, 255, 0, 255]);
+}

@@ -164,7 +164,8 @@ impl Context {
             }
             gl::CURRENT_RASTER_INDEX => GetValue::Int(vec![1]),
             gl::CURRENT_RASTER_TEXTURE_COORDS => {
-                GetValue::Float(r.tex.to_array().map(f64::from).to_vec())
+                let t = r.tex[self.texture.active];
+                GetValue::Float(t.to_array().map(f64::from).to_vec())
             }
             _ => return None,
         })

@@ -8,6 +8,8 @@ use glam::{Vec3, Vec4};
 use super::Context;
 use crate::error::GlResult;
 use crate::primitive::clip;
+use crate::raster::RasterVarying;
+use crate::texture::MAX_UNITS;
 use crate::vertex::{self, VertexIn};
 
 /// The current raster position and what goes with it (state table 6.7).
@@ -22,8 +24,22 @@ pub struct RasterPos {
     pub distance: f32,
     /// `GL_CURRENT_RASTER_COLOR`, lit when lighting is on, clamped to [0, 1].
     pub color: Vec4,
-    /// `GL_CURRENT_RASTER_TEXTURE_COORDS` (texture unit 0).
-    pub tex: Vec4,
+    /// `GL_CURRENT_RASTER_TEXTURE_COORDS`, per texture unit.
+    pub tex: [Vec4; MAX_UNITS],
+    /// The raster secondary color (RGB; lit when lighting is on), which the color sum adds
+    /// to textured bitmap and pixel fragments.
+    pub secondary: Vec4,
+}
+
+impl RasterPos {
+    /// What the fragments of bitmaps and pixel rectangles drawn here carry for texturing:
+    /// the raster texture coordinates of every unit and the raster secondary color.
+    pub fn varying(&self) -> RasterVarying {
+        RasterVarying {
+            tex: self.tex,
+            secondary: self.secondary,
+        }
+    }
 }
 
 impl Default for RasterPos {
@@ -33,7 +49,8 @@ impl Default for RasterPos {
             valid: true,
             distance: 0.0,
             color: Vec4::ONE,
-            tex: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            tex: [Vec4::new(0.0, 0.0, 0.0, 1.0); MAX_UNITS],
+            secondary: Vec4::ZERO,
         }
     }
 }
@@ -71,25 +88,27 @@ impl Context {
             Vec3::new(eye.x, eye.y, eye.z).length()
         };
         // Texture coordinates as the vertex stage makes them (texgen, the texture matrix)
-        // when texturing needs them; otherwise the current ones as they are.
-        let tex = if self.derived.tex_coords.is_some() {
-            v.var.tex[0]
-        } else {
-            self.current.tex[0]
-        };
+        // for the units texturing uses; the current ones as they are for the others.
+        let mut tex = self.current.tex;
+        if let Some(t) = &self.derived.tex_coords {
+            for u in &t.units {
+                tex[u.index] = v.var.tex[u.index];
+            }
+        }
         self.raster_pos = RasterPos {
             window: Vec4::new(v.win.x, v.win.y, v.win.z, v.clip.w),
             valid: true,
             distance,
             color: v.colors[0],
             tex,
+            secondary: v.var.secondary[0],
         };
         Ok(())
     }
 
     /// `glWindowPos3f` (every glWindowPos form, GL 1.4): the raster position in window
     /// coordinates, with depth mapped through glDepthRange (z clamped to [0, 1] first);
-    /// always valid, with the current color and texture coordinates (no lighting), and as
+    /// always valid, with the current colors and texture coordinates (no lighting), and as
     /// distance the current fog coordinate when fog takes it from glFogCoord, else 0.
     /// GL_INVALID_OPERATION between glBegin and glEnd.
     pub fn window_pos(&mut self, x: f32, y: f32, z: f32) -> GlResult {
@@ -106,7 +125,13 @@ impl Context {
                 0.0
             },
             color: self.current.color.clamp(Vec4::ZERO, Vec4::ONE),
-            tex: self.current.tex[0],
+            tex: self.current.tex,
+            secondary: self
+                .current
+                .secondary
+                .clamp(Vec4::ZERO, Vec4::ONE)
+                .truncate()
+                .extend(0.0),
         };
         Ok(())
     }

@@ -176,6 +176,24 @@ impl RasterOps {
     }
 }
 
+/// How the level of detail of a fragment outside the triangles' spans is found
+/// ([`texture_fragment`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Lod<'a> {
+    /// Lambda 0 (points).
+    Zero,
+    /// Texture coordinates constant over the primitive (bitmaps and pixel rectangles take
+    /// the raster position's): every derivative is 0, so rho is 0 and lambda minus
+    /// infinity, which the clamp to `GL_TEXTURE_MIN_LOD` ends (section 3.8.8).
+    Constant,
+    /// The varyings one pixel further along the major axis (x when the flag is set): a
+    /// line's derivative along it, the other 0.
+    Major(&'a RasterVarying, bool),
+    /// The varyings at the pixel centers (x, y), (x + 1, y) and (x, y + 1) of the 2x2
+    /// quad the fragment is in: differences in x and y, as the triangles' spans take them.
+    Quad([RasterVarying; 3]),
+}
+
 /// Texturing and the color sum of a line's or point's fragment (the triangles' are in
 /// their span): `v` its interpolated varyings, `next` those one pixel further along the
 /// major axis (x when `x_major`), which give the level of detail; points have none and
@@ -186,28 +204,54 @@ pub(crate) fn texture_color(
     v: &RasterVarying,
     next: Option<(&RasterVarying, bool)>,
 ) -> [f32; 4] {
+    let lod = match next {
+        Some((n, x_major)) => Lod::Major(n, x_major),
+        None => Lod::Zero,
+    };
+    texture_fragment(t, color, v, lod)
+}
+
+/// Texturing and the color sum of one fragment of color `color` and varyings `v` (each
+/// unit's coordinates divided by q), the level of detail as `lod` says.
+pub(crate) fn texture_fragment(
+    t: &crate::texture::TextureOps,
+    color: [f32; 4],
+    v: &RasterVarying,
+    lod: Lod,
+) -> [f32; 4] {
     use crate::texture::{self, MAX_UNITS};
     let div = |c: glam::Vec4| {
         let q = if c.w != 0.0 { c.w } else { 1.0 };
         [c.x / q, c.y / q, c.z / q]
     };
+    let diff = |a: [f32; 3], b: [f32; 3]| -> [f32; 3] { std::array::from_fn(|i| b[i] - a[i]) };
     let mut coords = [[0.0f32; 3]; MAX_UNITS];
     let mut lambda = [0.0f32; MAX_UNITS];
     for u in &t.units {
         let c = div(v.tex[u.index]);
         coords[u.index] = c;
-        if let Some((n, x_major)) = next
-            && texture::needs_lambda(&u.texture)
-        {
-            let c1 = div(n.tex[u.index]);
-            let d: [f32; 3] = std::array::from_fn(|i| c1[i] - c[i]);
-            let (dx, dy) = if x_major {
-                (d, [0.0; 3])
-            } else {
-                ([0.0; 3], d)
-            };
-            lambda[u.index] = texture::lambda(&u.texture, c, dx, dy);
+        if !texture::needs_lambda(&u.texture) {
+            continue;
         }
+        lambda[u.index] = match &lod {
+            Lod::Zero => 0.0,
+            Lod::Constant => f32::NEG_INFINITY,
+            Lod::Major(n, x_major) => {
+                let d = diff(c, div(n.tex[u.index]));
+                let (dx, dy) = if *x_major {
+                    (d, [0.0; 3])
+                } else {
+                    ([0.0; 3], d)
+                };
+                texture::lambda(&u.texture, c, dx, dy)
+            }
+            Lod::Quad(q) => {
+                let c00 = div(q[0].tex[u.index]);
+                let dx = diff(c00, div(q[1].tex[u.index]));
+                let dy = diff(c00, div(q[2].tex[u.index]));
+                texture::lambda(&u.texture, c00, dx, dy)
+            }
+        };
     }
     texture::shade_fragment(
         t,

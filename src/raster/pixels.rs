@@ -1,15 +1,17 @@
 //! Rasterization of bitmaps and pixel rectangles (GL 1.5 sections 3.7 and 3.6.4-3.6.5):
 //! glBitmap, glDrawPixels and glCopyPixels become fragments at the raster position, which
 //! go through the per-fragment operations as any other ([`fragment::fragment`]).
-//! Stencil rectangles write the stencil buffer directly. Texturing of these fragments is
-//! not done yet; fog is (from the raster distance).
+//! Their fragments are textured with the raster position's texture coordinates (every
+//! unit; constant over the command, so the level of detail is the minimum) and take the
+//! color sum with its secondary color, then fog from the raster distance (sections 3.6.4,
+//! 3.7). Stencil rectangles write the stencil buffer directly.
 //!
 //! The commands carry their image in an `Arc`, so recording one costs no copy of it and a
 //! band draws only its own rows.
 
 use std::sync::Arc;
 
-use super::RasterOps;
+use super::{Lod, RasterOps, RasterVarying};
 use crate::fragment;
 use crate::framebuffer::Target;
 
@@ -32,6 +34,8 @@ pub struct BitmapCommand {
     pub fog: f32,
     /// One bool per pixel, row-major, the first row first (bottom).
     pub bits: Arc<[bool]>,
+    /// With texturing on: the raster position's texture coordinates and secondary color.
+    pub var: Option<Box<RasterVarying>>,
 }
 
 impl BitmapCommand {
@@ -54,15 +58,27 @@ impl BitmapCommand {
         let r1 = (b[3] as i64 - y).min(h);
         let c0 = (b[0] as i64 - x).max(0);
         let c1 = (b[2] as i64 - x).min(w);
+        // Every fragment has the same color, textured or not.
+        let color = textured(o, self.color, self.var.as_deref());
         for r in r0..r1 {
             let row = &self.bits[(r * w) as usize..((r + 1) * w) as usize];
             for c in c0..c1 {
                 if row[c as usize] {
                     let (px, py) = ((x + c) as i32, (y + r) as i32);
-                    fragment::fragment(t, o, px, py, self.z as f64, self.color, self.fog);
+                    fragment::fragment(t, o, px, py, self.z as f64, color, self.fog);
                 }
             }
         }
+    }
+}
+
+/// `color` textured (with the color sum) at the raster position's varyings `var`, when
+/// texturing is on.
+#[inline]
+fn textured(o: &RasterOps, color: [f32; 4], var: Option<&RasterVarying>) -> [f32; 4] {
+    match (var, &o.texture) {
+        (Some(v), Some(t)) => super::texture_fragment(&t.0, color, v, Lod::Constant),
+        _ => color,
     }
 }
 
@@ -154,6 +170,8 @@ pub struct RectCommand {
     pub color: [f32; 4],
     /// The raster distance (fog coordinate).
     pub fog: f32,
+    /// With texturing on: the raster position's texture coordinates and secondary color.
+    pub var: Option<RasterVarying>,
 }
 
 impl RectCommand {
@@ -190,16 +208,20 @@ impl RectCommand {
             }
             return;
         }
+        let var = self.var.as_ref().filter(|_| o.texture.is_some());
+        // Depth rectangles: one color (the raster color, textured) for every fragment.
+        let color = textured(o, self.color, var);
         for y in y0..y1 {
             let base = self.rows.source[(y - self.rows.first) as usize] as usize * self.width;
             for x in x0..x1 {
                 let i = base + self.cols.source[(x - self.cols.first) as usize] as usize;
                 match &self.data {
                     RectData::Color(c) => {
-                        fragment::fragment(t, o, x, y, self.z as f64, c[i], self.fog)
+                        let c = textured(o, c[i], var);
+                        fragment::fragment(t, o, x, y, self.z as f64, c, self.fog)
                     }
                     RectData::Depth(d) => {
-                        fragment::fragment(t, o, x, y, d[i] as f64, self.color, self.fog)
+                        fragment::fragment(t, o, x, y, d[i] as f64, color, self.fog)
                     }
                     RectData::Stencil { .. } => {} // written above
                 }
