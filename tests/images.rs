@@ -71,6 +71,7 @@ const EXAMPLES: &[&str] = &[
     "tex_filters",
     "tex_mipmap",
     "tex_pixels",
+    "tex_smooth",
     "texgen",
     "two_sided",
     "wire_shapes",
@@ -278,7 +279,7 @@ mod ours {
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
-        tex_filters, tex_mipmap, tex_pixels, texgen, two_sided, wire_shapes,
+        tex_filters, tex_mipmap, tex_pixels, tex_smooth, texgen, two_sided, wire_shapes,
     );
 }
 
@@ -291,7 +292,7 @@ mod system_headers {
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
-        tex_filters, tex_mipmap, tex_pixels, texgen, two_sided, wire_shapes,
+        tex_filters, tex_mipmap, tex_pixels, tex_smooth, texgen, two_sided, wire_shapes,
     );
 }
 
@@ -336,6 +337,7 @@ fn output_is_identical_for_1_2_and_7_threads() {
         "wire_shapes",
         "stencil_pixels",
         "tex_pixels",
+        "tex_smooth",
     ] {
         let dir = common::scratch(&format!("threads-{name}"));
         let exe = dir.join(name);

@@ -472,4 +472,6 @@ mod fragops_tests;
 #[cfg(test)]
 mod pixel_tests;
 #[cfg(test)]
+mod smooth_tex_tests;
+#[cfg(test)]
 mod tests;

@@ -85,8 +85,7 @@ pub fn draw(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
     draw_textured(fb, ops, a, b, stipple, None);
 }
 
-/// [`draw`], textured when `var` holds the ends' varyings (and the ops texture; smooth
-/// lines are not textured yet).
+/// [`draw`], textured when `var` holds the ends' varyings (and the ops texture).
 pub fn draw_textured(
     fb: &mut Target,
     ops: &RasterOps,
@@ -96,7 +95,7 @@ pub fn draw_textured(
     var: Option<[&RasterVarying; 2]>,
 ) {
     if ops.style.line_smooth {
-        super::smooth::line(fb, ops, a, b, stipple);
+        super::smooth::line(fb, ops, a, b, stipple, var);
     } else if ops.style.line_stipple.is_some() {
         draw_aliased::<true>(fb, ops, &snapped(a), &snapped(b), stipple, var);
     } else {

@@ -191,7 +191,7 @@ pub(crate) enum Lod<'a> {
     Major(&'a RasterVarying, bool),
     /// The varyings at the pixel centers (x, y), (x + 1, y) and (x, y + 1) of the 2x2
     /// quad the fragment is in: differences in x and y, as the triangles' spans take them.
-    Quad([RasterVarying; 3]),
+    Quad([&'a RasterVarying; 3]),
 }
 
 /// Texturing and the color sum of a line's or point's fragment (the triangles' are in

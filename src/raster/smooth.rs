@@ -9,12 +9,17 @@
 //!   whose stipple bit is set.
 //!
 //! Coverage is computed exactly (in f64), not sampled: a circle against a square in closed
-//! form, convex polygons by clipping the square. Colors, depth and the fog coordinate are
-//! taken at the pixel center (for a segment, at the center's projection onto it), with 1/w
-//! for perspective. These are slow general paths, chosen once per primitive when the
-//! feature is on; nothing here runs otherwise.
+//! form, convex polygons by clipping the square. Colors, depth, the fog coordinate and the
+//! texture coordinates and secondary color of textured primitives are taken at the pixel
+//! center (for a segment, at the center's projection onto it), with 1/w for perspective.
+//! Textured fragments go through [`super::texture_fragment`], with the level of detail of
+//! the aliased paths: a segment's from the coordinates one pixel further along its major
+//! axis, a triangle's from the differences across its 2x2 quad of pixels, as the
+//! triangles' spans take them. The coverage multiplies the alpha after texturing (section
+//! 3.11). These are slow general paths, chosen once per primitive when the feature is on;
+//! nothing here runs otherwise.
 
-use super::{RasterOps, RasterVertex};
+use super::{Lod, RasterOps, RasterVarying, RasterVertex};
 use crate::fragment;
 use crate::framebuffer::Target;
 use crate::state::raster::{MAX_LINE_WIDTH, MAX_POINT_SIZE};
@@ -183,10 +188,28 @@ pub fn stipple_length(a: &RasterVertex, b: &RasterVertex) -> u32 {
     }
 }
 
-/// An antialiased segment from `a` to `b`; `stipple` is the stipple counter at `a`.
+/// The varyings `var` weighted by `w` (which sum to 1).
+fn weighted(var: [&RasterVarying; 3], w: [f32; 3]) -> RasterVarying {
+    RasterVarying {
+        tex: std::array::from_fn(|u| {
+            var[0].tex[u] * w[0] + var[1].tex[u] * w[1] + var[2].tex[u] * w[2]
+        }),
+        secondary: var[0].secondary * w[0] + var[1].secondary * w[1] + var[2].secondary * w[2],
+    }
+}
+
+/// An antialiased segment from `a` to `b`; `stipple` is the stipple counter at `a`; `var`
+/// the ends' varyings when it is textured.
 #[cold]
 #[inline(never)]
-pub fn line(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex, stipple: u32) {
+pub fn line(
+    fb: &mut Target,
+    ops: &RasterOps,
+    a: &RasterVertex,
+    b: &RasterVertex,
+    stipple: u32,
+    var: Option<[&RasterVarying; 2]>,
+) {
     for p in [a, b] {
         if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
             return;
@@ -202,6 +225,18 @@ pub fn line(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
     let (ux, uy) = (dx / len, dy / len);
     let (nx, ny) = (-uy * half, ux * half);
     let bounds = ops.bounds_in(fb);
+    let tex = match (var, &ops.texture) {
+        (Some(w), Some(t)) => Some((w, &t.0)),
+        _ => None,
+    };
+    // One pixel along the major axis, in t (the aliased lines' level of detail).
+    let x_major = dx.abs() >= dy.abs();
+    let dt_major = (1.0 / if x_major { dx } else { dy }) as f32;
+    let persp = |t: f32| {
+        let qa = (1.0 - t) * a.inv_w;
+        let qb = t * b.inv_w;
+        if qa + qb != 0.0 { qb / (qa + qb) } else { t }
+    };
     // The rectangle's piece from t0 to t1 along the segment.
     let piece = |fb: &mut Target, t0: f64, t1: f64| {
         let (p0, p1) = ((ax + dx * t0, ay + dy * t0), (ax + dx * t1, ay + dy * t1));
@@ -215,11 +250,14 @@ pub fn line(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
             // Attributes at the center's projection onto the segment.
             let (cx, cy) = (x as f64 + 0.5 - ax, y as f64 + 0.5 - ay);
             let t = ((cx * ux + cy * uy) / len).clamp(0.0, 1.0) as f32;
-            let qa = (1.0 - t) * a.inv_w;
-            let qb = t * b.inv_w;
-            let tp = if qa + qb != 0.0 { qb / (qa + qb) } else { t };
-            let color: [f32; 4] =
+            let tp = persp(t);
+            let mut color: [f32; 4] =
                 std::array::from_fn(|i| a.color[i] + (b.color[i] - a.color[i]) * tp);
+            if let Some(([va, vb], tx)) = tex {
+                let next = va.lerp(vb, persp(t + dt_major));
+                let lod = Lod::Major(&next, x_major);
+                color = super::texture_fragment(tx, color, &va.lerp(vb, tp), lod);
+            }
             let fog = a.fog + (b.fog - a.fog) * tp;
             let z = a.z as f64 + (b.z as f64 - a.z as f64) * t as f64;
             fragment::fragment(fb, ops, x, y, z, with_coverage(color, cov), fog);
@@ -246,10 +284,15 @@ pub fn line(fb: &mut Target, ops: &RasterOps, a: &RasterVertex, b: &RasterVertex
     }
 }
 
-/// An antialiased triangle.
+/// An antialiased triangle; `var` its vertices' varyings when it is textured.
 #[cold]
 #[inline(never)]
-pub fn triangle(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
+pub fn triangle(
+    fb: &mut Target,
+    ops: &RasterOps,
+    v: [&RasterVertex; 3],
+    var: Option<[&RasterVarying; 3]>,
+) {
     for p in v {
         if !(p.x.abs() < MAX_COORD && p.y.abs() < MAX_COORD && p.inv_w.is_finite()) {
             return;
@@ -264,6 +307,28 @@ pub fn triangle(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
     let poly = Poly::new(&pts);
     let stipple = ops.style.polygon_stipple;
     let bounds = ops.bounds_in(fb);
+    let tex = match (var, &ops.texture) {
+        (Some(w), Some(t)) => Some((w, &t.0)),
+        _ => None,
+    };
+    // Barycentric weights of the point (px, py) (outside the triangle too).
+    let bary = |px: f64, py: f64| -> [f64; 3] {
+        let w = |i: usize, j: usize| {
+            let (p, q): (P, P) = (pts[i], pts[j]);
+            ((q.0 - p.0) * (py - p.1) - (q.1 - p.1) * (px - p.0)) / area2
+        };
+        [w(1, 2), w(2, 0), w(0, 1)]
+    };
+    // The perspective-correct weights of barycentric weights `l`.
+    let persp = |l: [f64; 3]| -> [f32; 3] {
+        let q = [0, 1, 2].map(|i| l[i] * v[i].inv_w as f64);
+        let qs: f64 = q.iter().sum();
+        if qs != 0.0 && qs.is_finite() {
+            q.map(|x| (x / qs) as f32)
+        } else {
+            l.map(|x| x as f32)
+        }
+    };
     scan(&poly, bounds, |x, y, cov| {
         if let Some(mask) = stipple
             && mask[(y & 31) as usize] >> (x & 31) & 1 == 0
@@ -272,11 +337,7 @@ pub fn triangle(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
         }
         // Barycentric weights of the pixel center, kept inside the triangle.
         let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
-        let w = |i: usize, j: usize| {
-            let (p, q) = (pts[i], pts[j]);
-            ((q.0 - p.0) * (py - p.1) - (q.1 - p.1) * (px - p.0)) / area2
-        };
-        let mut l = [w(1, 2), w(2, 0), w(0, 1)].map(|x| x.max(0.0));
+        let mut l = bary(px, py).map(|x| x.max(0.0));
         let sum: f64 = l.iter().sum();
         if sum > 0.0 {
             l = l.map(|x| x / sum);
@@ -284,17 +345,20 @@ pub fn triangle(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
             l = [1.0 / 3.0; 3];
         }
         let z = l[0] * v[0].z as f64 + l[1] * v[1].z as f64 + l[2] * v[2].z as f64;
-        // Perspective-correct weights for color and fog.
-        let q = [0, 1, 2].map(|i| l[i] * v[i].inv_w as f64);
-        let qs: f64 = q.iter().sum();
-        let lp = if qs != 0.0 && qs.is_finite() {
-            q.map(|x| (x / qs) as f32)
-        } else {
-            l.map(|x| x as f32)
-        };
-        let color: [f32; 4] = std::array::from_fn(|c| {
+        // Perspective-correct weights for color, fog and the varyings.
+        let lp = persp(l);
+        let mut color: [f32; 4] = std::array::from_fn(|c| {
             lp[0] * v[0].color[c] + lp[1] * v[1].color[c] + lp[2] * v[2].color[c]
         });
+        if let Some((w, t)) = tex {
+            // The level of detail from the 2x2 quad's differences (the planes extended
+            // beyond the triangle), as the aliased spans take it.
+            let (qx, qy) = ((x & !1) as f64 + 0.5, (y & !1) as f64 + 0.5);
+            let at = |px: f64, py: f64| weighted(w, persp(bary(px, py)));
+            let quad = [at(qx, qy), at(qx + 1.0, qy), at(qx, qy + 1.0)];
+            let lod = Lod::Quad([&quad[0], &quad[1], &quad[2]]);
+            color = super::texture_fragment(t, color, &weighted(w, lp), lod);
+        }
         let fog = lp[0] * v[0].fog + lp[1] * v[1].fog + lp[2] * v[2].fog;
         fragment::fragment(fb, ops, x, y, z, with_coverage(color, cov), fog);
     });
@@ -394,7 +458,7 @@ mod tests {
         // column 2 to 7, nothing else.
         let ops = smooth_ops();
         let a = alphas(12, 12, ops, |tg, ops| {
-            line(tg, ops, &rv(2.0, 5.5), &rv(8.0, 5.5), 0)
+            line(tg, ops, &rv(2.0, 5.5), &rv(8.0, 5.5), 0, None)
         });
         for x in 0..12 {
             let want = if (2..8).contains(&x) { 1.0 } else { 0.0 };
@@ -409,7 +473,7 @@ mod tests {
             ..smooth_ops()
         };
         let a = alphas(12, 12, ops, |tg, ops| {
-            line(tg, ops, &rv(2.5, 5.5), &rv(7.5, 5.5), 0)
+            line(tg, ops, &rv(2.5, 5.5), &rv(7.5, 5.5), 0, None)
         });
         assert!(close(a[5 * 12 + 4], 1.0));
         assert!(close(a[4 * 12 + 4], 0.5));
@@ -434,7 +498,7 @@ mod tests {
         };
         for (start, cols) in [(0, [2, 4, 6]), (1, [3, 5, 7])] {
             let a = alphas(12, 12, ops.clone(), |tg, ops| {
-                line(tg, ops, &rv(2.0, 5.5), &rv(8.0, 5.5), start)
+                line(tg, ops, &rv(2.0, 5.5), &rv(8.0, 5.5), start, None)
             });
             let lit: Vec<usize> = (0..12).filter(|&x| a[5 * 12 + x] > 0.0).collect();
             assert_eq!(lit, cols);
@@ -446,7 +510,7 @@ mod tests {
         // The right triangle (2, 2), (8, 2), (2, 8): pixels below the diagonal x + y = 10
         // are full, those it cuts through the middle (x + y = 9 at their centers) half.
         let a = alphas(12, 12, smooth_ops(), |tg, ops| {
-            triangle(tg, ops, [&rv(2.0, 2.0), &rv(8.0, 2.0), &rv(2.0, 8.0)])
+            triangle(tg, ops, [&rv(2.0, 2.0), &rv(8.0, 2.0), &rv(2.0, 8.0)], None)
         });
         assert!(close(a[3 * 12 + 3], 1.0));
         assert!(close(a[2 * 12 + 7], 0.5));
@@ -464,10 +528,10 @@ mod tests {
         // (so GL_SRC_ALPHA_SATURATE blending, front to back, fills it without seams).
         let (a, b, c, d) = (rv(2.0, 2.0), rv(9.0, 2.5), rv(9.5, 9.0), rv(2.5, 9.5));
         let one = alphas(12, 12, smooth_ops(), |tg, ops| {
-            triangle(tg, ops, [&a, &b, &c])
+            triangle(tg, ops, [&a, &b, &c], None)
         });
         let two = alphas(12, 12, smooth_ops(), |tg, ops| {
-            triangle(tg, ops, [&a, &c, &d])
+            triangle(tg, ops, [&a, &c, &d], None)
         });
         for y in 3..9 {
             for x in 3..9 {

@@ -103,14 +103,14 @@ impl Plane {
 /// on, [`super::smooth::triangle`] draws it instead.
 pub fn draw(fb: &mut Target, ops: &RasterOps, v: [&RasterVertex; 3]) {
     if ops.style.polygon_smooth {
-        super::smooth::triangle(fb, ops, v);
+        super::smooth::triangle(fb, ops, v, None);
         return;
     }
     draw_with(fb, ops, v, None, None, true);
 }
 
 /// Draws one textured triangle: `var` holds its vertices' texture coordinates and
-/// secondary colors (smooth polygons are not textured yet).
+/// secondary colors.
 pub fn draw_textured(
     fb: &mut Target,
     ops: &RasterOps,
@@ -118,7 +118,7 @@ pub fn draw_textured(
     var: [&RasterVarying; 3],
 ) {
     if ops.style.polygon_smooth {
-        super::smooth::triangle(fb, ops, v);
+        super::smooth::triangle(fb, ops, v, Some(var));
         return;
     }
     draw_with(fb, ops, v, Some(var), None, true);
