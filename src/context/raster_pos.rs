@@ -10,7 +10,7 @@ use crate::error::GlResult;
 use crate::primitive::clip;
 use crate::raster::RasterVarying;
 use crate::texture::MAX_UNITS;
-use crate::vertex::{self, VertexIn};
+use crate::vertex::{self, TexVertex, VertexAux, VertexIn};
 
 /// The current raster position and what goes with it (state table 6.7).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -69,14 +69,16 @@ impl Context {
             obj,
             normal: self.current.normal,
             color: self.current.color,
-            tex: self.current.tex,
-            secondary: self.current.secondary,
             edge: true,
             fog_coord: self.current.fog_coord,
         };
-        let mut out = Vec::with_capacity(1);
-        vertex::process(&self.derived, &self.lighting, &[input], &mut out);
-        let v = out[0];
+        let aux = VertexAux {
+            tex: self.current.tex,
+            secondary: self.current.secondary,
+        };
+        let mut out: Vec<TexVertex> = Vec::with_capacity(1);
+        vertex::process(&self.derived, &self.lighting, &[input], &[aux], &mut out);
+        let TexVertex { v, var } = out[0];
         if !clip::point_kept(v.clip, &self.derived.clip) {
             self.raster_pos.valid = false;
             return Ok(());
@@ -92,7 +94,7 @@ impl Context {
         let mut tex = self.current.tex;
         if let Some(t) = &self.derived.tex_coords {
             for u in &t.units {
-                tex[u.index] = v.var.tex[u.index];
+                tex[u.index] = var.tex[u.index];
             }
         }
         self.raster_pos = RasterPos {
@@ -101,7 +103,7 @@ impl Context {
             distance,
             color: v.colors[0],
             tex,
-            secondary: v.var.secondary[0],
+            secondary: var.secondary[0],
         };
         Ok(())
     }
