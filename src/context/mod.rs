@@ -485,4 +485,6 @@ mod list_tests;
 #[cfg(test)]
 mod pixel_tests;
 #[cfg(test)]
+mod smooth_tex_tests;
+#[cfg(test)]
 mod tests;
