@@ -299,6 +299,8 @@ impl Context {
             gl::INDEX_MODE | gl::STEREO => b(false),
             gl::DOUBLEBUFFER => b(self.config.double_buffered),
             gl::DRAW_BUFFER => e(self.draw_buffer),
+            gl::ATTRIB_STACK_DEPTH => i(self.attrib_stack_depth() as i64),
+            gl::MAX_ATTRIB_STACK_DEPTH => i(super::MAX_ATTRIB_STACK_DEPTH as i64),
             gl::READ_BUFFER => e(self.read_buffer),
             _ => {
                 if let Some(v) = self.get_pixel_state(pname) {

@@ -13,6 +13,7 @@
 //! (stipples and point parameters), `texture.rs` and `teximage.rs` (texturing).
 
 mod accum;
+mod attrib;
 mod begin_end;
 mod draw_pixels;
 mod enable;
@@ -30,6 +31,7 @@ mod style;
 mod teximage;
 mod texture;
 
+pub use attrib::MAX_ATTRIB_STACK_DEPTH;
 pub use fog::fog_param_count;
 pub use get::GetValue;
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
@@ -156,6 +158,8 @@ pub struct Context {
     pub(crate) queries: query::Queries,
     /// Display lists.
     pub(crate) lists: list::Lists,
+    /// The glPushAttrib stack.
+    pub(crate) attrib_stack: Vec<attrib::AttribFrame>,
 }
 
 /// Where the front buffer of a double-buffered context is. A context that never selects
@@ -229,6 +233,7 @@ impl Context {
             accum_clear: [0.0; 4],
             queries: query::Queries::default(),
             lists: list::Lists::default(),
+            attrib_stack: Vec::new(),
         }
     }
 
@@ -476,6 +481,8 @@ impl Context {
     }
 }
 
+#[cfg(test)]
+mod attrib_tests;
 #[cfg(test)]
 mod buffer_tests;
 #[cfg(test)]

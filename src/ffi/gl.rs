@@ -649,6 +649,12 @@ entry! {
     fn glOrtho(l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
         cmd(move |c| c.ortho(l, r, b, t, n, f));
     }
+    fn glPushAttrib(mask: u32) {
+        cmd(move |c| c.push_attrib(mask));
+    }
+    fn glPopAttrib() {
+        cmd(|c| c.pop_attrib());
+    }
     fn glPushMatrix() {
         cmd(move |c| c.push_matrix());
     }
