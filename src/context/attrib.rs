@@ -125,7 +125,7 @@ impl Context {
         let t = &self.transform;
         let frame = AttribFrame {
             mask,
-            current: has(gl::CURRENT_BIT).then(|| (self.current, self.raster_pos)),
+            current: has(gl::CURRENT_BIT).then_some((self.current, self.raster_pos)),
             raster: has(gl::POINT_BIT
                 | gl::LINE_BIT
                 | gl::POLYGON_BIT
@@ -140,7 +140,7 @@ impl Context {
                 | gl::SCISSOR_BIT)
             .then(|| self.fragment.clone()),
             transfer: has(gl::PIXEL_MODE_BIT).then(|| self.transfer.clone()),
-            transform: has(gl::VIEWPORT_BIT | gl::TRANSFORM_BIT).then(|| TransformPart {
+            transform: has(gl::VIEWPORT_BIT | gl::TRANSFORM_BIT).then_some(TransformPart {
                 mode: t.mode,
                 viewport: t.viewport,
                 depth_range: t.depth_range,
