@@ -170,6 +170,7 @@ fn next_level(img: &Image, dim: Dim) -> Image {
         internal_format: img.internal_format,
         base: img.base,
         texels,
+        cache: Default::default(),
     }
 }
 
@@ -311,6 +312,7 @@ impl Context {
                 internal_format,
                 base,
                 texels,
+                cache: Default::default(),
             },
         );
         Ok(())
@@ -508,6 +510,7 @@ impl Context {
                 internal_format: internal_format as i32,
                 base,
                 texels,
+                cache: Default::default(),
             },
         );
         Ok(())

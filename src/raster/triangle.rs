@@ -769,6 +769,22 @@ fn span_tex_fast<const PERSP: bool>(
     let fixed = span.fast.has_linear4_fixed();
     #[cfg(not(target_arch = "x86_64"))]
     let fixed = false;
+    // LINEAR on the image's wrapped texels where it has them: see tex_span_wrapped.
+    #[cfg(target_arch = "x86_64")]
+    if fixed && let Some(w4) = span.fast.wrapped4() {
+        let f = match (affine, span.fast.code()) {
+            (true, 4) => tex_span_wrapped::<PERSP, false, false, false>,
+            (true, 5) => tex_span_wrapped::<PERSP, false, false, true>,
+            (true, 6) => tex_span_wrapped::<PERSP, false, true, false>,
+            (true, 7) => tex_span_wrapped::<PERSP, false, true, true>,
+            (false, 4) => tex_span_wrapped::<PERSP, true, false, false>,
+            (false, 5) => tex_span_wrapped::<PERSP, true, false, true>,
+            (false, 6) => tex_span_wrapped::<PERSP, true, true, false>,
+            (false, 7) => tex_span_wrapped::<PERSP, true, true, true>,
+            _ => unreachable!("has_linear4_fixed is LINEAR"),
+        };
+        return f(fb, ops, s, &span, &w4, row, py, lo, hi);
+    }
     macro_rules! go {
         ($($code:literal => $l:literal $rs:literal $rt:literal),*) => {
             match (span.fast.code(), affine, fixed) {
@@ -958,6 +974,278 @@ fn tex_span4<
         }
         k += 4;
     }
+}
+
+/// [`tex_span4`]'s fixed-point LINEAR span (`FIXED`) on the image's wrapped texels
+/// ([`texture::sample::Wrapped4`]), four fragments at a time with everything in SIMD
+/// lanes: the depths as 24.16 fixed point in 64-bit lanes (stepped by adds, their stored
+/// values compared four at once), the texel positions as floats (a multiply and an add
+/// per lane without q; with `PROJ` a division, and REPEAT's coordinates brought near 0
+/// first), and, without `PERSP`, the primary color as fixed point in 32-bit lanes (one
+/// add per fragment; packing to 16 bits clamps it). Where the span's ends show that a
+/// depth, a REPEAT position or a color leaves what the lanes hold, [`tex_span4`] draws
+/// it. Within one step of 1/255 per channel of [`span_textured`], like `tex_span4`'s
+/// fixed point (`fixed_point_textured_spans_stay_within_one_step`), the depths equal.
+#[cfg(target_arch = "x86_64")]
+#[allow(clippy::too_many_arguments, unused_assignments)]
+fn tex_span_wrapped<
+    const PERSP: bool,
+    const PROJ: bool,
+    const REPEAT_S: bool,
+    const REPEAT_T: bool,
+>(
+    fb: &mut Target,
+    ops: &RasterOps,
+    s: &Setup,
+    span: &TexSpan,
+    w4: &texture::sample::Wrapped4,
+    row: usize,
+    py: i64,
+    lo: i64,
+    hi: i64,
+) {
+    use crate::state::fragment::CompareFunc as F;
+    use safe_arch::*;
+    let fallback = |fb: &mut Target| {
+        tex_span4::<PERSP, PROJ, true, REPEAT_S, REPEAT_T, true>(fb, ops, s, span, row, py, lo, hi)
+    };
+    let p = span.planes;
+    let (zf, q_row, c_row) = span_start(s, py, lo);
+    let fy = (py as f64 + 0.5 - s.y0) as f32;
+    let fx0 = (lo as f64 + 0.5 - s.x0) as f32;
+    let (a, b) = (row + lo as usize, row + hi as usize + 1);
+    let n = b - a;
+    // The last lane computed (the last group is padded to four).
+    let last = n.div_ceil(4) * 4 - 1;
+
+    // Depths: (zf + 0x8000) >> 16 without the clamp, where every lane is in 0..=DEPTH_MAX
+    // (the ends bound a linear function).
+    let z_end = zf + s.dz_fixed * last as i64;
+    let z_in = |z: i64| (-0x8000..((DEPTH_MAX as i64 + 1) << 16) - 0x8000).contains(&z);
+    if ops.depth_test && !(z_in(zf) && z_in(z_end)) {
+        return fallback(fb);
+    }
+    let mut z01 = set_i64_m128i(zf + s.dz_fixed + 0x8000, zf + 0x8000);
+    let mut z23 = set_i64_m128i(zf + 3 * s.dz_fixed + 0x8000, zf + 2 * s.dz_fixed + 0x8000);
+    let z_step = set_splat_i64_m128i(4 * s.dz_fixed);
+
+    // Texel positions u = s * w * 65536 - 32768 (and v): without q, a + b * k for
+    // fragment k, whose ends show whether REPEAT's lanes hold them.
+    let row_part = |p: &Plane| p.base + p.dy * fy;
+    let (rs, rt, rq) = (row_part(&p[0]), row_part(&p[1]), row_part(&p[3]));
+    let inv_q = 1.0 / p[3].base;
+    let (su, sv) = (w4.scale_s, w4.scale_t);
+    let (ua, ub) = (
+        (rs + p[0].dx * fx0) * inv_q * su - 32768.0,
+        p[0].dx * inv_q * su,
+    );
+    let (va, vb) = (
+        (rt + p[1].dx * fx0) * inv_q * sv - 32768.0,
+        p[1].dx * inv_q * sv,
+    );
+    if !PROJ {
+        let lanes_hold = |a: f32, b: f32| {
+            let end = a + b * last as f32;
+            a.abs() < 2.0e9 && end.abs() < 2.0e9
+        };
+        if (REPEAT_S && !lanes_hold(ua, ub)) || (REPEAT_T && !lanes_hold(va, vb)) {
+            return fallback(fb);
+        }
+    }
+    let (ua, ub, va, vb) = (
+        set_splat_m128(ua),
+        set_splat_m128(ub),
+        set_splat_m128(va),
+        set_splat_m128(vb),
+    );
+    let mut kv = m128::from_array([0.0, 1.0, 2.0, 3.0]);
+    let four = set_splat_m128(4.0);
+    let fx0v = set_splat_m128(fx0);
+    let (ps, pt, pq) = (
+        (set_splat_m128(rs), set_splat_m128(p[0].dx)),
+        (set_splat_m128(rt), set_splat_m128(p[1].dx)),
+        (set_splat_m128(rq), set_splat_m128(p[3].dx)),
+    );
+
+    // The primary color (GL_MODULATE without PERSP) as 256 * (65535 * c - 32768) in
+    // 32-bit lanes, RGBA, at the group's first fragment (and the other three as constant
+    // offsets from it), where every lane holds it (|c| below 100 at the ends).
+    const C_SCALE: f64 = 65535.0 * 256.0;
+    let fixed_color = span.modulate && !PERSP;
+    let color_at = |k: usize| c_row + s.color.dx * k as f32;
+    if fixed_color {
+        let ok = |c: Vec4| c.abs().max_element() < 100.0;
+        if !(ok(color_at(0)) && ok(color_at(last))) {
+            return fallback(fb);
+        }
+    }
+    #[cfg(test)]
+    WRAPPED_SPANS.with(|c| c.set(c.get() + 1));
+    let to_fixed = |c: Vec4| {
+        let c = c.as_dvec4() * C_SCALE - glam::DVec4::splat(32768.0 * 256.0);
+        m128i::from(c.round().as_ivec4().to_array())
+    };
+    let mut cv = if fixed_color {
+        to_fixed(color_at(0))
+    } else {
+        m128i::default()
+    };
+    let c_step: [m128i; 5] = std::array::from_fn(|j| {
+        let d = (s.color.dx.as_dvec4() * (j as f64 * C_SCALE))
+            .round()
+            .as_ivec4();
+        m128i::from(d.to_array())
+    });
+
+    let (func, write, modulate) = (ops.depth_func, ops.depth_write, span.modulate);
+    let ones = set_splat_i32_m128i(-1);
+    let flip = set_splat_i16_m128i(i16::MIN);
+    let mut k = 0usize;
+    // One group of four fragments (a macro: the full groups' loop and the last group's
+    // copy inline it).
+    macro_rules! group {
+        ($depth:expr, $color:expr) => {{
+            let depth: Option<&mut [u32; 4]> = $depth;
+            let color: &mut [[u8; 4]; 4] = $color;
+            // The depth test: `pass` all ones in the lanes that pass.
+            let pass = match depth {
+                Some(d) => {
+                    let z = cast_to_m128i_from_m128(shuffle_abi_f32_all_m128::<0b10_00_10_00>(
+                        cast_to_m128_from_m128i(shr_imm_u64_m128i::<16>(z01)),
+                        cast_to_m128_from_m128i(shr_imm_u64_m128i::<16>(z23)),
+                    ));
+                    z01 = add_i64_m128i(z01, z_step);
+                    z23 = add_i64_m128i(z23, z_step);
+                    // Both below 2^24: the signed comparisons order them.
+                    let stored = m128i::from(*d);
+                    let pass = match func {
+                        F::Never => m128i::default(),
+                        F::Less => cmp_gt_mask_i32_m128i(stored, z),
+                        F::Equal => cmp_eq_mask_i32_m128i(z, stored),
+                        F::LessEqual => bitxor_m128i(cmp_gt_mask_i32_m128i(z, stored), ones),
+                        F::Greater => cmp_gt_mask_i32_m128i(z, stored),
+                        F::NotEqual => bitxor_m128i(cmp_eq_mask_i32_m128i(z, stored), ones),
+                        F::GreaterEqual => bitxor_m128i(cmp_gt_mask_i32_m128i(stored, z), ones),
+                        F::Always => ones,
+                    };
+                    if write {
+                        *d = bitor_m128i(bitand_m128i(pass, z), bitandnot_m128i(pass, stored))
+                            .into();
+                    }
+                    pass
+                }
+                None => ones,
+            };
+            let bits = move_mask_m128(cast_to_m128_from_m128i(pass));
+            let c16 = if fixed_color {
+                let c16 = |x: m128i, y: m128i| {
+                    bitxor_m128i(
+                        pack_i32_to_i16_m128i(shr_imm_i32_m128i::<8>(x), shr_imm_i32_m128i::<8>(y)),
+                        flip,
+                    )
+                };
+                let at = |j: usize| add_i32_m128i(cv, c_step[j]);
+                let c = [c16(cv, at(1)), c16(at(2), at(3))];
+                cv = at(4);
+                Some(c)
+            } else {
+                None
+            };
+            if bits != 0 {
+                let (u, v) = if PROJ {
+                    let fx = fx0v + kv;
+                    let iq = set_splat_m128(1.0) / (pq.0 + pq.1 * fx);
+                    let (sc, tc) = ((ps.0 + ps.1 * fx) * iq, (pt.0 + pt.1 * fx) * iq);
+                    let sc = if REPEAT_S {
+                        texture::sample::fract4(sc)
+                    } else {
+                        sc
+                    };
+                    let tc = if REPEAT_T {
+                        texture::sample::fract4(tc)
+                    } else {
+                        tc
+                    };
+                    let half = set_splat_m128(32768.0);
+                    (
+                        sc * set_splat_m128(su) - half,
+                        tc * set_splat_m128(sv) - half,
+                    )
+                } else {
+                    (ua + ub * kv, va + vb * kv)
+                };
+                let texels = w4.filter::<REPEAT_S, REPEAT_T>(u, v);
+                let round8 =
+                    |x: m128i| shr_imm_u16_m128i::<8>(add_i16_m128i(x, set_splat_i16_m128i(128)));
+                let (lo, hi) = if !modulate {
+                    (round8(texels[0]), round8(texels[1]))
+                } else {
+                    let c = c16.unwrap_or_else(|| {
+                        // PERSP: the colors in floats, as fixed_env4 takes them.
+                        let to16 = |c: Vec4| {
+                            let c = c.clamp(Vec4::ZERO, Vec4::ONE) * 65535.0 - Vec4::splat(32768.0);
+                            convert_to_i32_m128i_from_m128(m128(c.into()))
+                        };
+                        let c = |j: usize| to16(shade_color::<PERSP>(s, q_row, c_row, k + j));
+                        [
+                            bitxor_m128i(pack_i32_to_i16_m128i(c(0), c(1)), flip),
+                            bitxor_m128i(pack_i32_to_i16_m128i(c(2), c(3)), flip),
+                        ]
+                    });
+                    (
+                        round8(mul_u16_keep_high_m128i(texels[0], c[0])),
+                        round8(mul_u16_keep_high_m128i(texels[1], c[1])),
+                    )
+                };
+                let out = pack_i16_to_u8_m128i(lo, hi);
+                let out = if bits == 0xf {
+                    out
+                } else {
+                    let old = m128i::from(color.map(u32::from_le_bytes));
+                    bitor_m128i(bitand_m128i(pass, out), bitandnot_m128i(pass, old))
+                };
+                *color = <[u32; 4]>::from(out).map(u32::to_le_bytes);
+            }
+            kv = kv + four;
+            k += 4;
+        }};
+    }
+
+    let colors = &mut fb.color[a..b];
+    let mut cc = colors.chunks_exact_mut(4);
+    let m = n % 4;
+    if ops.depth_test {
+        let mut dc = fb.depth[a..b].chunks_exact_mut(4);
+        for (c, d) in (&mut cc).zip(&mut dc) {
+            group!(Some(d.try_into().unwrap()), c.try_into().unwrap());
+        }
+        let (cr, dr) = (cc.into_remainder(), dc.into_remainder());
+        if m != 0 {
+            let (mut ct, mut dt) = ([[0u8; 4]; 4], [0u32; 4]);
+            ct[..m].copy_from_slice(cr);
+            dt[..m].copy_from_slice(dr);
+            group!(Some(&mut dt), &mut ct);
+            cr.copy_from_slice(&ct[..m]);
+            dr.copy_from_slice(&dt[..m]);
+        }
+    } else {
+        for c in &mut cc {
+            group!(None, c.try_into().unwrap());
+        }
+        let cr = cc.into_remainder();
+        if m != 0 {
+            let mut ct = [[0u8; 4]; 4];
+            ct[..m].copy_from_slice(cr);
+            group!(None, &mut ct);
+            cr.copy_from_slice(&ct[..m]);
+        }
+    }
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Spans [`tex_span_wrapped`] drew (not handed to [`tex_span4`]), for the tests.
+    static WRAPPED_SPANS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
 }
 
 /// Which of four fragments at depths `z` pass the depth test `func` against the stored
@@ -1450,6 +1738,7 @@ mod tests {
                 internal_format: 0,
                 base: BaseFormat::Rgba,
                 texels: Texels::Color(texels.collect()),
+                cache: Default::default(),
             })
         };
         let images = [image(16, 8), image(12, 6), image(1, 4)];
@@ -1557,6 +1846,206 @@ mod tests {
             "{off_by_one} of {fixed_channels}"
         );
         let _ = (fixed_channels, off_by_one);
+    }
+
+    /// The wrapped-texel span ([`tex_span_wrapped`]) against the general one on rows 900
+    /// pixels long (its positions, depths and colors are stepped along the row): large
+    /// triangles, magnified and minified, affine and perspective, colors beyond [0, 1],
+    /// every depth function with and without writes, every wrap; depths equal, colors
+    /// within one step of 1/255. Some spans leave what its lanes hold (depths at 0 and 1,
+    /// huge colors, far coordinates) and go to [`tex_span4`].
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn wrapped_texel_spans_match_the_general_span_on_long_rows() {
+        use crate::state::fragment::CompareFunc as F;
+        use crate::texture::{
+            BaseFormat, BoundTexture, Dim, EnvMode, Filter, Image, MinFilter, Sampler, TexEnv,
+            Texels, TextureOps, Texturing, Unit, Wrap,
+        };
+        use std::sync::Arc;
+        let mut seed = 777u32;
+        let mut rnd = move |n: u32| {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed % n
+        };
+        let (w, h) = (900u32, 10u32);
+        let mut tris = Vec::new();
+        for i in 0..24 {
+            let kind = i % 4; // 0, 1: affine; 2: perspective; 3: one w, varying q
+            let scale = [0.3, 3.0, 40.0][i % 3]; // texture repeats across the row
+            let xs = [rnd(40) as f32, rnd(40) as f32, rnd(w) as f32, rnd(8) as f32];
+            let (y0, y1) = (rnd(40) as f32 / 4.0 - 2.0, rnd(40) as f32 / 4.0 + 2.0);
+            let mut vert = |x: f32, y: f32| {
+                let inv_w = if kind == 2 {
+                    0.2 + rnd(100) as f32 / 40.0
+                } else {
+                    1.0
+                };
+                let q = if kind == 3 {
+                    0.5 + rnd(100) as f32 / 40.0
+                } else {
+                    1.0
+                };
+                let color = if i == 5 {
+                    [300.0, 0.5, -200.0, 1.0]
+                } else {
+                    std::array::from_fn(|_| rnd(400) as f32 / 255.0 - 0.3)
+                };
+                let z = match i {
+                    6 => 0.0,
+                    7 => 1.0,
+                    _ => 0.05 + rnd(900) as f32 / 1000.0,
+                };
+                let far = if i == 9 { 20000.0 } else { 0.0 };
+                let (s, t) = (
+                    (rnd(2000) as f32 / 1000.0 - 1.0) * scale + far,
+                    rnd(3000) as f32 / 1000.0 - 1.5,
+                );
+                let mut tex = [Vec4::ZERO; MAX_UNITS];
+                tex[0] = Vec4::new(s * q, t * q, 0.0, q);
+                (
+                    RasterVertex {
+                        x,
+                        y,
+                        z,
+                        inv_w,
+                        color,
+                        fog: 0.0,
+                    },
+                    RasterVarying {
+                        tex,
+                        secondary: Vec4::ZERO,
+                    },
+                )
+            };
+            tris.push([
+                vert(-20.0 + xs[0], y0),
+                vert(w as f32 + 20.0 - xs[1], y0 + xs[3]),
+                vert(xs[2], y1 + 4.0),
+            ]);
+        }
+        let mut image = |iw: u32, ih: u32| {
+            let texels: Vec<[u8; 4]> = (0..iw * ih)
+                .map(|_| std::array::from_fn(|_| rnd(256) as u8))
+                .collect();
+            Arc::new(Image {
+                width: iw,
+                height: ih,
+                depth: 1,
+                border: 0,
+                internal_format: 0,
+                base: BaseFormat::Rgba,
+                texels: Texels::Color(texels),
+                cache: Default::default(),
+            })
+        };
+        let images = [image(256, 256), image(32, 4), image(6, 10)];
+        let funcs = [
+            (true, F::Less, true),
+            (true, F::LessEqual, false),
+            (true, F::Equal, true),
+            (true, F::Greater, true),
+            (true, F::NotEqual, false),
+            (true, F::GreaterEqual, true),
+            (true, F::Always, true),
+            (true, F::Never, true),
+            (false, F::Always, false),
+        ];
+        let (mut channels, mut off_by_one) = (0usize, 0usize);
+        let before = WRAPPED_SPANS.with(|c| c.get());
+        for img in &images {
+            for (ws, wt) in [
+                (Wrap::Repeat, Wrap::Repeat),
+                (Wrap::ClampToEdge, Wrap::ClampToEdge),
+                (Wrap::Repeat, Wrap::ClampToEdge),
+                (Wrap::ClampToEdge, Wrap::Repeat),
+            ] {
+                for (m, mode) in [EnvMode::Modulate, EnvMode::Replace]
+                    .into_iter()
+                    .enumerate()
+                {
+                    for (f, &(depth_test, func, depth_write)) in funcs.iter().enumerate() {
+                        // Not every combination: every function with both modes and wraps.
+                        if (f + m) % 2 == 1 && func != F::Less {
+                            continue;
+                        }
+                        let texture = BoundTexture {
+                            dim: Dim::D2,
+                            faces: vec![vec![img.clone()]],
+                            sampler: Sampler {
+                                min: MinFilter {
+                                    filter: Filter::Linear,
+                                    mip: None,
+                                },
+                                mag: Filter::Linear,
+                                wrap: [ws, wt, Wrap::Repeat],
+                                ..Sampler::default()
+                            },
+                        };
+                        let fast = texture::sample::Fast2d::new(&texture).expect("fast sampler");
+                        let wrapped = fast.wrapped4().is_some();
+                        let ops = RasterOps {
+                            bounds: [0, 0, w as i32, h as i32],
+                            depth_test,
+                            depth_func: func,
+                            depth_write,
+                            texture: Some(Texturing(Arc::new(TextureOps {
+                                units: vec![Unit {
+                                    index: 0,
+                                    texture,
+                                    env: TexEnv {
+                                        mode,
+                                        color: [0.0; 4],
+                                    },
+                                }],
+                                color_sum: false,
+                            }))),
+                            ..RasterOps::default()
+                        };
+                        let run = |general: bool| {
+                            let mut fb = Framebuffer::new(w, h, true);
+                            fb.fill_depth(|i| (i as u32).wrapping_mul(2654435761) >> 8);
+                            for t in &tris {
+                                let v = [&t[0].0, &t[1].0, &t[2].0];
+                                let var = Some([&t[0].1, &t[1].1, &t[2].1]);
+                                let persp = (v[0].inv_w != v[1].inv_w || v[1].inv_w != v[2].inv_w)
+                                    && !(v[0].color == v[1].color && v[1].color == v[2].color);
+                                let force: Option<SpanFn> = match (general, persp) {
+                                    (false, _) => None,
+                                    (true, true) => Some(span_textured::<true>),
+                                    (true, false) => Some(span_textured::<false>),
+                                };
+                                fb.draw_each(|tg| draw_with(tg, &ops, v, var, force, true));
+                            }
+                            (fb.color_pixels(), fb.depth_values())
+                        };
+                        let (got, want) = (run(false), run(true));
+                        let what = format!(
+                            "{}x{} {ws:?} {wt:?} {mode:?} {func:?}",
+                            img.width, img.height
+                        );
+                        assert!(got.1 == want.1, "depths differ: {what}");
+                        assert!(wrapped || img.width == 6, "{what}: no wrapped texels");
+                        for (i, (a, b)) in got.0.iter().zip(&want.0).enumerate() {
+                            for c in 0..4 {
+                                let d = (a[c] as i32 - b[c] as i32).abs();
+                                assert!(
+                                    d <= 1,
+                                    "{what}: pixel {i} channel {c}: {a:?} against {b:?}"
+                                );
+                                channels += 1;
+                                off_by_one += d as usize;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        let spans = WRAPPED_SPANS.with(|c| c.get()) - before;
+        assert!(spans > 10_000, "{spans} wrapped spans");
+        assert!(off_by_one * 50 < channels, "{off_by_one} of {channels}");
     }
 
     /// Spans found from coverage masks equal spans solved edge by edge: small triangles

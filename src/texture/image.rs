@@ -67,9 +67,74 @@ pub struct Image {
     pub base: BaseFormat,
     /// Texels, x fastest, then y, then z; `width * height * depth` of them.
     pub texels: Texels,
+    /// The texels as the fixed-point bilinear sampler reads them, made on first use
+    /// ([`Image::wrapped_texels`]). Images are never changed once stored (a sub-image makes
+    /// a new one), so the copy stays valid; `TexelCache::default()` for a new image.
+    pub cache: TexelCache,
 }
 
+/// A lazily made copy of an image's texels ([`Image::wrapped_texels`]): never part of
+/// the image's value (equal for any two images, empty in a clone).
+#[derive(Default)]
+pub struct TexelCache(std::sync::OnceLock<Option<Vec<u32>>>);
+
+impl Clone for TexelCache {
+    fn clone(&self) -> TexelCache {
+        TexelCache::default()
+    }
+}
+
+impl PartialEq for TexelCache {
+    fn eq(&self, _: &TexelCache) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for TexelCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("TexelCache")
+    }
+}
+
+/// The largest image [`Image::wrapped_texels`] copies (4 MB of copy).
+const WRAPPED_MAX_TEXELS: usize = 1 << 20;
+
 impl Image {
+    /// A 2D color image's texels (border included, if any) as little-endian RGBA `u32`s
+    /// with one more column and one more row, `width + 1` per row: column `width` repeats
+    /// column 0 and row `height` row 0, so that a bilinear filter's second texel in s
+    /// and in t is always the next one in memory (REPEAT's wrap at the last texel; with
+    /// CLAMP_TO_EDGE the extra texel gets weight 0). Made on first use and kept; None for
+    /// depth, 3D and large images (over 2^20 texels, or 2^15 - 1 in a row or column).
+    pub fn wrapped_texels(&self) -> Option<&[u32]> {
+        self.cache
+            .0
+            .get_or_init(|| {
+                let Texels::Color(t) = &self.texels else {
+                    return None;
+                };
+                let (w, h) = (self.width as usize, self.height as usize);
+                if self.depth != 1
+                    || w == 0
+                    || h == 0
+                    || w >= (1 << 15) - 1
+                    || h >= (1 << 15) - 1
+                    || w * h > WRAPPED_MAX_TEXELS
+                    || t.len() != w * h
+                {
+                    return None;
+                }
+                let mut out = Vec::with_capacity((w + 1) * (h + 1));
+                for j in 0..=h {
+                    let row = &t[(j % h) * w..][..w];
+                    out.extend(row.iter().map(|&c| u32::from_le_bytes(c)));
+                    out.push(u32::from_le_bytes(row[0]));
+                }
+                Some(out)
+            })
+            .as_deref()
+    }
+
     /// The width without borders (w_s).
     pub fn inner_width(&self) -> u32 {
         self.width - 2 * self.border

@@ -15,7 +15,7 @@ pub mod sample;
 use std::sync::Arc;
 
 use crate::state::fragment::CompareFunc;
-pub use image::{BaseFormat, Image, Texels};
+pub use image::{BaseFormat, Image, TexelCache, Texels};
 
 /// Texture units (GL 1.3 multitexture): `GL_MAX_TEXTURE_UNITS`.
 pub const MAX_UNITS: usize = 4;

@@ -634,6 +634,7 @@ fn fast_fn<const LINEAR: bool, const REPEAT_S: bool, const REPEAT_T: bool>(
 /// variant, [`Fast2d::at`].
 #[derive(Clone, Copy, Debug)]
 pub struct Fast2d<'a> {
+    image: &'a Image,
     texels: &'a [[u8; 4]],
     w: i32,
     h: i32,
@@ -680,6 +681,7 @@ impl<'a> Fast2d<'a> {
         }
         let mask = |n: i32| if n & (n - 1) == 0 { n - 1 } else { -1 };
         Some(Fast2d {
+            image: img,
             texels,
             w,
             h,
@@ -839,7 +841,7 @@ impl Fast2d<'_> {
 /// textures): the texel positions as [`Fast2d::at4`] finds them, 16-bit weights, lerps in
 /// 16-bit lanes with the texels as 8.8 fixed point.
 #[cfg(target_arch = "x86_64")]
-impl Fast2d<'_> {
+impl<'a> Fast2d<'a> {
     /// Whether [`Fast2d::linear4_fixed`] takes this texture: LINEAR, and REPEAT only with
     /// a power-of-two size.
     pub fn has_linear4_fixed(&self) -> bool {
@@ -900,27 +902,6 @@ impl Fast2d<'_> {
             let px = |k: usize| i32::from_le_bytes(self.texels[idx[k] as usize]);
             m128i::from([px(0), px(1), px(2), px(3)])
         };
-        // Per fragment, its weight W = round(65535 * f) in all four channels' lanes, and
-        // 65535 - W.
-        let weights = |x: m128i| -> [[m128i; 2]; 2] {
-            let dup = |v: m128i| bitor_m128i(v, shl_imm_u32_m128i::<16>(v));
-            let lo = dup(unpack_low_i32_m128i(x, x));
-            let hi = dup(unpack_high_i32_m128i(x, x));
-            let ones = set_splat_i16_m128i(-1);
-            [[bitxor_m128i(lo, ones), lo], [bitxor_m128i(hi, ones), hi]]
-        };
-        let (wa, wb) = (weights(a), weights(b));
-        let zero = m128i::default();
-        // Texels as 8.8 (the byte in the high half of each 16-bit lane).
-        let halves = |v: m128i| [unpack_low_i8_m128i(zero, v), unpack_high_i8_m128i(zero, v)];
-        // x * (65535 - W) / 65536 + y * W / 65536, each product truncated: at most
-        // 65535/65536 * max(x, y), so no lane overflows.
-        let lerp = |x: m128i, y: m128i, w: [m128i; 2]| {
-            add_i16_m128i(
-                mul_u16_keep_high_m128i(x, w[0]),
-                mul_u16_keep_high_m128i(y, w[1]),
-            )
-        };
         // Where no fragment's second texel wraps or clamps (i1 = i0 + 1 for all four), a
         // row's two texels are neighbours: one 8-byte load per fragment and row, split
         // into the first and second texels by two shuffles.
@@ -935,12 +916,7 @@ impl Fast2d<'_> {
                 let p = &self.texels[i..i + 2];
                 (u32::from_le_bytes(p[0]) as u64 | (u32::from_le_bytes(p[1]) as u64) << 32) as i64
             };
-            let a = cast_to_m128_from_m128i(set_i64_m128i(pair(1), pair(0)));
-            let b = cast_to_m128_from_m128i(set_i64_m128i(pair(3), pair(2)));
-            (
-                cast_to_m128i_from_m128(shuffle_abi_f32_all_m128::<0b10_00_10_00>(a, b)),
-                cast_to_m128i_from_m128(shuffle_abi_f32_all_m128::<0b11_01_11_01>(a, b)),
-            )
+            split_pairs([pair(0), pair(1), pair(2), pair(3)])
         };
         let ((t00, t10), (t01, t11)) = if adjacent {
             (pairs(r0), pairs(r1))
@@ -950,14 +926,167 @@ impl Fast2d<'_> {
                 (gather(r1, i0), gather(r1, i1)),
             )
         };
-        let (t00, t10, t01, t11) = (halves(t00), halves(t10), halves(t01), halves(t11));
-        let half = |h: usize| {
-            let top = lerp(t00[h], t10[h], wa[h]);
-            let bottom = lerp(t01[h], t11[h], wa[h]);
-            lerp(top, bottom, wb[h])
-        };
-        [half(0), half(1)]
+        lerp_fixed([t00, t10, t01, t11], a, b)
     }
+
+    /// The fixed-point LINEAR filter of [`Fast2d::linear4_fixed`] on the image's
+    /// [`Image::wrapped_texels`], where it has them (and [`Fast2d::has_linear4_fixed`]).
+    pub fn wrapped4(&self) -> Option<Wrapped4<'a>> {
+        if !self.has_linear4_fixed() {
+            return None;
+        }
+        let texels = self.image.wrapped_texels()?;
+        Some(Wrapped4 {
+            texels,
+            stride: (self.w + 1) as u16,
+            wmask: self.wmask,
+            hmask: self.hmask,
+            umax: ((self.w - 1) * 65536) as f32,
+            vmax: ((self.h - 1) * 65536) as f32,
+            scale_s: self.wf * 65536.0,
+            scale_t: self.hf * 65536.0,
+        })
+    }
+}
+
+/// Four pairs of neighbouring texels (the first in the low half) as the four first and
+/// the four second texels.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn split_pairs(p: [i64; 4]) -> (safe_arch::m128i, safe_arch::m128i) {
+    use safe_arch::*;
+    let a = cast_to_m128_from_m128i(set_i64_m128i(p[1], p[0]));
+    let b = cast_to_m128_from_m128i(set_i64_m128i(p[3], p[2]));
+    (
+        cast_to_m128i_from_m128(shuffle_abi_f32_all_m128::<0b10_00_10_00>(a, b)),
+        cast_to_m128i_from_m128(shuffle_abi_f32_all_m128::<0b11_01_11_01>(a, b)),
+    )
+}
+
+/// The bilinear filter of four fragments' texels t00, t10, t01, t11 (RGBA8, one fragment
+/// per 32-bit lane) with weights W in 0..=65535 (the second texel's; in the low 16 bits
+/// of each 32-bit lane) `a` in s and `b` in t, in 8.8 fixed point as
+/// [`Fast2d::linear4_fixed`] gives it.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn lerp_fixed(
+    t: [safe_arch::m128i; 4],
+    a: safe_arch::m128i,
+    b: safe_arch::m128i,
+) -> [safe_arch::m128i; 2] {
+    use safe_arch::*;
+    // Per fragment, its weight W in all four channels' lanes, and 65535 - W.
+    let weights = |x: m128i| -> [[m128i; 2]; 2] {
+        let dup = |v: m128i| bitor_m128i(v, shl_imm_u32_m128i::<16>(v));
+        let lo = dup(unpack_low_i32_m128i(x, x));
+        let hi = dup(unpack_high_i32_m128i(x, x));
+        let ones = set_splat_i16_m128i(-1);
+        [[bitxor_m128i(lo, ones), lo], [bitxor_m128i(hi, ones), hi]]
+    };
+    let (wa, wb) = (weights(a), weights(b));
+    let zero = m128i::default();
+    // Texels as 8.8 (the byte in the high half of each 16-bit lane).
+    let halves = |v: m128i| [unpack_low_i8_m128i(zero, v), unpack_high_i8_m128i(zero, v)];
+    // x * (65535 - W) / 65536 + y * W / 65536, each product truncated: at most
+    // 65535/65536 * max(x, y), so no lane overflows.
+    let lerp = |x: m128i, y: m128i, w: [m128i; 2]| {
+        add_i16_m128i(
+            mul_u16_keep_high_m128i(x, w[0]),
+            mul_u16_keep_high_m128i(y, w[1]),
+        )
+    };
+    let [t00, t10, t01, t11] = t.map(halves);
+    let half = |h: usize| {
+        let top = lerp(t00[h], t10[h], wa[h]);
+        let bottom = lerp(t01[h], t11[h], wa[h]);
+        lerp(top, bottom, wb[h])
+    };
+    [half(0), half(1)]
+}
+
+/// [`Fast2d::linear4_fixed`] on an image's [`Image::wrapped_texels`]: the second texel
+/// of a bilinear filter is always the next one in s and in t (REPEAT's wraps and
+/// CLAMP_TO_EDGE's clamps done on the first texel's position), so each fragment's four
+/// texels are two 8-byte loads, and positions come in as 16.16 fixed point in floats.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy, Debug)]
+pub struct Wrapped4<'a> {
+    texels: &'a [u32],
+    /// Texels per row: the width + 1 (below 2^15).
+    stride: u16,
+    wmask: i32,
+    hmask: i32,
+    /// The last texel's position in s and t (16.16), where CLAMP_TO_EDGE clamps.
+    umax: f32,
+    vmax: f32,
+    /// The width times 65536: the position of s is `s * scale_s - 32768`.
+    pub scale_s: f32,
+    /// The height times 65536 (for t).
+    pub scale_t: f32,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Wrapped4<'_> {
+    /// The LINEAR texture values (as [`Fast2d::linear4_fixed`] gives them) at the
+    /// positions `u` = s * w * 65536 - 32768 and `v` (the same in t) of four fragments,
+    /// floats: REPEAT (`REPEAT_S`, `REPEAT_T`, the texture's) takes any position below
+    /// 2^31 in magnitude (others, and NaN, give some texel of the image), CLAMP_TO_EDGE
+    /// any at all. The weights are the positions' fractions rounded to 1/65536, as
+    /// `linear4_fixed`'s.
+    #[inline(always)]
+    pub fn filter<const REPEAT_S: bool, const REPEAT_T: bool>(
+        &self,
+        u: safe_arch::m128,
+        v: safe_arch::m128,
+    ) -> [safe_arch::m128i; 2] {
+        use safe_arch::*;
+        // The first texel (wrapped or clamped) and the weight of the second.
+        let axis = |x: m128, max: f32, mask: i32, repeat: bool| -> (m128i, m128i) {
+            let x = if repeat {
+                x
+            } else {
+                // NaN gives 0 (maxps returns its second operand).
+                min_m128(max_m128(x, m128::default()), set_splat_m128(max))
+            };
+            let f = convert_to_i32_m128i_from_m128(x);
+            let i = shr_imm_i32_m128i::<16>(f);
+            let i = if repeat {
+                bitand_m128i(i, set_splat_i32_m128i(mask))
+            } else {
+                i
+            };
+            (i, bitand_m128i(f, set_splat_i32_m128i(0xffff)))
+        };
+        let (i, a) = axis(u, self.umax, self.wmask, REPEAT_S);
+        let (j, b) = axis(v, self.vmax, self.hmask, REPEAT_T);
+        let stride = self.stride as usize;
+        let idx: [i32; 4] = add_i32_m128i(
+            mul_i16_horizontal_add_m128i(j, set_splat_i32_m128i(stride as i32)),
+            i,
+        )
+        .into();
+        // Texel (i, j) and its neighbours (i + 1, j), (i, j + 1), (i + 1, j + 1).
+        let quad = |k: usize| -> (i64, i64) {
+            // (Indices are below 2^30: as u32, the slice's end cannot overflow, and its
+            // length stride + 2 bounds the four reads.)
+            let i = idx[k] as u32 as usize;
+            let q = &self.texels[i..i + stride + 2];
+            let pair = |x: u32, y: u32| (x as u64 | (y as u64) << 32) as i64;
+            (pair(q[0], q[1]), pair(q[stride], q[stride + 1]))
+        };
+        let (q0, q1, q2, q3) = (quad(0), quad(1), quad(2), quad(3));
+        let (t00, t10) = split_pairs([q0.0, q1.0, q2.0, q3.0]);
+        let (t01, t11) = split_pairs([q0.1, q1.1, q2.1, q3.1]);
+        lerp_fixed([t00, t10, t01, t11], a, b)
+    }
+}
+
+/// x - floor(x) for four floats (0 for magnitudes from 2^23 on, NaN for NaN and
+/// infinities): a REPEAT coordinate brought near 0, for [`Wrapped4::filter`].
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub fn fract4(x: safe_arch::m128) -> safe_arch::m128 {
+    x - simd::floorf(x)
 }
 
 /// The fast path's texel positions for four fragments: the scalar functions' operations,
@@ -979,7 +1108,7 @@ mod simd {
 
     /// [`super::floorf`]
     #[inline(always)]
-    fn floorf(x: m128) -> m128 {
+    pub(super) fn floorf(x: m128) -> m128 {
         let t = convert_to_m128_from_i32_m128i(truncate_m128_to_m128i(x));
         let t = t - bitand_m128(cmp_gt_mask_m128(t, x), set_splat_m128(1.0));
         let abs = bitand_m128(x, cast_to_m128_from_m128i(set_splat_i32_m128i(0x7fff_ffff)));
@@ -1139,6 +1268,7 @@ mod tests {
             internal_format: 0,
             base,
             texels: Texels::Color(t),
+            cache: Default::default(),
         })
     }
 
@@ -1151,6 +1281,7 @@ mod tests {
             internal_format: 0,
             base: BaseFormat::Depth,
             texels: Texels::Depth(d),
+            cache: Default::default(),
         })
     }
 
@@ -1449,6 +1580,7 @@ mod tests {
             internal_format: 0,
             base: BaseFormat::Rgba,
             texels: Texels::Color((0..8).map(|n| [10 * n, 0, 0, 255]).collect()),
+            cache: Default::default(),
         });
         let t = tex(
             Dim::D3,
@@ -1481,6 +1613,7 @@ mod tests {
                 internal_format: 0,
                 base: BaseFormat::Rgba,
                 texels: Texels::Color(vec![[0; 4]; (w * h * d) as usize]),
+                cache: Default::default(),
             })
         };
         let t2 = tex(
