@@ -733,7 +733,9 @@ fn fast_texture(ops: &RasterOps, t: &texture::TextureOps) -> bool {
 /// once per span; no division at all when q/w is the same at every vertex, as with
 /// glOrtho), the fast sampler's four-fragment variant, the one environment and the write.
 /// Equal to the bit to [`span_textured`] (every lane computes what it computes per pixel,
-/// operation for operation). With the stencil test or an occlusion query on, one fragment
+/// operation for operation), except LINEAR filtering in fixed point (x86-64), within one
+/// step of 1/255: [`tex_span_wrapped`] where the image has wrapped texels, else
+/// [`tex_span4`]'s `FIXED`. With the stencil test or an occlusion query on, one fragment
 /// at a time ([`span_tex_tests`]).
 fn span_tex_fast<const PERSP: bool>(
     fb: &mut Target,
@@ -1081,21 +1083,16 @@ fn tex_span_wrapped<
     }
     #[cfg(test)]
     WRAPPED_SPANS.with(|c| c.set(c.get() + 1));
-    let to_fixed = |c: Vec4| {
-        let c = c.as_dvec4() * C_SCALE - glam::DVec4::splat(32768.0 * 256.0);
-        m128i::from(c.round().as_ivec4().to_array())
-    };
-    let mut cv = if fixed_color {
-        to_fixed(color_at(0))
+    // Rounded to integers (no libm call: the values are below 2^31 in magnitude).
+    let lanes = |c: glam::DVec4| m128i::from(c.to_array().map(|x| (x + 0.5f64.copysign(x)) as i32));
+    let (mut cv, c_step) = if fixed_color {
+        let dx = s.color.dx.as_dvec4();
+        let c0 = color_at(0).as_dvec4() * C_SCALE - glam::DVec4::splat(32768.0 * 256.0);
+        let steps: [m128i; 5] = std::array::from_fn(|j| lanes(dx * (j as f64 * C_SCALE)));
+        (lanes(c0), steps)
     } else {
-        m128i::default()
+        (m128i::default(), [m128i::default(); 5])
     };
-    let c_step: [m128i; 5] = std::array::from_fn(|j| {
-        let d = (s.color.dx.as_dvec4() * (j as f64 * C_SCALE))
-            .round()
-            .as_ivec4();
-        m128i::from(d.to_array())
-    });
 
     let (func, write, modulate) = (ops.depth_func, ops.depth_write, span.modulate);
     let ones = set_splat_i32_m128i(-1);
@@ -1206,7 +1203,7 @@ fn tex_span_wrapped<
                 };
                 *color = <[u32; 4]>::from(out).map(u32::to_le_bytes);
             }
-            kv = kv + four;
+            kv += four;
             k += 4;
         }};
     }
