@@ -1191,6 +1191,16 @@ GLAPI void GLAPIENTRY glPopMatrix (void);
 GLAPI void GLAPIENTRY glViewport (GLint x, GLint y, GLsizei width, GLsizei height);
 GLAPI void GLAPIENTRY glDepthRange (GLclampd near_val, GLclampd far_val);
 
+/* Selection and feedback */
+GLAPI GLint GLAPIENTRY glRenderMode (GLenum mode);
+GLAPI void GLAPIENTRY glSelectBuffer (GLsizei size, GLuint *buffer);
+GLAPI void GLAPIENTRY glFeedbackBuffer (GLsizei size, GLenum type, GLfloat *buffer);
+GLAPI void GLAPIENTRY glInitNames (void);
+GLAPI void GLAPIENTRY glLoadName (GLuint name);
+GLAPI void GLAPIENTRY glPushName (GLuint name);
+GLAPI void GLAPIENTRY glPopName (void);
+GLAPI void GLAPIENTRY glPassThrough (GLfloat token);
+
 /* Display lists */
 GLAPI GLboolean GLAPIENTRY glIsList (GLuint list);
 GLAPI void GLAPIENTRY glDeleteLists (GLuint list, GLsizei range);

@@ -42,6 +42,9 @@ impl Context {
         if self.accum.is_none() {
             return Err(GlError::InvalidOperation);
         }
+        if !self.rendering() {
+            return Ok(());
+        }
         self.validate();
         let bounds = self.derived.clear_bounds;
         let has_alpha = self.config.alpha;

@@ -26,7 +26,7 @@ impl Context {
         self.outside_begin_end()?;
         let prim = PrimitiveType::from_gl(mode).ok_or(GlError::InvalidEnum)?;
         self.validate();
-        self.assembler = Some(if self.derived.textured() {
+        self.assembler = Some(if self.derived.textured() || self.feedback_textured() {
             Assembly::Tex(Assembler::new(prim))
         } else {
             Assembly::Plain(Assembler::new(prim))
@@ -47,6 +47,7 @@ impl Context {
                 &self.lighting,
                 &mut self.render,
                 &mut self.clip_scratch,
+                self.render_mode.capture.as_mut(),
             );
             match asm {
                 Assembly::Plain(mut a) => a.finish(&mut sink),
@@ -74,6 +75,7 @@ impl Context {
             &self.lighting,
             &mut self.render,
             &mut self.clip_scratch,
+            self.render_mode.capture.as_mut(),
         );
         match asm {
             Assembly::Plain(asm) => {

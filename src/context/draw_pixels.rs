@@ -64,6 +64,12 @@ impl Context {
         if !self.raster_pos.valid {
             return Ok(());
         }
+        if !self.rendering() {
+            self.capture_pixels(gl::BITMAP_TOKEN);
+            self.raster_pos.window.x += xmove;
+            self.raster_pos.window.y += ymove;
+            return Ok(());
+        }
         let bits = match data {
             Some(d) if width > 0 && height > 0 => {
                 Some(pixel::unpack_bitmap(&self.unpack, width, height, d)?)
@@ -138,6 +144,12 @@ impl Context {
         }
         let store = self.unpack.without_images();
         let pixels = pixel::unpack(&store, &self.transfer, width, height, 1, format, ty, data)?;
+        if !self.rendering() {
+            if self.raster_pos.valid {
+                self.capture_pixels(gl::DRAW_PIXEL_TOKEN);
+            }
+            return Ok(());
+        }
         if !self.raster_pos.valid || width == 0 || height == 0 {
             return Ok(());
         }
@@ -265,6 +277,12 @@ impl Context {
             || (kind == ReadKind::Stencil && !self.render.has_stencil())
         {
             return Err(GlError::InvalidOperation);
+        }
+        if !self.rendering() {
+            if self.raster_pos.valid {
+                self.capture_pixels(gl::COPY_PIXEL_TOKEN);
+            }
+            return Ok(());
         }
         if !self.raster_pos.valid || width == 0 || height == 0 {
             return Ok(());

@@ -26,6 +26,7 @@ mod pixel_transfer;
 mod pixels;
 mod query;
 mod raster_pos;
+mod select;
 mod stencil;
 mod style;
 mod teximage;
@@ -38,6 +39,7 @@ pub use lighting::{light_model_param_count, light_param_count, material_param_co
 pub use list::{ListCommand, MAX_LIST_NESTING, call_lists_offsets, call_lists_size};
 pub use pixel_transfer::MapType;
 pub use raster_pos::RasterPos;
+pub use select::ModeOutput;
 pub use style::{BitmapLayout, point_parameter_count};
 pub(crate) use texture::units as texture_units;
 pub use texture::{is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
@@ -160,6 +162,8 @@ pub struct Context {
     pub(crate) lists: list::Lists,
     /// The glPushAttrib stack.
     pub(crate) attrib_stack: Vec<attrib::AttribFrame>,
+    /// glRenderMode: selection and feedback.
+    pub(crate) render_mode: select::RenderModeState,
 }
 
 /// Where the front buffer of a double-buffered context is. A context that never selects
@@ -234,6 +238,7 @@ impl Context {
             queries: query::Queries::default(),
             lists: list::Lists::default(),
             attrib_stack: Vec::new(),
+            render_mode: Default::default(),
         }
     }
 
@@ -458,7 +463,22 @@ impl Context {
             fog: &self.fog,
             texture: &self.texture,
         };
+        let was_dirty = self.derived.dirty;
         self.derived.validate(state, surface);
+        if was_dirty && self.derived.tex_coords.is_none() && self.feedback_textured() {
+            // Feedback reports unit 0's texture coordinates even when nothing is
+            // textured: the current ones, as they are.
+            self.derived.tex_coords = Some(crate::state::derived::TexCoordSetup {
+                units: vec![crate::state::derived::TexCoordUnit {
+                    index: 0,
+                    generates: false,
+                    texgen: [None; 4],
+                    matrix: glam::Mat4::IDENTITY,
+                    identity: true,
+                }],
+                needs_eye: false,
+            });
+        }
     }
 
     /// Prints a warning once per key (for accepted but unimplemented features).
@@ -491,6 +511,8 @@ mod fragops_tests;
 mod list_tests;
 #[cfg(test)]
 mod pixel_tests;
+#[cfg(test)]
+mod select_tests;
 #[cfg(test)]
 mod smooth_tex_tests;
 #[cfg(test)]

@@ -60,6 +60,10 @@ impl Context {
         if mask & !all != 0 {
             return Err(GlError::InvalidValue);
         }
+        if !self.rendering() {
+            // Selection and feedback draw nothing (as Mesa).
+            return Ok(());
+        }
         self.validate();
         // (glDrawBuffer(GL_NONE): no color buffer to clear.)
         let color = (mask & gl::COLOR_BUFFER_BIT != 0 && self.fragment.draw_planes.is_some())

@@ -105,6 +105,7 @@ impl Context {
             tex,
             secondary: var.secondary[0],
         };
+        self.capture_raster_pos();
         Ok(())
     }
 
@@ -135,6 +136,7 @@ impl Context {
                 .truncate()
                 .extend(0.0),
         };
+        self.capture_raster_pos();
         Ok(())
     }
 }

@@ -15,6 +15,7 @@ pub mod gl;
 pub mod gl_fragment;
 pub mod gl_lists;
 pub mod gl_pixels;
+pub mod gl_select;
 pub mod glu;
 pub mod glut;
 pub mod osmesa;

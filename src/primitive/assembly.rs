@@ -232,9 +232,10 @@ impl<V: AssembledVertex> Assembler<V> {
         // v0-v2 when nothing needs clipping and along v1-v3 on its clipping path;
         // smooth-shaded quads show the difference, so follow it. The last vertex
         // provokes both halves either way.
-        let inside = [a, b, c, v]
-            .iter()
-            .all(|p| super::clip::point_inside(p.base().clip));
+        let inside = !sink.clip_split_quads()
+            && [a, b, c, v]
+                .iter()
+                .all(|p| super::clip::point_inside(p.base().clip));
         if inside {
             sink.triangle([a, b, c], v, [a.base().edge, b.base().edge, false]);
             sink.triangle([a, c, v], v, [false, c.base().edge, v.base().edge]);

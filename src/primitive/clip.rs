@@ -81,6 +81,9 @@ pub struct Scratch {
     pub window: Vec<crate::raster::RasterVertex>,
     /// Their varyings.
     pub varyings: Vec<crate::raster::RasterVarying>,
+    /// The line stipple restarted since the last segment (feedback's
+    /// `GL_LINE_RESET_TOKEN`).
+    pub line_reset: bool,
     /// The line stipple counter the next segment starts from: state of the pipeline after
     /// assembly kept here, as this lives as long as the context (GL 1.5 section 3.4.2).
     pub line_stipple: u32,

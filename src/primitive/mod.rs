@@ -5,6 +5,7 @@
 
 pub mod assembly;
 pub mod clip;
+pub mod feedback;
 
 use glam::Vec4;
 
@@ -76,6 +77,11 @@ pub trait PrimitiveSink<V: AssembledVertex> {
     /// `GL_LINES`, the first of a strip or loop, and each polygon (its edges in
     /// `GL_LINE` mode).
     fn reset_line_stipple(&mut self) {}
+    /// Whether quads split along v1-v3 always (as Mesa's clipping path does; selection
+    /// and feedback, which Mesa runs on that path, report the triangles).
+    fn clip_split_quads(&self) -> bool {
+        false
+    }
 }
 
 /// The rest of the pipeline after assembly, drawing into a framebuffer.
@@ -90,6 +96,13 @@ pub struct Pipeline<'a> {
     pub render: &'a mut Renderer,
     /// Scratch buffers for clipping, reused between triangles.
     pub scratch: &'a mut clip::Scratch,
+    /// In `GL_SELECT` and `GL_FEEDBACK` mode, where primitives go instead of the
+    /// rasterizer.
+    pub capture: Option<&'a mut feedback::Capture>,
+    /// What primitives are clipped against: the derived volume, whose guard band the
+    /// rasterizer's scissoring makes invisible; when capturing, the view volume itself
+    /// (selection and feedback see the clipped primitives, GL 1.5 section 5.2).
+    pub clip: clip::ClipVolume,
 }
 
 /// Perspective division and the viewport transform (see [`crate::vertex::window`]).
@@ -144,6 +157,7 @@ impl<'a> Pipeline<'a> {
         lighting: &crate::state::LightingState,
         render: &'a mut Renderer,
         scratch: &'a mut clip::Scratch,
+        capture: Option<&'a mut feedback::Capture>,
     ) -> Pipeline<'a> {
         Pipeline {
             derived,
@@ -151,6 +165,15 @@ impl<'a> Pipeline<'a> {
             two_side: lighting.enabled && lighting.two_side,
             render,
             scratch,
+            clip: if capture.is_some() {
+                clip::ClipVolume {
+                    gb: (1.0, 1.0),
+                    ..derived.clip
+                }
+            } else {
+                derived.clip
+            },
+            capture,
         }
     }
 
@@ -162,6 +185,10 @@ impl<'a> Pipeline<'a> {
     /// A point with the width and alpha fade its clip position gives it, with its
     /// varyings when textured.
     fn record_point(&mut self, mut v: RasterVertex, clip: Vec4, var: RasterVarying) {
+        if let Some(c) = self.capture.as_deref_mut() {
+            c.point(&v, &var);
+            return;
+        }
         let (size, fade) = self.derived.point_sizing.width(clip, false);
         if fade != 1.0 {
             v.color[3] = v.color[3].clamp(0.0, 1.0) * fade;
@@ -182,6 +209,10 @@ impl<'a> Pipeline<'a> {
 
     /// Records a triangle, with its varyings when textured.
     fn record_triangle(&mut self, t: [RasterVertex; 3], var: [RasterVarying; 3]) {
+        if let Some(c) = self.capture.as_deref_mut() {
+            c.triangle(&t, &var);
+            return;
+        }
         let y_min = t[0].y.min(t[1].y).min(t[2].y);
         let y_max = t[0].y.max(t[1].y).max(t[2].y);
         if self.derived.ops.texture.is_some() {
@@ -203,10 +234,15 @@ impl<'a> Pipeline<'a> {
 
     /// A line whose window depth is moved by `offset` (a polygon's edge in GL_LINE mode).
     fn emit_offset_line(&mut self, a: ClipVertex, b: ClipVertex, offset: f32) {
-        if let Some((a, b)) = clip::clip_line(a, b, &self.derived.clip) {
+        if let Some((a, b)) = clip::clip_line(a, b, &self.clip) {
             let (mut ra, mut rb) = (to_window(self.derived, &a), to_window(self.derived, &b));
             offset_depth(&mut ra, offset);
             offset_depth(&mut rb, offset);
+            let reset = std::mem::take(&mut self.scratch.line_reset);
+            if let Some(c) = self.capture.as_deref_mut() {
+                c.line([&ra, &rb], [&a.var, &b.var], reset);
+                return;
+            }
             let half = self.derived.ops.line_width * 0.5 + 1.0;
             // The stipple counter of the first fragment, and where the next segment's
             // starts.
@@ -245,7 +281,7 @@ impl Pipeline<'_> {
             // (User planes do not change a polygon's plane.)
             return polygon_offset(self.raster, [win(&cv[0]), win(&cv[1]), win(&cv[2])]);
         }
-        let clipped: Vec<Vec4> = clip::clip_triangle(*cv, &d.clip, self.scratch)
+        let clipped: Vec<Vec4> = clip::clip_triangle(*cv, &self.clip, self.scratch)
             .iter()
             .map(win)
             .take(3)
@@ -260,7 +296,7 @@ impl Pipeline<'_> {
 impl<V: AssembledVertex> PrimitiveSink<V> for Pipeline<'_> {
     fn point(&mut self, v: &V) {
         let (var, v) = (v.varying(0), v.base());
-        if !clip::point_kept(v.clip, &self.derived.clip) {
+        if !clip::point_kept(v.clip, &self.clip) {
             return;
         }
         let rv = raster_vertex(v.win, v.colors[0], v.fog);
@@ -269,6 +305,11 @@ impl<V: AssembledVertex> PrimitiveSink<V> for Pipeline<'_> {
 
     fn reset_line_stipple(&mut self) {
         self.scratch.line_stipple = 0;
+        self.scratch.line_reset = true;
+    }
+
+    fn clip_split_quads(&self) -> bool {
+        self.capture.is_some()
     }
 
     fn line(&mut self, a: &V, b: &V, pv: &V) {
@@ -332,10 +373,12 @@ impl<V: AssembledVertex> PrimitiveSink<V> for Pipeline<'_> {
         };
         let mode = self.raster.polygon_mode[usize::from(!front)];
         let d = self.derived;
-        let vol = &d.clip;
+        let volume = self.clip;
+        let vol = &volume;
         let offset = self.raster.offset_for(mode);
         if mode == PolygonMode::Fill
             && !offset
+            && self.capture.is_none()
             && v.iter().all(|c| clip::inside_guard_band(c.clip, vol))
         {
             // Nothing to clip or offset (the common case): straight to window
@@ -388,13 +431,20 @@ impl Pipeline<'_> {
         let offset = if offset { self.offset_of(&cv) } else { 0.0 };
         if mode != PolygonMode::Fill {
             // Unfilled polygons: edges with their flag set become lines, or vertices points.
-            for i in 0..3 {
+            // Lines from the last edge (v2 to v0) on, as Mesa's unfilled stage orders them
+            // (its feedback shows it; the stipple runs on in that order).
+            let order: [usize; 3] = if mode == PolygonMode::Line {
+                [2, 0, 1]
+            } else {
+                [0, 1, 2]
+            };
+            for i in order {
                 if !edges[i] {
                     continue;
                 }
                 if mode == PolygonMode::Line {
                     self.emit_offset_line(cv[i], cv[(i + 1) % 3], offset);
-                } else if clip::point_kept(cv[i].pos, &self.derived.clip) {
+                } else if clip::point_kept(cv[i].pos, &self.clip) {
                     let mut rv = to_window(self.derived, &cv[i]);
                     offset_depth(&mut rv, offset);
                     self.record_point(rv, cv[i].pos, cv[i].var);
@@ -403,7 +453,8 @@ impl Pipeline<'_> {
             return;
         }
         let d = self.derived;
-        let vol = &d.clip;
+        let volume = self.clip;
+        let vol = &volume;
         if cv.iter().all(|c| clip::inside_guard_band(c.pos, vol)) {
             // Nothing to clip: window coordinates were computed once per vertex.
             let mut t = [
@@ -427,8 +478,15 @@ impl Pipeline<'_> {
             win.push(r);
             var.push(c.var);
         }
+        let capturing = self.capture.is_some();
         for i in 2..win.len() {
-            self.record_triangle([win[0], win[i - 1], win[i]], [var[0], var[i - 1], var[i]]);
+            if capturing {
+                // The fan as Mesa's clipper emits it, around the first vertex taken last
+                // (selection and feedback report the triangles).
+                self.record_triangle([win[i - 1], win[i], win[0]], [var[i - 1], var[i], var[0]]);
+            } else {
+                self.record_triangle([win[0], win[i - 1], win[i]], [var[0], var[i - 1], var[i]]);
+            }
         }
         self.scratch.window = win;
         self.scratch.varyings = var;
