@@ -44,6 +44,7 @@ const EXAMPLES: &[&str] = &[
     "depth_funcs",
     "display_lists",
     "draw_pixels",
+    "evaluators",
     "flat_provoking",
     "fog",
     "four_spheres",
@@ -275,7 +276,7 @@ macro_rules! example_tests {
 mod ours {
     example_tests!(super::Headers::Ours;
         accum, aligned, attribute_forms, bitmaps, blending, clip_planes, clipping,
-        color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels,
+        color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels, evaluators,
         flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
@@ -288,7 +289,7 @@ mod ours {
 mod system_headers {
     example_tests!(super::Headers::System;
         accum, aligned, attribute_forms, bitmaps, blending, clip_planes, clipping,
-        color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels,
+        color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels, evaluators,
         flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,

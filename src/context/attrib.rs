@@ -28,6 +28,8 @@ pub(crate) struct AttribFrame {
     transform: Option<TransformPart>,
     texture: Option<TexturePart>,
     enables: Option<Enables>,
+    /// The evaluator enables and grids (not the maps: they belong to no group).
+    eval: Option<super::eval::EvalState>,
     hints: [u32; 5],
     draw_buffer: u32,
     read_buffer: u32,
@@ -151,6 +153,7 @@ impl Context {
             }),
             texture: has(gl::TEXTURE_BIT).then(|| self.save_texture()),
             enables: has(gl::ENABLE_BIT).then(|| self.save_enables()),
+            eval: has(gl::ENABLE_BIT | gl::EVAL_BIT).then(|| self.eval.clone()),
             hints: self.hints,
             draw_buffer: self.draw_buffer,
             read_buffer: self.read_buffer,
@@ -275,6 +278,9 @@ impl Context {
         }
         if let Some(e) = f.enables {
             self.restore_enables(e);
+        }
+        if let Some(e) = &f.eval {
+            self.eval.restore_group(e, has(gl::EVAL_BIT));
         }
         if has(gl::HINT_BIT) {
             self.hints = f.hints;

@@ -13,8 +13,6 @@ pub(super) fn unimplemented_cap(cap: u32) -> Option<&'static str> {
     Some(match cap {
         gl::INDEX_LOGIC_OP => "color-index logic ops",
         gl::MULTISAMPLE => "multisampling",
-        gl::AUTO_NORMAL => "evaluators",
-        gl::MAP1_COLOR_4..=gl::MAP1_VERTEX_4 | gl::MAP2_COLOR_4..=gl::MAP2_VERTEX_4 => "evaluators",
         gl::SAMPLE_ALPHA_TO_COVERAGE | gl::SAMPLE_ALPHA_TO_ONE | gl::SAMPLE_COVERAGE => {
             "multisampling"
         }
@@ -164,6 +162,7 @@ impl Context {
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1] = on,
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2] = on,
             _ if self.set_texture_cap(cap, on).is_some() => {}
+            _ if self.set_eval_cap(cap, on).is_some() => {}
             gl::LINE_STIPPLE => self.raster.style.line_stipple = on,
             gl::POLYGON_STIPPLE => self.raster.style.polygon_stipple = on,
             gl::POINT_SMOOTH => self.raster.style.point_smooth = on,
@@ -221,6 +220,7 @@ impl Context {
             gl::POLYGON_OFFSET_LINE => self.raster.offset_enabled[1],
             gl::POLYGON_OFFSET_FILL => self.raster.offset_enabled[2],
             _ if self.texture_cap(cap).is_some() => self.texture_cap(cap) == Some(true),
+            _ if self.eval_cap(cap).is_some() => self.eval_cap(cap) == Some(true),
             gl::LINE_STIPPLE => self.raster.style.line_stipple,
             gl::POLYGON_STIPPLE => self.raster.style.polygon_stipple,
             gl::POINT_SMOOTH => self.raster.style.point_smooth,

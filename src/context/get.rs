@@ -321,6 +321,9 @@ impl Context {
                 if let Some(v) = self.query_render_mode(pname) {
                     return Ok(v);
                 }
+                if let Some(v) = self.query_eval(pname) {
+                    return Ok(v);
+                }
                 if self.unimplemented_caps_known(pname) {
                     return Ok(b(self.unimplemented_caps.contains(&pname)));
                 }

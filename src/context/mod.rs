@@ -17,6 +17,7 @@ mod attrib;
 mod begin_end;
 mod draw_pixels;
 mod enable;
+mod eval;
 mod fog;
 mod get;
 mod lighting;
@@ -33,6 +34,7 @@ mod teximage;
 mod texture;
 
 pub use attrib::MAX_ATTRIB_STACK_DEPTH;
+pub use eval::{MAX_EVAL_ORDER, map_dimension, map_extent};
 pub use fog::fog_param_count;
 pub use get::GetValue;
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
@@ -164,6 +166,8 @@ pub struct Context {
     pub(crate) attrib_stack: Vec<attrib::AttribFrame>,
     /// glRenderMode: selection and feedback.
     pub(crate) render_mode: select::RenderModeState,
+    /// Evaluators.
+    pub(crate) eval: eval::EvalState,
 }
 
 /// Where the front buffer of a double-buffered context is. A context that never selects
@@ -239,6 +243,7 @@ impl Context {
             lists: list::Lists::default(),
             attrib_stack: Vec::new(),
             render_mode: Default::default(),
+            eval: Default::default(),
         }
     }
 
@@ -505,6 +510,8 @@ impl Context {
 mod attrib_tests;
 #[cfg(test)]
 mod buffer_tests;
+#[cfg(test)]
+mod eval_tests;
 #[cfg(test)]
 mod fragops_tests;
 #[cfg(test)]
