@@ -11,6 +11,7 @@
 pub mod backend;
 pub mod clock;
 pub mod event;
+pub mod fonts;
 mod main_loop;
 pub mod menu;
 mod query;
