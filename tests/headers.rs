@@ -448,16 +448,14 @@ fn every_system_constant_is_defined() {
             .cloned(),
     );
 
-    // GLUT: all of freeglut's except the font handles (fonts are not implemented) and
-    // GLUT_HAS_MULTI (announces the glutMulti* callbacks, not implemented).
+    // GLUT: all of freeglut's except GLUT_HAS_MULTI (announces the glutMulti* callbacks,
+    // not implemented).
     let glut = macros("GL/freeglut.h", false, &dir);
     expected.extend(
-        glut.iter()
-            .filter(|(n, v)| {
-                (n.starts_with("GLUT_") || n.starts_with("FREEGLUT")) && !v.contains("void")
-            })
-            .filter(|(n, _)| *n != "GLUT_HAS_MULTI")
-            .map(|(n, _)| n.clone()),
+        glut.keys()
+            .filter(|n| n.starts_with("GLUT_") || n.starts_with("FREEGLUT"))
+            .filter(|n| *n != "GLUT_HAS_MULTI")
+            .cloned(),
     );
 
     for name in &expected {

@@ -165,6 +165,12 @@ FGAPI void FGAPIENTRY glutWMCloseFunc (void (* callback)( void ));
 /* State */
 FGAPI void FGAPIENTRY glutSetOption (GLenum option_flag, int value);
 
+/* Fonts */
+FGAPI int FGAPIENTRY glutBitmapHeight (void* font);
+FGAPI GLfloat FGAPIENTRY glutStrokeHeight (void* font);
+FGAPI void FGAPIENTRY glutBitmapString (void* font, const unsigned char *string);
+FGAPI void FGAPIENTRY glutStrokeString (void* font, const unsigned char *string);
+
 /*
  * Extension functions: the GLUT function procName, else the GL function as
  * glXGetProcAddress gives it (core names, and the extension names of core

@@ -247,11 +247,18 @@
 #define GLUT_GAME_MODE_DISPLAY_CHANGED       0x0006
 
 /*
- * Fonts: not implemented yet. The font handles (GLUT_BITMAP_9_BY_15,
- * GLUT_BITMAP_HELVETICA_18, GLUT_STROKE_ROMAN, ...) and the glutBitmap* and
- * glutStroke* functions are deliberately not declared, so that a program
- * using them fails to compile rather than to link.
+ * Font handles: as freeglut's and GLUT's headers on Unix, the addresses of
+ * data the library exports (softgl knows a font by its address).
  */
+#define GLUT_STROKE_ROMAN               ((void *) &glutStrokeRoman)
+#define GLUT_STROKE_MONO_ROMAN          ((void *) &glutStrokeMonoRoman)
+#define GLUT_BITMAP_9_BY_15             ((void *) &glutBitmap9By15)
+#define GLUT_BITMAP_8_BY_13             ((void *) &glutBitmap8By13)
+#define GLUT_BITMAP_TIMES_ROMAN_10      ((void *) &glutBitmapTimesRoman10)
+#define GLUT_BITMAP_TIMES_ROMAN_24      ((void *) &glutBitmapTimesRoman24)
+#define GLUT_BITMAP_HELVETICA_10        ((void *) &glutBitmapHelvetica10)
+#define GLUT_BITMAP_HELVETICA_12        ((void *) &glutBitmapHelvetica12)
+#define GLUT_BITMAP_HELVETICA_18        ((void *) &glutBitmapHelvetica18)
 
 #ifdef __cplusplus
 extern "C" {
@@ -342,6 +349,25 @@ FGAPI int FGAPIENTRY glutGetModifiers (void);
 /* Keyboard repeat */
 FGAPI void FGAPIENTRY glutIgnoreKeyRepeat (int ignore);
 FGAPI void FGAPIENTRY glutSetKeyRepeat (int repeatMode);
+
+/* Fonts: the handles' data (see GLUT_BITMAP_8_BY_13...), then the functions */
+extern void* glutStrokeRoman;
+extern void* glutStrokeMonoRoman;
+extern void* glutBitmap9By15;
+extern void* glutBitmap8By13;
+extern void* glutBitmapTimesRoman10;
+extern void* glutBitmapTimesRoman24;
+extern void* glutBitmapHelvetica10;
+extern void* glutBitmapHelvetica12;
+extern void* glutBitmapHelvetica18;
+FGAPI void FGAPIENTRY glutBitmapCharacter (void* font, int character);
+FGAPI int FGAPIENTRY glutBitmapWidth (void* font, int character);
+FGAPI void FGAPIENTRY glutStrokeCharacter (void* font, int character);
+FGAPI int FGAPIENTRY glutStrokeWidth (void* font, int character);
+FGAPI GLfloat FGAPIENTRY glutStrokeWidthf (void* font, int character);
+FGAPI int FGAPIENTRY glutBitmapLength (void* font, const unsigned char* string);
+FGAPI int FGAPIENTRY glutStrokeLength (void* font, const unsigned char* string);
+FGAPI GLfloat FGAPIENTRY glutStrokeLengthf (void* font, const unsigned char* string);
 
 /* Geometry */
 FGAPI void FGAPIENTRY glutWireCube (double size);

@@ -87,7 +87,7 @@ fn fatal(msg: &str) -> ! {
 
 /// Prints a GLUT warning the way freeglut does, or gives it to the `glutInitWarningFunc`
 /// handler.
-fn warn(msg: &str) {
+pub(super) fn warn(msg: &str) {
     message("WARNING", with_state(|s| s.warning_fn), msg);
 }
 
@@ -191,7 +191,7 @@ mod va_list {
 }
 
 /// freeglut's rule for most calls: glutInit first.
-fn require_init(name: &str) {
+pub(super) fn require_init(name: &str) {
     if !with_state(|s| s.glut.initialized) {
         fatal(&format!(
             "Function <{name}> called without first calling 'glutInit'."

@@ -17,6 +17,7 @@ pub mod gl_lists;
 pub mod gl_pixels;
 pub mod glu;
 pub mod glut;
+pub mod glut_fonts;
 pub mod osmesa;
 pub mod procs;
 pub mod softgl;
