@@ -46,6 +46,7 @@ const EXAMPLES: &[&str] = &[
     "draw_pixels",
     "flat_provoking",
     "fog",
+    "fonts",
     "four_spheres",
     "front_back",
     "glut_shapes",
@@ -198,6 +199,11 @@ fn aligned_geometry_equals_mesa_pixel_for_pixel() {
 /// Builds `name` against softgl's headers and checks that it equals Mesa's picture pixel
 /// for pixel (within 2 counts), no edge shift forgiven.
 fn assert_equals_mesa_exactly(name: &str) {
+    assert_equals_mesa_exactly_where(name, |_, _| true);
+}
+
+/// [`assert_equals_mesa_exactly`] over the pixels at (x, GL y) where `compared` says so.
+fn assert_equals_mesa_exactly_where(name: &str, compared: impl Fn(usize, usize) -> bool) {
     let dir = common::scratch(&format!("{name}-exact"));
     let exe = dir.join(name);
     common::compile_c(&source(name), &exe, &[]);
@@ -218,8 +224,9 @@ fn assert_equals_mesa_exactly(name: &str) {
     for y in 0..ours.height {
         for x in 0..ours.width {
             let (a, b) = (ours.pixel(x, y), reference.pixel(x, y));
-            if (0..3).any(|i| a[i].abs_diff(b[i]) > 2) {
-                wrong.push((x, ours.height - 1 - y, a, b));
+            let gl_y = ours.height - 1 - y;
+            if compared(x, gl_y) && (0..3).any(|i| a[i].abs_diff(b[i]) > 2) {
+                wrong.push((x, gl_y, a, b));
             }
         }
     }
@@ -236,6 +243,15 @@ fn assert_equals_mesa_exactly(name: &str) {
 #[test]
 fn bitmaps_equal_mesa_pixel_for_pixel() {
     assert_equals_mesa_exactly("bitmaps");
+}
+
+/// GLUT's bitmap fonts (`fonts.c`'s top part, GL y >= 155: every font, strings with
+/// '\n', right-aligned and centered text, Latin-1 and line-drawing glyphs, text in a display
+/// list) are Mesa + freeglut's pixels exactly: the same glyphs, advances and raster moves.
+/// (The stroke text below is compared by the ordinary rule, in `ours::fonts`.)
+#[test]
+fn bitmap_fonts_equal_freeglut_pixel_for_pixel() {
+    assert_equals_mesa_exactly_where("fonts", |_, gl_y| gl_y >= 155);
 }
 
 /// glCopyPixels lands where Mesa's does, zoomed, flipped and clipped.
@@ -276,7 +292,7 @@ mod ours {
     example_tests!(super::Headers::Ours;
         accum, aligned, attribute_forms, bitmaps, blending, clip_planes, clipping,
         color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels,
-        flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
+        flat_provoking, fog, fonts, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
@@ -289,7 +305,7 @@ mod system_headers {
     example_tests!(super::Headers::System;
         accum, aligned, attribute_forms, bitmaps, blending, clip_planes, clipping,
         color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels,
-        flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
+        flat_provoking, fog, fonts, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
