@@ -14,7 +14,8 @@
  *     around its glBitmap calls and restores it, so the F drawn after is right).
  * The bottom part: both stroke fonts with glutStrokeString, scaled, rotated, two lines
  * ('\n' goes back by the line's length and down by glutStrokeHeight), centered with
- * glutStrokeLength, glutStrokeCharacter in a loop, glLineWidth 2. */
+ * glutStrokeLength, glutStrokeCharacter in a loop with GLUT_STROKE_FONT_DRAW_JOIN_DOTS,
+ * glLineWidth 2. */
 #include <GL/freeglut.h> /* glutBitmapString, glutBitmapHeight... are freeglut's */
 
 #define W 520
@@ -139,8 +140,11 @@ static void stroke_text(void)
     glutStrokeString(GLUT_STROKE_ROMAN, title);
     glPopMatrix();
 
-    /* glutStrokeCharacter one at a time, thin lines. */
+    /* glutStrokeCharacter one at a time, thin lines, freeglut's join dots (points at the
+     * strips' vertices, 3 pixels). */
     glLineWidth(1.0f);
+    glPointSize(3.0f);
+    glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS, 1);
     glColor3f(0.6f, 0.8f, 1.0f);
     glPushMatrix();
     glTranslatef(10.0f, 10.0f, 0.0f);
@@ -148,6 +152,8 @@ static void stroke_text(void)
     for (i = 'a'; i <= 'z'; i++)
         glutStrokeCharacter(GLUT_STROKE_MONO_ROMAN, i);
     glPopMatrix();
+    glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS, 0);
+    glPointSize(1.0f);
 }
 
 static void display(void)

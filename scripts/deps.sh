@@ -6,11 +6,12 @@
 # the window backend (winit + softbuffer) loads the X11 libraries below at run time. The
 # Wayland tests run a private headless Weston. The OSMesa tests compare with Mesa's own
 # OSMesa (libosmesa6-dev); the install tests build a CMake project and a pkg-config one.
+# tests/fonts.rs runs scripts/gen_fonts.py (python3) against freeglut's library.
 #   scripts/deps.sh            the packages the tests need
 #   scripts/deps.sh --reference  also what scripts/mesa-reference/render.sh needs
 set -euo pipefail
 pkgs=(gcc g++ binutils mesa-common-dev libgl1-mesa-dev freeglut3-dev libglu1-mesa-dev
-  xvfb xauth xdotool x11-apps weston libosmesa6-dev cmake make pkg-config
+  xvfb xauth xdotool x11-apps weston libosmesa6-dev cmake make pkg-config python3
   libx11-6 libx11-xcb1 libxcb1 libxcursor1 libxi6 libxkbcommon0 libxkbcommon-x11-0)
 if [[ "${1:-}" == "--reference" ]]; then
   pkgs+=(libgl1-mesa-dri python3-numpy time)

@@ -190,6 +190,11 @@ mod va_list {
     }
 }
 
+/// `glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS)`'s value, for glutStrokeCharacter.
+pub(super) fn stroke_font_draw_join_dots() -> bool {
+    with_state(|s| s.glut.stroke_font_draw_join_dots)
+}
+
 /// freeglut's rule for most calls: glutInit first.
 pub(super) fn require_init(name: &str) {
     if !with_state(|s| s.glut.initialized) {
@@ -861,9 +866,9 @@ entry! {
                 | get2::MULTISAMPLE
                 | get2::SKIP_STALE_MOTION_EVENTS
                 | get2::GEOMETRY_VISUALIZE_NORMALS
-                | get2::STROKE_FONT_DRAW_JOIN_DOTS
                 | get2::ALLOW_NEGATIVE_WINDOW_POSITION
                 | get2::AUX => {}
+                get2::STROKE_FONT_DRAW_JOIN_DOTS => g.stroke_font_draw_join_dots = value != 0,
                 get2::INIT_MAJOR_VERSION => g.context_request.version.0 = value,
                 get2::INIT_MINOR_VERSION => g.context_request.version.1 = value,
                 get2::INIT_FLAGS => g.context_request.flags = value,

@@ -11,7 +11,7 @@
 
 use std::ffi::{CStr, c_int, c_uchar, c_void};
 
-use super::glut::{require_init, warn};
+use super::glut::{require_init, stroke_font_draw_join_dots, warn};
 use super::{cmd, entry};
 use crate::glut::fonts::{self, Bitmap, BitmapFont, Stroke, StrokeFont};
 
@@ -169,7 +169,9 @@ entry! {
     fn glutStrokeCharacter(font: *const c_void, character: c_int) {
         require_init("glutStrokeCharacter");
         let Some(f) = stroke_or_warn("glutStrokeCharacter", font) else { return };
-        cmd(move |c| fonts::stroke_character(c, f, character));
+        // Read now, as freeglut does: a display list keeps the points or not.
+        let dots = stroke_font_draw_join_dots();
+        cmd(move |c| fonts::stroke_character(c, f, character, dots));
     }
     fn glutStrokeString(font: *const c_void, string: *const c_uchar) {
         require_init("glutStrokeString");

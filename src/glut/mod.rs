@@ -534,6 +534,9 @@ pub struct Glut<W> {
     pub on_close: OnClose,
     /// `glutSetKeyRepeat`.
     pub key_repeat: i32,
+    /// `GLUT_STROKE_FONT_DRAW_JOIN_DOTS` (glutSetOption): glutStrokeCharacter also draws
+    /// each strip's vertices as points.
+    pub stroke_font_draw_join_dots: bool,
     /// The window system (None: headless).
     pub backend: Option<Box<dyn Backend>>,
     /// What `glutInitContextVersion`, `glutInitContextFlags` and `glutInitContextProfile`
@@ -575,6 +578,7 @@ impl<W: WindowCallbacks> Default for Glut<W> {
             open_menu: None,
             on_close: OnClose::Exit,
             key_repeat: KEY_REPEAT_DEFAULT,
+            stroke_font_draw_join_dots: false,
             backend: None,
             context_request: ContextRequest::default(),
             script: None,

@@ -105,8 +105,8 @@ impl<W: WindowCallbacks> Glut<W> {
             get2::INIT_PROFILE => self.context_request.profile,
             get2::SKIP_STALE_MOTION_EVENTS
             | get2::GEOMETRY_VISUALIZE_NORMALS
-            | get2::STROKE_FONT_DRAW_JOIN_DOTS
             | get2::ALLOW_NEGATIVE_WINDOW_POSITION => 0,
+            get2::STROKE_FONT_DRAW_JOIN_DOTS => i32::from(self.stroke_font_draw_join_dots),
             get2::HAS_OVERLAY => 0,
             _ => return None,
         })

@@ -174,6 +174,13 @@ static void drawing(void)
         glutStrokeString(stroke_fonts[f], NULL);
         translation("empty strings");
     }
+    printf("join dots %d\n", glutGet(GLUT_STROKE_FONT_DRAW_JOIN_DOTS));
+    glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS, 5);
+    printf("join dots after setting 5: %d\n", glutGet(GLUT_STROKE_FONT_DRAW_JOIN_DOTS));
+    glLoadIdentity();
+    glutStrokeCharacter(GLUT_STROKE_ROMAN, 'W');
+    translation("W with join dots");
+    glutSetOption(GLUT_STROKE_FONT_DRAW_JOIN_DOTS, 0);
     printf("GL error %d\n", (int)glGetError());
 }
 

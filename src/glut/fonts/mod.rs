@@ -264,15 +264,23 @@ pub fn bitmap_string(ctx: &mut Context, font: &BitmapFont, text: &[u8]) -> GlRes
     })
 }
 
-/// A stroke character's line strips, then the translation by its advance.
-fn draw_stroke(ctx: &mut Context, ch: &StrokeChar) -> GlResult {
-    let mut results = Vec::with_capacity(2 * ch.strips.len() + 1);
+/// A stroke character's line strips (each followed by its vertices as points when
+/// `join_dots`), then the translation by its advance.
+fn draw_stroke(ctx: &mut Context, ch: &StrokeChar, join_dots: bool) -> GlResult {
+    let mut results = Vec::with_capacity(4 * ch.strips.len() + 1);
     for strip in ch.strips {
-        results.push(ctx.begin(gl::LINE_STRIP));
-        for v in *strip {
-            ctx.vertex2f(v[0], v[1]);
+        let modes: &[u32] = if join_dots {
+            &[gl::LINE_STRIP, gl::POINTS]
+        } else {
+            &[gl::LINE_STRIP]
+        };
+        for &mode in modes {
+            results.push(ctx.begin(mode));
+            for v in *strip {
+                ctx.vertex2f(v[0], v[1]);
+            }
+            results.push(ctx.end());
         }
-        results.push(ctx.end());
     }
     results.push(ctx.translate(ch.right, 0.0, 0.0));
     first(results)
@@ -280,10 +288,16 @@ fn draw_stroke(ctx: &mut Context, ch: &StrokeChar) -> GlResult {
 
 /// `glutStrokeCharacter`: draws `character` as line strips in model space (the font's
 /// units: about 152 high) and translates the modelview matrix by its advance. Codes the
-/// font does not have do nothing.
-pub fn stroke_character(ctx: &mut Context, font: &StrokeFont, character: i32) -> GlResult {
+/// font does not have do nothing. `join_dots` (`GLUT_STROKE_FONT_DRAW_JOIN_DOTS`) also
+/// draws each strip's vertices as `GL_POINTS` (glutStrokeString never does, as freeglut).
+pub fn stroke_character(
+    ctx: &mut Context,
+    font: &StrokeFont,
+    character: i32,
+    join_dots: bool,
+) -> GlResult {
     match font.get(character) {
-        Some(ch) => draw_stroke(ctx, ch),
+        Some(ch) => draw_stroke(ctx, ch, join_dots),
         None => Ok(()),
     }
 }
@@ -301,7 +315,7 @@ pub fn stroke_string(ctx: &mut Context, font: &StrokeFont, text: &[u8]) -> GlRes
             results.push(ctx.translate(-length, -font.height, 0.0));
             length = 0.0;
         } else if let Some(ch) = font.get(i32::from(c)) {
-            results.push(draw_stroke(ctx, ch));
+            results.push(draw_stroke(ctx, ch, false));
             length += ch.right;
         }
     }
@@ -390,8 +404,8 @@ mod tests {
         let w = f.width_f(i32::from(b'C'));
         assert_eq!(m.w_axis.x, w);
         assert_eq!(m.w_axis.y, -f.height);
-        stroke_character(&mut c, f, 127).unwrap();
-        stroke_character(&mut c, f, 128).unwrap();
+        stroke_character(&mut c, f, 127, false).unwrap();
+        stroke_character(&mut c, f, 128, true).unwrap();
         assert_eq!(
             c.matrix(crate::state::transform::MatrixMode::Modelview)
                 .w_axis
