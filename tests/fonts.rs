@@ -7,8 +7,10 @@
 //!   translation after each drawing call. It is built three ways: against the system's
 //!   freeglut and Mesa and run under a private Xvfb (LIBGL_ALWAYS_SOFTWARE=1), which is
 //!   the reference; against softgl's headers; against the system's headers but linked to
-//!   softgl alone (the font handles are then copies in the executable). Both softgl runs
-//!   must print exactly what freeglut printed.
+//!   softgl alone (the font handles are then copies in the executable); and the freeglut
+//!   build itself run on softgl through the drop-in folder (its copies of the handles sized
+//!   by the system's freeglut). The three softgl runs must print exactly what freeglut
+//!   printed.
 //! * `generator_reproduces_the_tables`: `scripts/gen_fonts.py --check` (the committed
 //!   `src/glut/fonts/*_data.rs` are what the generator makes from the system's freeglut).
 //!
@@ -17,7 +19,7 @@
 
 mod common;
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 const PROGRAM: &str = "tests/c/font_metrics.c";
@@ -29,8 +31,9 @@ fn lines(out: &[u8]) -> Vec<String> {
         .collect()
 }
 
-/// Runs the program under freeglut + Mesa: the reference output.
-fn freeglut_output(dir: &Path) -> Vec<String> {
+/// Builds the program against the system's freeglut and Mesa, runs it there: the
+/// reference output; also returns the executable.
+fn freeglut_output(dir: &Path) -> (Vec<String>, PathBuf) {
     assert!(
         Path::new("/usr/include/GL/freeglut.h").exists(),
         "the system freeglut is missing: apt-get install freeglut3-dev"
@@ -57,6 +60,27 @@ fn freeglut_output(dir: &Path) -> Vec<String> {
             .output()
             .expect("running font_metrics under freeglut"),
         "font_metrics on freeglut + Mesa",
+    );
+    (lines(&out.stdout), exe)
+}
+
+/// The freeglut build run on softgl through the drop-in folder.
+fn drop_in_output(dir: &Path, exe: &Path) -> Vec<String> {
+    let out = common::check(
+        common::run_headless(
+            exe,
+            dir,
+            &[(
+                "LD_LIBRARY_PATH",
+                common::lib_dir().join("drop-in").to_str().unwrap(),
+            )],
+        ),
+        "font_metrics (freeglut build) on softgl's drop-in folder",
+    );
+    assert!(
+        out.stderr.is_empty(),
+        "the drop-in run said: {}",
+        common::text(&out.stderr)
     );
     lines(&out.stdout)
 }
@@ -101,7 +125,7 @@ fn assert_same(what: &str, ours: &[String], reference: &[String]) {
 #[test]
 fn metrics_and_drawing_state_equal_freeglut() {
     let dir = common::scratch("fonts-metrics");
-    let reference = freeglut_output(&dir);
+    let (reference, freeglut_exe) = freeglut_output(&dir);
     // The reference really has everything: all fonts, the warnings, the drawing part.
     assert!(
         reference.len() > 150 && reference.last().map(String::as_str) == Some("done"),
@@ -118,6 +142,7 @@ fn metrics_and_drawing_state_equal_freeglut() {
     assert!(reference.iter().any(|l| l == "unpack alignment 8"));
     assert_same("softgl's headers", &softgl_output(&dir, false), &reference);
     assert_same("system headers", &softgl_output(&dir, true), &reference);
+    assert_same("drop-in", &drop_in_output(&dir, &freeglut_exe), &reference);
 }
 
 #[test]
