@@ -324,6 +324,9 @@ impl Context {
                 if let Some(v) = self.query_eval(pname) {
                     return Ok(v);
                 }
+                if let Some(on) = self.eval_cap(pname) {
+                    return Ok(b(on));
+                }
                 if self.unimplemented_caps_known(pname) {
                     return Ok(b(self.unimplemented_caps.contains(&pname)));
                 }
