@@ -1176,6 +1176,10 @@ GLAPI void GLAPIENTRY glLoadMatrixf (const GLfloat *m);
 GLAPI void GLAPIENTRY glLoadMatrixd (const GLdouble *m);
 GLAPI void GLAPIENTRY glMultMatrixf (const GLfloat *m);
 GLAPI void GLAPIENTRY glMultMatrixd (const GLdouble *m);
+GLAPI void GLAPIENTRY glLoadTransposeMatrixd (const GLdouble m[16]);
+GLAPI void GLAPIENTRY glLoadTransposeMatrixf (const GLfloat m[16]);
+GLAPI void GLAPIENTRY glMultTransposeMatrixd (const GLdouble m[16]);
+GLAPI void GLAPIENTRY glMultTransposeMatrixf (const GLfloat m[16]);
 GLAPI void GLAPIENTRY glTranslatef (GLfloat x, GLfloat y, GLfloat z);
 GLAPI void GLAPIENTRY glTranslated (GLdouble x, GLdouble y, GLdouble z);
 GLAPI void GLAPIENTRY glRotatef (GLfloat angle, GLfloat x, GLfloat y, GLfloat z);
@@ -1200,6 +1204,47 @@ GLAPI void GLAPIENTRY glEndList (void);
 GLAPI void GLAPIENTRY glCallList (GLuint list);
 GLAPI void GLAPIENTRY glCallLists (GLsizei n, GLenum type, const GLvoid *lists);
 GLAPI void GLAPIENTRY glListBase (GLuint base);
+
+/* Vertex arrays (GL 1.1, 1.2 glDrawRangeElements, 1.4 multi-draw, secondary color and fog
+ * coordinate arrays, GL_EXT_vertex_array), buffer objects (GL 1.5) and the client
+ * attribute stack */
+GLAPI void GLAPIENTRY glVertexPointer (GLint size, GLenum type, GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glNormalPointer (GLenum type, GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glColorPointer (GLint size, GLenum type, GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glIndexPointer (GLenum type, GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glTexCoordPointer (GLint size, GLenum type, GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glEdgeFlagPointer (GLsizei stride, const GLvoid *ptr);
+GLAPI void GLAPIENTRY glSecondaryColorPointer (GLint size, GLenum type, GLsizei stride, const void *pointer);
+GLAPI void GLAPIENTRY glFogCoordPointer (GLenum type, GLsizei stride, const void *pointer);
+GLAPI void GLAPIENTRY glVertexPointerEXT (GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+GLAPI void GLAPIENTRY glNormalPointerEXT (GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+GLAPI void GLAPIENTRY glColorPointerEXT (GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+GLAPI void GLAPIENTRY glIndexPointerEXT (GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+GLAPI void GLAPIENTRY glTexCoordPointerEXT (GLint size, GLenum type, GLsizei stride, GLsizei count, const void *pointer);
+GLAPI void GLAPIENTRY glEdgeFlagPointerEXT (GLsizei stride, GLsizei count, const GLboolean *pointer);
+GLAPI void GLAPIENTRY glGetPointerv (GLenum pname, GLvoid **params);
+GLAPI void GLAPIENTRY glEnableClientState (GLenum cap);
+GLAPI void GLAPIENTRY glDisableClientState (GLenum cap);
+GLAPI void GLAPIENTRY glInterleavedArrays (GLenum format, GLsizei stride, const GLvoid *pointer);
+GLAPI void GLAPIENTRY glArrayElement (GLint i);
+GLAPI void GLAPIENTRY glDrawArrays (GLenum mode, GLint first, GLsizei count);
+GLAPI void GLAPIENTRY glDrawElements (GLenum mode, GLsizei count, GLenum type, const GLvoid *indices);
+GLAPI void GLAPIENTRY glDrawRangeElements (GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid *indices);
+GLAPI void GLAPIENTRY glMultiDrawArrays (GLenum mode, const GLint *first, const GLsizei *count, GLsizei drawcount);
+GLAPI void GLAPIENTRY glMultiDrawElements (GLenum mode, const GLsizei *count, GLenum type, const void *const*indices, GLsizei drawcount);
+GLAPI void GLAPIENTRY glPushClientAttrib (GLbitfield mask);
+GLAPI void GLAPIENTRY glPopClientAttrib (void);
+GLAPI void GLAPIENTRY glBindBuffer (GLenum target, GLuint buffer);
+GLAPI void GLAPIENTRY glDeleteBuffers (GLsizei n, const GLuint *buffers);
+GLAPI void GLAPIENTRY glGenBuffers (GLsizei n, GLuint *buffers);
+GLAPI GLboolean GLAPIENTRY glIsBuffer (GLuint buffer);
+GLAPI void GLAPIENTRY glBufferData (GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+GLAPI void GLAPIENTRY glBufferSubData (GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+GLAPI void GLAPIENTRY glGetBufferSubData (GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+GLAPI void *GLAPIENTRY glMapBuffer (GLenum target, GLenum access);
+GLAPI GLboolean GLAPIENTRY glUnmapBuffer (GLenum target);
+GLAPI void GLAPIENTRY glGetBufferParameteriv (GLenum target, GLenum pname, GLint *params);
+GLAPI void GLAPIENTRY glGetBufferPointerv (GLenum target, GLenum pname, void **params);
 
 /* Buffers, capabilities and rasterization state */
 GLAPI void GLAPIENTRY glClear (GLbitfield mask);
@@ -1243,6 +1288,7 @@ GLAPI void GLAPIENTRY glBlendFuncSeparate (GLenum sfactorRGB, GLenum dfactorRGB,
 GLAPI void GLAPIENTRY glClipPlane (GLenum plane, const GLdouble *equation);
 GLAPI void GLAPIENTRY glGetClipPlane (GLenum plane, GLdouble *equation);
 GLAPI void GLAPIENTRY glHint (GLenum target, GLenum mode);
+GLAPI void GLAPIENTRY glSampleCoverage (GLclampf value, GLboolean invert);
 GLAPI void GLAPIENTRY glDrawBuffer (GLenum mode);
 GLAPI void GLAPIENTRY glReadBuffer (GLenum mode);
 

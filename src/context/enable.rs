@@ -226,6 +226,7 @@ impl Context {
             gl::POINT_SMOOTH => self.raster.style.point_smooth,
             gl::LINE_SMOOTH => self.raster.style.line_smooth,
             gl::POLYGON_SMOOTH => self.raster.style.polygon_smooth,
+            _ if self.client_state(cap).is_some() => self.client_state(cap) == Some(true),
             _ => {
                 unimplemented_cap(cap).ok_or(GlError::InvalidEnum)?;
                 self.unimplemented_caps.contains(&cap)

@@ -318,6 +318,9 @@ impl Context {
                 if let Some(v) = self.query_lists(pname) {
                     return Ok(v);
                 }
+                if let Some(v) = self.query_arrays(pname) {
+                    return Ok(v);
+                }
                 if self.unimplemented_caps_known(pname) {
                     return Ok(b(self.unimplemented_caps.contains(&pname)));
                 }

@@ -13,6 +13,7 @@
 //! (stipples and point parameters), `texture.rs` and `teximage.rs` (texturing).
 
 mod accum;
+mod arrays;
 mod attrib;
 mod begin_end;
 mod draw_pixels;
@@ -31,6 +32,9 @@ mod style;
 mod teximage;
 mod texture;
 
+pub use arrays::{
+    ClientMemory, Elements, Indices, MAX_CLIENT_ATTRIB_STACK_DEPTH, MAX_ELEMENTS, check_mode,
+};
 pub use attrib::MAX_ATTRIB_STACK_DEPTH;
 pub use fog::fog_param_count;
 pub use get::GetValue;
@@ -160,6 +164,14 @@ pub struct Context {
     pub(crate) lists: list::Lists,
     /// The glPushAttrib stack.
     pub(crate) attrib_stack: Vec<attrib::AttribFrame>,
+    /// The vertex arrays and buffer bindings.
+    pub(crate) arrays: crate::state::arrays::ArrayState,
+    /// Buffer objects (GL 1.5 section 2.9).
+    pub(crate) buffers: crate::state::arrays::Buffers,
+    /// The glPushClientAttrib stack.
+    pub(crate) client_attrib_stack: Vec<arrays::ClientAttribFrame>,
+    /// `GL_SAMPLE_COVERAGE_VALUE` and `GL_SAMPLE_COVERAGE_INVERT`.
+    pub(crate) sample_coverage: (f32, bool),
 }
 
 /// Where the front buffer of a double-buffered context is. A context that never selects
@@ -234,6 +246,10 @@ impl Context {
             queries: query::Queries::default(),
             lists: list::Lists::default(),
             attrib_stack: Vec::new(),
+            arrays: Default::default(),
+            buffers: Default::default(),
+            client_attrib_stack: Vec::new(),
+            sample_coverage: (1.0, false),
         }
     }
 

@@ -12,6 +12,7 @@
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 pub mod gl;
+pub mod gl_arrays;
 pub mod gl_fragment;
 pub mod gl_lists;
 pub mod gl_pixels;

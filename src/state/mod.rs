@@ -4,6 +4,7 @@
 //! Setters live on [`crate::Context`]; they store values here and mark the derived state dirty.
 //! Nothing but [`derived::Derived::validate`] writes derived state.
 
+pub mod arrays;
 pub mod derived;
 pub mod fog;
 pub mod fragment;
