@@ -19,6 +19,10 @@ mod compare;
 //   first error sticks;
 // * `display_lists.c`: which commands a display list compiles and which execute at once,
 //   client memory copied when compiled, and the display-list errors (Mesa passes it too);
+// * `vertex_arrays.c`: the vertex array, buffer object and client attribute stack commands'
+//   errors and queries, glGetPointerv, glInterleavedArrays' state, map/unmap, drawings read
+//   back (Mesa passes it too; the two mapped-buffer draws it does not refuse are checked
+//   with softgl's header only);
 // * `null_pointers.c`, `glut_init_null.c`: NULL for every pointer argument;
 // * `no_context.c`, `failed_flush.c`: calls before any context exists, and failed
 //   glFlush/glFinish, end no frame;
@@ -279,6 +283,11 @@ fn calls_between_begin_and_end() {
 #[test]
 fn display_lists_compile_what_the_spec_compiles() {
     run("display_lists", &[], &[]).assert_checks_pass();
+}
+
+#[test]
+fn vertex_arrays_buffers_and_client_attribs() {
+    run("vertex_arrays", &[], &[]).assert_checks_pass();
 }
 
 #[test]
