@@ -49,6 +49,7 @@ const EXAMPLES: &[&str] = &[
     "four_spheres",
     "front_back",
     "glut_shapes",
+    "interleaved",
     "light_sphere",
     "local_viewer_separate_specular",
     "matrix_stack",
@@ -75,6 +76,7 @@ const EXAMPLES: &[&str] = &[
     "tex_smooth",
     "texgen",
     "two_sided",
+    "vertex_arrays",
     "wire_shapes",
 ];
 
@@ -281,6 +283,7 @@ mod ours {
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
         tex_filters, tex_mipmap, tex_pixels, tex_smooth, texgen, two_sided, wire_shapes,
+        interleaved, vertex_arrays,
     );
 }
 
@@ -294,6 +297,7 @@ mod system_headers {
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
         tex_filters, tex_mipmap, tex_pixels, tex_smooth, texgen, two_sided, wire_shapes,
+        interleaved, vertex_arrays,
     );
 }
 
