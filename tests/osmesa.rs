@@ -46,7 +46,7 @@
 //!   on OSMesaPixelStore and most of OSMesaGetIntegerv with no current context, and on
 //!   OSMesaGetDepthBuffer before the first OSMesaMakeCurrent; softgl fails with a message.
 //! - Not deviations of Mesa's but softgl's limits: always a 24-bit depth buffer (Mesa's is 16-bit, 2 bytes a value, for
-//!   16 <= depthBits < 24 without stencil); OpenGL 1.1 (a core profile or version above 1.1
+//!   16 <= depthBits < 24 without stencil); OpenGL 1.5 (a core profile or version above 1.5
 //!   is refused; Mesa gives up to 4.5).
 mod common;
 #[path = "common/compare.rs"]
@@ -392,9 +392,9 @@ const DEVIATIONS: &[(&str, &str, &str, &str)] = &[
         "attribs_core_3_2",
         "1",
         "0",
-        "softgl is OpenGL 1.1: no core profile",
+        "softgl is OpenGL 1.5: no core profile",
     ),
-    ("attribs_2_1", "1", "0", "softgl is OpenGL 1.1"),
+    ("attribs_2_1", "1", "0", "softgl is OpenGL 1.5"),
     (
         "make_bgr",
         "0",

@@ -279,7 +279,9 @@ impl Context {
             gl::CLIENT_ATTRIB_STACK_DEPTH => i(self.client_attrib_stack.len() as i64),
             gl::MAX_CLIENT_ATTRIB_STACK_DEPTH => i(MAX_CLIENT_ATTRIB_STACK_DEPTH as i64),
             gl::MAX_ELEMENTS_VERTICES | gl::MAX_ELEMENTS_INDICES => i(MAX_ELEMENTS),
-            gl::SAMPLE_COVERAGE_VALUE => super::GetValue::Float(vec![self.sample_coverage.0 as f64]),
+            gl::SAMPLE_COVERAGE_VALUE => {
+                super::GetValue::Float(vec![self.sample_coverage.0 as f64])
+            }
             gl::SAMPLE_COVERAGE_INVERT => Bool(vec![self.sample_coverage.1]),
             gl::SAMPLE_BUFFERS | gl::SAMPLES => i(0),
             gl::TRANSPOSE_MODELVIEW_MATRIX
@@ -316,7 +318,8 @@ impl Context {
             return Err(GlError::StackOverflow);
         }
         self.client_attrib_stack.push(ClientAttribFrame {
-            pixel_store: (mask & gl::CLIENT_PIXEL_STORE_BIT != 0).then_some((self.pack, self.unpack)),
+            pixel_store: (mask & gl::CLIENT_PIXEL_STORE_BIT != 0)
+                .then_some((self.pack, self.unpack)),
             arrays: (mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0)
                 .then_some((self.arrays, self.texture.client_active)),
         });
@@ -598,7 +601,12 @@ impl Context {
     /// The index values of a glDrawElements whose indices are in the bound element array
     /// buffer at `offset`, or None when none is bound (the indices are then client memory).
     /// GL_INVALID_OPERATION when the buffer is mapped or too short.
-    pub fn buffer_indices(&self, ty: u32, offset: usize, count: usize) -> GlResult<Option<Vec<u32>>> {
+    pub fn buffer_indices(
+        &self,
+        ty: u32,
+        offset: usize,
+        count: usize,
+    ) -> GlResult<Option<Vec<u32>>> {
         let name = self.arrays.element_buffer;
         if name == 0 {
             return Ok(None);

@@ -25,12 +25,37 @@ fn components_of_every_type_raw_and_normalized() {
         (gl::BYTE, vec![127], 127.0, 1.0),
         (gl::UNSIGNED_BYTE, vec![255], 255.0, 1.0),
         (gl::UNSIGNED_BYTE, vec![51], 51.0, 0.2),
-        (gl::SHORT, (-32768i16).to_ne_bytes().to_vec(), -32768.0, -1.0),
+        (
+            gl::SHORT,
+            (-32768i16).to_ne_bytes().to_vec(),
+            -32768.0,
+            -1.0,
+        ),
         (gl::SHORT, 32767i16.to_ne_bytes().to_vec(), 32767.0, 1.0),
-        (gl::UNSIGNED_SHORT, 65535u16.to_ne_bytes().to_vec(), 65535.0, 1.0),
-        (gl::INT, i32::MIN.to_ne_bytes().to_vec(), i32::MIN as f32, -1.0),
-        (gl::INT, 7i32.to_ne_bytes().to_vec(), 7.0, (15.0 / 4294967295.0) as f32),
-        (gl::UNSIGNED_INT, u32::MAX.to_ne_bytes().to_vec(), u32::MAX as f32, 1.0),
+        (
+            gl::UNSIGNED_SHORT,
+            65535u16.to_ne_bytes().to_vec(),
+            65535.0,
+            1.0,
+        ),
+        (
+            gl::INT,
+            i32::MIN.to_ne_bytes().to_vec(),
+            i32::MIN as f32,
+            -1.0,
+        ),
+        (
+            gl::INT,
+            7i32.to_ne_bytes().to_vec(),
+            7.0,
+            (15.0 / 4294967295.0) as f32,
+        ),
+        (
+            gl::UNSIGNED_INT,
+            u32::MAX.to_ne_bytes().to_vec(),
+            u32::MAX as f32,
+            1.0,
+        ),
         (gl::FLOAT, 0.25f32.to_ne_bytes().to_vec(), 0.25, 0.25),
         (gl::DOUBLE, (-2.5f64).to_ne_bytes().to_vec(), -2.5, -2.5),
     ];
@@ -106,17 +131,47 @@ fn decode_indices_of_each_type() {
 fn pointer_errors_follow_table_2_4() {
     let mut c = ctx(4);
     use GlError::{InvalidEnum, InvalidValue};
-    assert_eq!(c.array_pointer(a::VERTEX, 1, gl::FLOAT, 0, 8), Err(InvalidValue));
-    assert_eq!(c.array_pointer(a::VERTEX, 5, gl::FLOAT, 0, 8), Err(InvalidValue));
-    assert_eq!(c.array_pointer(a::VERTEX, 3, gl::FLOAT, -1, 8), Err(InvalidValue));
-    assert_eq!(c.array_pointer(a::VERTEX, 3, gl::BYTE, 0, 8), Err(InvalidEnum));
-    assert_eq!(c.array_pointer(a::VERTEX, 3, gl::UNSIGNED_SHORT, 0, 8), Err(InvalidEnum));
-    assert_eq!(c.array_pointer(a::NORMAL, 3, gl::UNSIGNED_BYTE, 0, 8), Err(InvalidEnum));
-    assert_eq!(c.array_pointer(a::COLOR, 2, gl::FLOAT, 0, 8), Err(InvalidValue));
-    assert_eq!(c.array_pointer(a::SECONDARY, 4, gl::FLOAT, 0, 8), Err(InvalidValue));
+    assert_eq!(
+        c.array_pointer(a::VERTEX, 1, gl::FLOAT, 0, 8),
+        Err(InvalidValue)
+    );
+    assert_eq!(
+        c.array_pointer(a::VERTEX, 5, gl::FLOAT, 0, 8),
+        Err(InvalidValue)
+    );
+    assert_eq!(
+        c.array_pointer(a::VERTEX, 3, gl::FLOAT, -1, 8),
+        Err(InvalidValue)
+    );
+    assert_eq!(
+        c.array_pointer(a::VERTEX, 3, gl::BYTE, 0, 8),
+        Err(InvalidEnum)
+    );
+    assert_eq!(
+        c.array_pointer(a::VERTEX, 3, gl::UNSIGNED_SHORT, 0, 8),
+        Err(InvalidEnum)
+    );
+    assert_eq!(
+        c.array_pointer(a::NORMAL, 3, gl::UNSIGNED_BYTE, 0, 8),
+        Err(InvalidEnum)
+    );
+    assert_eq!(
+        c.array_pointer(a::COLOR, 2, gl::FLOAT, 0, 8),
+        Err(InvalidValue)
+    );
+    assert_eq!(
+        c.array_pointer(a::SECONDARY, 4, gl::FLOAT, 0, 8),
+        Err(InvalidValue)
+    );
     assert_eq!(c.array_pointer(a::FOG, 1, gl::INT, 0, 8), Err(InvalidEnum));
-    assert_eq!(c.array_pointer(a::INDEX, 1, gl::BYTE, 0, 8), Err(InvalidEnum));
-    assert_eq!(c.array_pointer(a::TEX0, 0, gl::FLOAT, 0, 8), Err(InvalidValue));
+    assert_eq!(
+        c.array_pointer(a::INDEX, 1, gl::BYTE, 0, 8),
+        Err(InvalidEnum)
+    );
+    assert_eq!(
+        c.array_pointer(a::TEX0, 0, gl::FLOAT, 0, 8),
+        Err(InvalidValue)
+    );
     // Failed calls change nothing.
     assert_eq!(ints(&mut c, gl::VERTEX_ARRAY_SIZE), [4]);
     assert_eq!(ints(&mut c, gl::VERTEX_ARRAY_TYPE), [gl::FLOAT as i32]);
@@ -130,7 +185,8 @@ fn pointer_errors_follow_table_2_4() {
         }
     }
     c.client_active_texture(gl::TEXTURE2).unwrap();
-    c.array_pointer(c.client_tex_array(), 2, gl::SHORT, 6, 40).unwrap();
+    c.array_pointer(c.client_tex_array(), 2, gl::SHORT, 6, 40)
+        .unwrap();
     assert_eq!(ints(&mut c, gl::TEXTURE_COORD_ARRAY_SIZE), [2]);
     assert_eq!(ints(&mut c, gl::TEXTURE_COORD_ARRAY_STRIDE), [6]);
     assert_eq!(c.get_pointer(gl::TEXTURE_COORD_ARRAY_POINTER), Ok(40));
@@ -161,7 +217,10 @@ fn client_state_enables_and_queries() {
     // Texture coordinate arrays are per client active unit.
     c.client_active_texture(gl::TEXTURE1).unwrap();
     assert_eq!(c.is_enabled(gl::TEXTURE_COORD_ARRAY), Ok(false));
-    assert_eq!(c.set_client_state(gl::LIGHTING, true), Err(GlError::InvalidEnum));
+    assert_eq!(
+        c.set_client_state(gl::LIGHTING, true),
+        Err(GlError::InvalidEnum)
+    );
 }
 
 #[test]
@@ -174,8 +233,14 @@ fn interleaved_arrays_set_pointers_strides_and_enables() {
     let tex = c.array(a::TEX0).unwrap();
     let col = c.array(a::COLOR).unwrap();
     let v = c.array(a::VERTEX).unwrap();
-    assert_eq!((tex.size, tex.pointer, tex.stride, tex.enabled), (2, 1000, 24, true));
-    assert_eq!((col.size, col.ty, col.pointer), (4, gl::UNSIGNED_BYTE, 1008));
+    assert_eq!(
+        (tex.size, tex.pointer, tex.stride, tex.enabled),
+        (2, 1000, 24, true)
+    );
+    assert_eq!(
+        (col.size, col.ty, col.pointer),
+        (4, gl::UNSIGNED_BYTE, 1008)
+    );
     assert_eq!((v.size, v.pointer, v.enabled), (3, 1012, true));
     for cap in [gl::EDGE_FLAG_ARRAY, gl::INDEX_ARRAY, gl::NORMAL_ARRAY] {
         assert_eq!(c.is_enabled(cap), Ok(false));
@@ -190,8 +255,14 @@ fn interleaved_arrays_set_pointers_strides_and_enables() {
         assert_eq!(c.is_enabled(cap), Ok(false));
     }
     assert_eq!(ints(&mut c, gl::VERTEX_ARRAY_STRIDE), [8]);
-    assert_eq!(c.interleaved_arrays(gl::FLOAT, 0, 0), Err(GlError::InvalidEnum));
-    assert_eq!(c.interleaved_arrays(gl::V3F, -4, 0), Err(GlError::InvalidValue));
+    assert_eq!(
+        c.interleaved_arrays(gl::FLOAT, 0, 0),
+        Err(GlError::InvalidEnum)
+    );
+    assert_eq!(
+        c.interleaved_arrays(gl::V3F, -4, 0),
+        Err(GlError::InvalidValue)
+    );
     // Every format's element size is where its vertex ends.
     for f in 0x2A20..=0x2A2D {
         let l = a::interleaved(f).unwrap();
@@ -207,48 +278,93 @@ fn buffer_objects() {
     assert_eq!(names, [1, 2, 3]);
     assert_eq!(c.gen_buffers(-1), Err(InvalidValue));
     assert!(!c.is_buffer(1));
-    assert_eq!(c.buffer_data(gl::ARRAY_BUFFER, 4, None, gl::STATIC_DRAW), Err(InvalidOperation));
+    assert_eq!(
+        c.buffer_data(gl::ARRAY_BUFFER, 4, None, gl::STATIC_DRAW),
+        Err(InvalidOperation)
+    );
     c.bind_buffer(gl::ARRAY_BUFFER, 2).unwrap();
     assert!(c.is_buffer(2));
     assert_eq!(c.bind_buffer(gl::TEXTURE_2D, 2), Err(InvalidEnum));
-    assert_eq!(c.get_buffer_parameter(gl::ARRAY_BUFFER, gl::BUFFER_SIZE), Ok(0));
+    assert_eq!(
+        c.get_buffer_parameter(gl::ARRAY_BUFFER, gl::BUFFER_SIZE),
+        Ok(0)
+    );
     assert_eq!(
         c.get_buffer_parameter(gl::ARRAY_BUFFER, gl::BUFFER_USAGE),
         Ok(gl::STATIC_DRAW as i64)
     );
-    c.buffer_data(gl::ARRAY_BUFFER, 8, Some(&[1, 2, 3, 4, 5, 6, 7, 8]), gl::DYNAMIC_DRAW)
-        .unwrap();
-    assert_eq!(c.buffer_data(gl::ARRAY_BUFFER, -1, None, gl::STATIC_DRAW), Err(InvalidValue));
-    assert_eq!(c.buffer_data(gl::ARRAY_BUFFER, 1, None, gl::FLOAT), Err(InvalidEnum));
+    c.buffer_data(
+        gl::ARRAY_BUFFER,
+        8,
+        Some(&[1, 2, 3, 4, 5, 6, 7, 8]),
+        gl::DYNAMIC_DRAW,
+    )
+    .unwrap();
+    assert_eq!(
+        c.buffer_data(gl::ARRAY_BUFFER, -1, None, gl::STATIC_DRAW),
+        Err(InvalidValue)
+    );
+    assert_eq!(
+        c.buffer_data(gl::ARRAY_BUFFER, 1, None, gl::FLOAT),
+        Err(InvalidEnum)
+    );
     c.buffer_sub_data(gl::ARRAY_BUFFER, 6, &[70, 80]).unwrap();
-    assert_eq!(c.buffer_sub_data(gl::ARRAY_BUFFER, 7, &[0, 0]), Err(InvalidValue));
-    assert_eq!(c.buffer_sub_data(gl::ARRAY_BUFFER, -1, &[0]), Err(InvalidValue));
+    assert_eq!(
+        c.buffer_sub_data(gl::ARRAY_BUFFER, 7, &[0, 0]),
+        Err(InvalidValue)
+    );
+    assert_eq!(
+        c.buffer_sub_data(gl::ARRAY_BUFFER, -1, &[0]),
+        Err(InvalidValue)
+    );
     let mut out = [0u8; 3];
-    c.get_buffer_sub_data(gl::ARRAY_BUFFER, 5, &mut out).unwrap();
+    c.get_buffer_sub_data(gl::ARRAY_BUFFER, 5, &mut out)
+        .unwrap();
     assert_eq!(out, [6, 70, 80]);
     // Mapping.
-    assert_eq!(c.map_buffer(gl::ARRAY_BUFFER, gl::FLOAT).err(), Some(InvalidEnum));
+    assert_eq!(
+        c.map_buffer(gl::ARRAY_BUFFER, gl::FLOAT).err(),
+        Some(InvalidEnum)
+    );
     let p = {
         let m = c.map_buffer(gl::ARRAY_BUFFER, gl::WRITE_ONLY).unwrap();
         m[0] = 100;
         m.as_ptr()
     };
-    assert_eq!(c.map_buffer(gl::ARRAY_BUFFER, gl::READ_ONLY).err(), Some(InvalidOperation));
-    assert_eq!(c.get_buffer_parameter(gl::ARRAY_BUFFER, gl::BUFFER_MAPPED), Ok(1));
+    assert_eq!(
+        c.map_buffer(gl::ARRAY_BUFFER, gl::READ_ONLY).err(),
+        Some(InvalidOperation)
+    );
+    assert_eq!(
+        c.get_buffer_parameter(gl::ARRAY_BUFFER, gl::BUFFER_MAPPED),
+        Ok(1)
+    );
     assert_eq!(
         c.get_buffer_parameter(gl::ARRAY_BUFFER, gl::BUFFER_ACCESS),
         Ok(gl::WRITE_ONLY as i64)
     );
-    assert_eq!(c.map_pointer(gl::ARRAY_BUFFER, gl::BUFFER_MAP_POINTER), Ok(Some(p as *mut u8)));
-    assert_eq!(c.buffer_sub_data(gl::ARRAY_BUFFER, 0, &[1]), Err(InvalidOperation));
-    assert_eq!(c.get_buffer_sub_data(gl::ARRAY_BUFFER, 0, &mut out), Err(InvalidOperation));
+    assert_eq!(
+        c.map_pointer(gl::ARRAY_BUFFER, gl::BUFFER_MAP_POINTER),
+        Ok(Some(p as *mut u8))
+    );
+    assert_eq!(
+        c.buffer_sub_data(gl::ARRAY_BUFFER, 0, &[1]),
+        Err(InvalidOperation)
+    );
+    assert_eq!(
+        c.get_buffer_sub_data(gl::ARRAY_BUFFER, 0, &mut out),
+        Err(InvalidOperation)
+    );
     // Drawing from a mapped buffer is an error.
     c.array_pointer(a::VERTEX, 2, gl::FLOAT, 0, 0).unwrap();
     c.set_client_state(gl::VERTEX_ARRAY, true).unwrap();
     assert_eq!(c.draw_arrays(gl::POINTS, 0, 1), Err(InvalidOperation));
     assert_eq!(c.unmap_buffer(gl::ARRAY_BUFFER), Ok(true));
     assert_eq!(c.unmap_buffer(gl::ARRAY_BUFFER), Err(InvalidOperation));
-    assert_eq!(c.map_pointer(gl::ARRAY_BUFFER, gl::BUFFER_MAP_POINTER), Ok(None));
+    assert_eq!(
+        c.map_pointer(gl::ARRAY_BUFFER, gl::BUFFER_MAP_POINTER),
+        Ok(None)
+    );
     assert_eq!(c.buffer_bytes(2)[0], 100);
     assert_eq!(c.draw_arrays(gl::POINTS, 0, 1), Ok(()));
     // Out of the buffer: an error, no read past it.
@@ -259,7 +375,10 @@ fn buffer_objects() {
     assert!(!c.is_buffer(2));
     assert_eq!(ints(&mut c, gl::ARRAY_BUFFER_BINDING), [0]);
     assert_eq!(ints(&mut c, gl::VERTEX_ARRAY_BUFFER_BINDING), [0]);
-    assert_eq!(c.get_buffer_parameter(gl::ARRAY_BUFFER, gl::BUFFER_SIZE), Err(InvalidOperation));
+    assert_eq!(
+        c.get_buffer_parameter(gl::ARRAY_BUFFER, gl::BUFFER_SIZE),
+        Err(InvalidOperation)
+    );
     // The freed name is handed out again; 1 and 3 are still reserved.
     assert_eq!(c.gen_buffers(2).unwrap(), [2, 4]);
 }
@@ -285,7 +404,10 @@ fn client_attrib_stack() {
     assert_eq!(c.is_enabled(gl::VERTEX_ARRAY), Ok(false));
     assert_eq!(ints(&mut c, gl::VERTEX_ARRAY_SIZE), [2]);
     assert_eq!(c.get_pointer(gl::VERTEX_ARRAY_POINTER), Ok(64));
-    assert_eq!(ints(&mut c, gl::CLIENT_ACTIVE_TEXTURE), [gl::TEXTURE0 as i32]);
+    assert_eq!(
+        ints(&mut c, gl::CLIENT_ACTIVE_TEXTURE),
+        [gl::TEXTURE0 as i32]
+    );
     assert_eq!(ints(&mut c, gl::ARRAY_BUFFER_BINDING), [5]);
     // One group at a time.
     c.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT).unwrap();
@@ -339,7 +461,8 @@ fn drawing_from_arrays_equals_immediate_mode() {
         c.enable(gl::LIGHT0).unwrap();
         c.enable(gl::COLOR_MATERIAL).unwrap();
         c.enable(gl::DEPTH_TEST).unwrap();
-        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT).unwrap();
+        c.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT)
+            .unwrap();
     };
     // Immediate mode.
     let mut imm = ctx(32);
@@ -360,7 +483,8 @@ fn drawing_from_arrays_equals_immediate_mode() {
     let mut arr = ctx(32);
     setup(&mut arr);
     arr.array_pointer(a::VERTEX, 3, gl::FLOAT, 0, 1).unwrap();
-    arr.array_pointer(a::COLOR, 4, gl::UNSIGNED_BYTE, 0, 1).unwrap();
+    arr.array_pointer(a::COLOR, 4, gl::UNSIGNED_BYTE, 0, 1)
+        .unwrap();
     arr.array_pointer(a::NORMAL, 3, gl::SHORT, 0, 1).unwrap();
     for cap in [gl::VERTEX_ARRAY, gl::COLOR_ARRAY, gl::NORMAL_ARRAY] {
         arr.set_client_state(cap, true).unwrap();
@@ -375,10 +499,16 @@ fn drawing_from_arrays_equals_immediate_mode() {
     setup(&mut vbo);
     vbo.bind_buffer(gl::ARRAY_BUFFER, 1).unwrap();
     let all: Vec<u8> = [&pos_b[..], &col_b, &nrm_b].concat();
-    vbo.buffer_data(gl::ARRAY_BUFFER, all.len() as isize, Some(&all), gl::STATIC_DRAW)
-        .unwrap();
+    vbo.buffer_data(
+        gl::ARRAY_BUFFER,
+        all.len() as isize,
+        Some(&all),
+        gl::STATIC_DRAW,
+    )
+    .unwrap();
     vbo.array_pointer(a::VERTEX, 3, gl::FLOAT, 0, 0).unwrap();
-    vbo.array_pointer(a::COLOR, 4, gl::UNSIGNED_BYTE, 0, pos_b.len()).unwrap();
+    vbo.array_pointer(a::COLOR, 4, gl::UNSIGNED_BYTE, 0, pos_b.len())
+        .unwrap();
     vbo.array_pointer(a::NORMAL, 3, gl::SHORT, 0, pos_b.len() + col_b.len())
         .unwrap();
     vbo.bind_buffer(gl::ARRAY_BUFFER, 0).unwrap();
@@ -386,10 +516,19 @@ fn drawing_from_arrays_equals_immediate_mode() {
         vbo.set_client_state(cap, true).unwrap();
     }
     vbo.draw_arrays(gl::TRIANGLES, 0, 6).unwrap();
-    let want: Vec<[u8; 4]> = (0..32).flat_map(|y| imm.framebuffer().color_row(y).to_vec()).collect();
-    assert!(want.iter().filter(|p| **p != [0, 0, 0, 255] && **p != [0; 4]).count() > 100);
+    let want: Vec<[u8; 4]> = (0..32)
+        .flat_map(|y| imm.framebuffer().color_row(y).to_vec())
+        .collect();
+    assert!(
+        want.iter()
+            .filter(|p| **p != [0, 0, 0, 255] && **p != [0; 4])
+            .count()
+            > 100
+    );
     for c in [&mut arr, &mut vbo] {
-        let got: Vec<[u8; 4]> = (0..32).flat_map(|y| c.framebuffer().color_row(y).to_vec()).collect();
+        let got: Vec<[u8; 4]> = (0..32)
+            .flat_map(|y| c.framebuffer().color_row(y).to_vec())
+            .collect();
         assert_eq!(got, want);
     }
     // The current attributes are the last element's, as after immediate mode.
@@ -402,12 +541,18 @@ fn drawing_from_arrays_equals_immediate_mode() {
 fn lists_keep_the_elements_of_compile_time() {
     let mut c = ctx(8);
     c.bind_buffer(gl::ARRAY_BUFFER, 1).unwrap();
-    let colors: Vec<u8> = [0.5f32, 0.25, 1.0].iter().flat_map(|v| v.to_ne_bytes()).collect();
-    c.buffer_data(gl::ARRAY_BUFFER, 12, Some(&colors), gl::STATIC_DRAW).unwrap();
+    let colors: Vec<u8> = [0.5f32, 0.25, 1.0]
+        .iter()
+        .flat_map(|v| v.to_ne_bytes())
+        .collect();
+    c.buffer_data(gl::ARRAY_BUFFER, 12, Some(&colors), gl::STATIC_DRAW)
+        .unwrap();
     c.array_pointer(a::COLOR, 3, gl::FLOAT, 0, 0).unwrap();
     c.set_client_state(gl::COLOR_ARRAY, true).unwrap();
     c.new_list(1, gl::COMPILE).unwrap();
-    let e = c.decode_elements(Indices::Range(0, 1), &ClientMemory::default()).unwrap();
+    let e = c
+        .decode_elements(Indices::Range(0, 1), &ClientMemory::default())
+        .unwrap();
     c.command(move |c| c.array_elements(&e)).unwrap();
     c.end_list().unwrap();
     assert_eq!(c.current().color, glam::Vec4::ONE);
@@ -420,19 +565,45 @@ fn lists_keep_the_elements_of_compile_time() {
 #[test]
 fn drawing_errors() {
     let mut c = ctx(4);
-    assert_eq!(c.draw_arrays(gl::TRIANGLES, 0, -1), Err(GlError::InvalidValue));
-    assert_eq!(c.draw_arrays(gl::TRIANGLES, -1, 3), Err(GlError::InvalidValue));
+    assert_eq!(
+        c.draw_arrays(gl::TRIANGLES, 0, -1),
+        Err(GlError::InvalidValue)
+    );
+    assert_eq!(
+        c.draw_arrays(gl::TRIANGLES, -1, 3),
+        Err(GlError::InvalidValue)
+    );
     assert_eq!(c.draw_arrays(0x20, 0, 3), Err(GlError::InvalidEnum));
     c.begin(gl::POINTS).unwrap();
-    assert_eq!(c.draw_arrays(gl::POINTS, 0, 1), Err(GlError::InvalidOperation));
+    assert_eq!(
+        c.draw_arrays(gl::POINTS, 0, 1),
+        Err(GlError::InvalidOperation)
+    );
     c.end().unwrap();
     // No arrays enabled: nothing is drawn, no error.
     assert_eq!(c.draw_arrays(gl::POINTS, 0, 1000), Ok(()));
     c.bind_buffer(gl::ELEMENT_ARRAY_BUFFER, 3).unwrap();
-    c.buffer_data(gl::ELEMENT_ARRAY_BUFFER, 4, Some(&[1, 0, 2, 0]), gl::STATIC_DRAW)
-        .unwrap();
-    assert_eq!(c.buffer_indices(gl::UNSIGNED_SHORT, 0, 2), Ok(Some(vec![1, 2])));
-    assert_eq!(c.buffer_indices(gl::UNSIGNED_BYTE, 1, 3), Ok(Some(vec![0, 2, 0])));
-    assert_eq!(c.buffer_indices(gl::UNSIGNED_SHORT, 2, 2), Err(GlError::InvalidOperation));
-    assert_eq!(c.buffer_indices(gl::UNSIGNED_BYTE, usize::MAX, 2), Err(GlError::InvalidOperation));
+    c.buffer_data(
+        gl::ELEMENT_ARRAY_BUFFER,
+        4,
+        Some(&[1, 0, 2, 0]),
+        gl::STATIC_DRAW,
+    )
+    .unwrap();
+    assert_eq!(
+        c.buffer_indices(gl::UNSIGNED_SHORT, 0, 2),
+        Ok(Some(vec![1, 2]))
+    );
+    assert_eq!(
+        c.buffer_indices(gl::UNSIGNED_BYTE, 1, 3),
+        Ok(Some(vec![0, 2, 0]))
+    );
+    assert_eq!(
+        c.buffer_indices(gl::UNSIGNED_SHORT, 2, 2),
+        Err(GlError::InvalidOperation)
+    );
+    assert_eq!(
+        c.buffer_indices(gl::UNSIGNED_BYTE, usize::MAX, 2),
+        Err(GlError::InvalidOperation)
+    );
 }

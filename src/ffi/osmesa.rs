@@ -52,8 +52,8 @@
 //! or OSMesaGetIntegerv with no context current, OSMesaGetDepthBuffer on a context never
 //! made current, a negative OSMESA_ROW_LENGTH (Mesa keeps it and crashes at the next
 //! flush), a buffer wider or higher than OSMESA_MAX_WIDTH / OSMESA_MAX_HEIGHT (16384, which
-//! Mesa reports but does not check). A context version above 1.1 or a core profile is
-//! refused (softgl is OpenGL 1.1 compatibility; Mesa gives up to 4.5).
+//! Mesa reports but does not check). A context version above softgl's GL_VERSION (1.5) or a
+//! core profile is refused (softgl is OpenGL 1.5 compatibility; Mesa gives up to 4.5).
 
 use std::collections::BTreeMap;
 use std::ffi::{CStr, c_char, c_int, c_uint, c_void};
@@ -455,16 +455,20 @@ fn parse_attribs(list: *const c_int) -> Result<Request, String> {
     match profile {
         OSMESA_COMPAT_PROFILE => {}
         OSMESA_CORE_PROFILE => {
-            return Err("a core profile is not available (softgl is OpenGL 1.1)".to_string());
+            let (a, b) = crate::glut::implemented_gl_version();
+            return Err(format!(
+                "a core profile is not available (softgl is OpenGL {a}.{b})"
+            ));
         }
         p => return Err(format!("unknown profile 0x{p:x}")),
     }
     if major < 1 || minor < 0 {
         return Err(format!("bad version (major {major}, minor {minor})"));
     }
-    if (major, minor) > (1, 1) {
+    let (a, b) = crate::glut::implemented_gl_version();
+    if (major, minor) > (a, b) {
         return Err(format!(
-            "version {major}.{minor} is not available (softgl is OpenGL 1.1)"
+            "version {major}.{minor} is not available (softgl is OpenGL {a}.{b})"
         ));
     }
     Ok(req)
@@ -610,7 +614,7 @@ entry! {
 
     /// Creates a context from a 0-terminated (attribute, value) list (NULL: all defaults:
     /// RGBA, no depth buffer, compatibility profile 1.0). Unknown attributes, a core
-    /// profile and versions above 1.1 give NULL.
+    /// profile and versions above GL_VERSION (1.5) give NULL.
     fn OSMesaCreateContextAttribs(attrib_list: *const c_int, sharelist: OSMesaContext) -> OSMesaContext {
         create_reporting("OSMesaCreateContextAttribs", parse_attribs(attrib_list), sharelist)
     }
