@@ -421,10 +421,7 @@ impl Context {
         *self.binding_mut(target)? = name;
         if name != 0 {
             self.buffers.reserved.remove(&name);
-            self.buffers
-                .objects
-                .entry(name)
-                .or_insert_with(BufferObject::new);
+            self.buffers.objects.entry(name).or_default();
         }
         Ok(())
     }
@@ -565,7 +562,7 @@ impl Context {
         if pname != gl::BUFFER_MAP_POINTER {
             return Err(GlError::InvalidEnum);
         }
-        Ok(b.mapped.then(|| b.data.as_mut_ptr()))
+        Ok(b.mapped.then_some(b.data.as_mut_ptr()))
     }
 
     /// `glSampleCoverage` (GL 1.3): the value clamped to [0, 1] and the invert flag, kept

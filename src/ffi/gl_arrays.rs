@@ -14,7 +14,7 @@ use super::{call, entry, read_array, slice, slice_mut, with_ctx};
 use crate::context::{ClientMemory, Context, Elements, Indices};
 use crate::error::{GlError, GlResult};
 use crate::gl_enums as gl;
-use crate::state::arrays::{self as a, ARRAY_COUNT};
+use crate::state::arrays as a;
 
 /// Records an error of a drawing command: now, or, while a list is compiled, as a command
 /// of the list (errors of compiled commands are generated when they execute).
@@ -27,8 +27,8 @@ fn fail(c: &mut Context, e: GlError) {
 fn decode(c: &Context, indices: Indices) -> GlResult<Elements> {
     let extents = c.client_extents(indices.max());
     let mut mem = ClientMemory::default();
-    for k in 0..ARRAY_COUNT {
-        if let Some((p, n)) = extents[k] {
+    for (k, extent) in extents.iter().enumerate() {
+        if let Some((p, n)) = *extent {
             // SAFETY: GL makes the program keep, at an enabled array's pointer, the
             // elements a drawing command references: elements 0 ..= the largest index
             // span `n` bytes from it (the extent of the array's size, type and stride).

@@ -273,7 +273,7 @@ pub fn index_size(ty: u32) -> Option<usize> {
 }
 
 /// One buffer object (GL 1.5 section 2.9, table 6.9).
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct BufferObject {
     /// The data store (its heap block stays where it is while the buffer is mapped).
     pub data: Box<[u8]>,
@@ -285,9 +285,9 @@ pub struct BufferObject {
     pub mapped: bool,
 }
 
-impl BufferObject {
+impl Default for BufferObject {
     /// A new buffer object: no data, GL_STATIC_DRAW, GL_READ_WRITE.
-    pub fn new() -> BufferObject {
+    fn default() -> BufferObject {
         BufferObject {
             data: Box::default(),
             usage: gl::STATIC_DRAW,
