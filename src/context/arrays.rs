@@ -215,11 +215,12 @@ impl Context {
         Ok(())
     }
 
-    /// `glGetPointerv`: the pointer (or buffer offset) of an array. GL_INVALID_ENUM for
-    /// other names. (`GL_FEEDBACK_BUFFER_POINTER` and `GL_SELECTION_BUFFER_POINTER` are the
-    /// ffi's, which keeps those buffers.)
+    /// `glGetPointerv`: the pointer (or buffer offset) of an array, or the selection or
+    /// feedback buffer's address. GL_INVALID_ENUM for other names.
     pub fn get_pointer(&self, pname: u32) -> GlResult<usize> {
         let k = match pname {
+            gl::SELECTION_BUFFER_POINTER => return Ok(self.render_mode_pointers().0),
+            gl::FEEDBACK_BUFFER_POINTER => return Ok(self.render_mode_pointers().1),
             gl::VERTEX_ARRAY_POINTER => VERTEX,
             gl::NORMAL_ARRAY_POINTER => NORMAL,
             gl::COLOR_ARRAY_POINTER => a::COLOR,

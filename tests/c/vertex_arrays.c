@@ -1,9 +1,10 @@
 /*
  * vertex_arrays.c -- vertex arrays, buffer objects and the client attribute stack through
  * the C ABI (GL 1.5 sections 2.8, 2.9, 6.1.14): the pointer commands' errors, every array
- * query, glGetPointerv, glInterleavedArrays' state, buffer objects (data, sub data, map and
- * unmap, parameters, deletion), drawing errors, drawings read back (client arrays, buffer
- * objects, element buffers, glArrayElement, display lists of arrays), glPushClientAttrib.
+ * query, glGetPointerv (the selection and feedback buffers' too), glInterleavedArrays'
+ * state, buffer objects (data, sub data, map and unmap, parameters, deletion), drawing
+ * errors, drawings read back (client arrays, buffer objects, element buffers,
+ * glArrayElement, display lists of arrays), glPushClientAttrib.
  * Every expectation is the spec's; the same program gives the same results on Mesa.
  */
 #define GL_GLEXT_PROTOTYPES 1
@@ -118,6 +119,17 @@ static void pointer_errors_and_queries(void)
     CHECK(p == (GLvoid *)(v + 7));
     glGetPointerv(GL_TEXTURE_2D, &p);
     EXPECT_ERR(GL_INVALID_ENUM);
+    {
+        static GLuint sel[8];
+        static GLfloat fb[8];
+        glSelectBuffer(8, sel);
+        glGetPointerv(GL_SELECTION_BUFFER_POINTER, &p);
+        CHECK(p == (GLvoid *)sel);
+        glFeedbackBuffer(8, GL_2D, fb);
+        glGetPointerv(GL_FEEDBACK_BUFFER_POINTER, &p);
+        CHECK(p == (GLvoid *)fb);
+        EXPECT_ERR(GL_NO_ERROR);
+    }
 
     /* Texture coordinate arrays are per client active unit. */
     glClientActiveTexture(GL_TEXTURE1);
