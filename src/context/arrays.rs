@@ -584,13 +584,19 @@ impl Context {
 
     /// For each enabled array in client memory (no buffer, a non-null pointer): its
     /// pointer and the bytes elements `0..=max` span from it, for `src/ffi` to read. None
-    /// for the others (and when the extent overflows).
+    /// for the others, and when the extent cannot be memory (the array then supplies
+    /// nothing).
     pub fn client_extents(&self, max: Option<usize>) -> [Option<(usize, usize)>; ARRAY_COUNT] {
         let mut out = [None; ARRAY_COUNT];
         let Some(max) = max else { return out };
         for (k, p) in self.arrays.arrays.iter().enumerate() {
             if p.enabled && p.buffer == 0 && p.pointer != 0 {
-                out[k] = p.extent(max).map(|n| (p.pointer, n));
+                // An extent no allocation can have (past the address space or isize::MAX
+                // bytes) is not read at all.
+                out[k] = p
+                    .extent(max)
+                    .filter(|&n| n <= isize::MAX as usize && p.pointer.checked_add(n).is_some())
+                    .map(|n| (p.pointer, n));
             }
         }
         out

@@ -563,6 +563,28 @@ fn lists_keep_the_elements_of_compile_time() {
 }
 
 #[test]
+fn client_extents_cover_the_referenced_elements() {
+    let mut c = ctx(4);
+    c.array_pointer(a::VERTEX, 3, gl::FLOAT, 20, 1000).unwrap();
+    c.array_pointer(a::COLOR, 4, gl::UNSIGNED_BYTE, 0, 0)
+        .unwrap();
+    c.set_client_state(gl::VERTEX_ARRAY, true).unwrap();
+    c.set_client_state(gl::COLOR_ARRAY, true).unwrap();
+    let e = c.client_extents(Some(4));
+    assert_eq!(e[a::VERTEX], Some((1000, 4 * 20 + 12)));
+    // A null pointer, a disabled array, no indices: nothing to read.
+    assert_eq!(e[a::COLOR], None);
+    assert_eq!(e[a::NORMAL], None);
+    assert_eq!(c.client_extents(None)[a::VERTEX], None);
+    // Indices no memory can hold: the extent overflows, or passes isize::MAX bytes.
+    assert_eq!(c.client_extents(Some(usize::MAX / 8))[a::VERTEX], None);
+    assert_eq!(
+        c.client_extents(Some(isize::MAX as usize / 20 + 1))[a::VERTEX],
+        None
+    );
+}
+
+#[test]
 fn drawing_errors() {
     let mut c = ctx(4);
     assert_eq!(
