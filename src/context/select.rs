@@ -107,6 +107,15 @@ impl Context {
         self.render_mode.capture.is_none()
     }
 
+    /// The addresses glSelectBuffer and glFeedbackBuffer were given (0 before either),
+    /// for glGetPointerv's `GL_SELECTION_BUFFER_POINTER` and `GL_FEEDBACK_BUFFER_POINTER`.
+    pub(crate) fn render_mode_pointers(&self) -> (usize, usize) {
+        (
+            self.render_mode.select.map_or(0, |(_, a)| a),
+            self.render_mode.feedback.map_or(0, |(_, _, a)| a),
+        )
+    }
+
     /// `glSelectBuffer`: the selection buffer's size and address. GL_INVALID_VALUE for a
     /// negative size, GL_INVALID_OPERATION in selection mode or between glBegin and glEnd.
     pub fn select_buffer(&mut self, size: i32, addr: usize) -> GlResult {
