@@ -3,6 +3,7 @@
 //! precision, so matrices match bit for bit.
 
 pub mod mipmap;
+pub mod quadric;
 
 use glam::{DMat4, DVec4, Mat4};
 
@@ -113,52 +114,258 @@ pub fn ortho_2d(ctx: &mut Context, left: f64, right: f64, bottom: f64, top: f64)
     ctx.ortho(left, right, bottom, top, -1.0, 1.0)
 }
 
-/// `gluProject`: object to window coordinates, or None when w is 0.
+/// SGI GLU's `__gluMultMatrixVecd`: `out = matrix * in` (column-major), summed in the
+/// same order.
+fn mult_matrix_vec(m: &[f64; 16], v: &[f64; 4]) -> [f64; 4] {
+    std::array::from_fn(|i| v[0] * m[i] + v[1] * m[4 + i] + v[2] * m[8 + i] + v[3] * m[12 + i])
+}
+
+/// SGI GLU's `__gluMultMatricesd(a, b)`: `r[i*4+j] = sum_k a[i*4+k] * b[k*4+j]`, which
+/// for column-major matrices is `b * a`.
+fn mult_matrices(a: &[f64; 16], b: &[f64; 16]) -> [f64; 16] {
+    std::array::from_fn(|n| {
+        let (i, j) = (n / 4, n % 4);
+        a[i * 4] * b[j]
+            + a[i * 4 + 1] * b[4 + j]
+            + a[i * 4 + 2] * b[8 + j]
+            + a[i * 4 + 3] * b[12 + j]
+    })
+}
+
+/// SGI GLU's `__gluInvertMatrixd` (David Moore's cofactor expansion, Mesa bug 6748):
+/// None when the determinant is exactly 0.
+pub fn invert_matrix(m: &[f64; 16]) -> Option<[f64; 16]> {
+    let mut inv = [0.0f64; 16];
+    inv[0] = m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15]
+        + m[9] * m[7] * m[14]
+        + m[13] * m[6] * m[11]
+        - m[13] * m[7] * m[10];
+    inv[4] = -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15]
+        - m[8] * m[7] * m[14]
+        - m[12] * m[6] * m[11]
+        + m[12] * m[7] * m[10];
+    inv[8] = m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15]
+        + m[8] * m[7] * m[13]
+        + m[12] * m[5] * m[11]
+        - m[12] * m[7] * m[9];
+    inv[12] = -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14]
+        - m[8] * m[6] * m[13]
+        - m[12] * m[5] * m[10]
+        + m[12] * m[6] * m[9];
+    inv[1] = -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15]
+        - m[9] * m[3] * m[14]
+        - m[13] * m[2] * m[11]
+        + m[13] * m[3] * m[10];
+    inv[5] = m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15]
+        + m[8] * m[3] * m[14]
+        + m[12] * m[2] * m[11]
+        - m[12] * m[3] * m[10];
+    inv[9] = -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15]
+        - m[8] * m[3] * m[13]
+        - m[12] * m[1] * m[11]
+        + m[12] * m[3] * m[9];
+    inv[13] = m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14]
+        + m[8] * m[2] * m[13]
+        + m[12] * m[1] * m[10]
+        - m[12] * m[2] * m[9];
+    inv[2] = m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15]
+        + m[5] * m[3] * m[14]
+        + m[13] * m[2] * m[7]
+        - m[13] * m[3] * m[6];
+    inv[6] = -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15]
+        - m[4] * m[3] * m[14]
+        - m[12] * m[2] * m[7]
+        + m[12] * m[3] * m[6];
+    inv[10] = m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15]
+        + m[4] * m[3] * m[13]
+        + m[12] * m[1] * m[7]
+        - m[12] * m[3] * m[5];
+    inv[14] = -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14]
+        - m[4] * m[2] * m[13]
+        - m[12] * m[1] * m[6]
+        + m[12] * m[2] * m[5];
+    inv[3] = -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11]
+        - m[5] * m[3] * m[10]
+        - m[9] * m[2] * m[7]
+        + m[9] * m[3] * m[6];
+    inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11]
+        + m[4] * m[3] * m[10]
+        + m[8] * m[2] * m[7]
+        - m[8] * m[3] * m[6];
+    inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11]
+        - m[4] * m[3] * m[9]
+        - m[8] * m[1] * m[7]
+        + m[8] * m[3] * m[5];
+    inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10]
+        + m[4] * m[2] * m[9]
+        + m[8] * m[1] * m[6]
+        - m[8] * m[2] * m[5];
+    let det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12];
+    if det == 0.0 {
+        return None;
+    }
+    let det = 1.0 / det;
+    Some(inv.map(|v| v * det))
+}
+
+/// `gluProject`: object to window coordinates, or None (GL_FALSE) when the clip w is 0.
+/// As SGI's: no check of the viewport, so a zero-sized one still succeeds.
 pub fn project(
     obj: [f64; 3],
     model: &[f64; 16],
     proj: &[f64; 16],
     viewport: &[i32; 4],
 ) -> Option<[f64; 3]> {
-    let v = DMat4::from_cols_array(proj)
-        * (DMat4::from_cols_array(model) * DVec4::new(obj[0], obj[1], obj[2], 1.0));
-    if v.w == 0.0 {
+    let eye = mult_matrix_vec(model, &[obj[0], obj[1], obj[2], 1.0]);
+    let mut v = mult_matrix_vec(proj, &eye);
+    if v[3] == 0.0 {
         return None;
     }
-    let n = v / v.w;
+    v[0] /= v[3];
+    v[1] /= v[3];
+    v[2] /= v[3];
+    let (x, y, z) = (v[0] * 0.5 + 0.5, v[1] * 0.5 + 0.5, v[2] * 0.5 + 0.5);
     Some([
-        viewport[0] as f64 + (n.x * 0.5 + 0.5) * viewport[2] as f64,
-        viewport[1] as f64 + (n.y * 0.5 + 0.5) * viewport[3] as f64,
-        n.z * 0.5 + 0.5,
+        x * viewport[2] as f64 + viewport[0] as f64,
+        y * viewport[3] as f64 + viewport[1] as f64,
+        z,
     ])
 }
 
-/// `gluUnProject`: window to object coordinates, or None when the matrix is singular.
+/// `gluUnProject`: window to object coordinates, or None (GL_FALSE) when `proj * model`
+/// is singular or the result's w is 0. As SGI's, a zero-sized viewport is not refused
+/// (it divides by 0 and returns infinities or NaNs).
 pub fn unproject(
     win: [f64; 3],
     model: &[f64; 16],
     proj: &[f64; 16],
     viewport: &[i32; 4],
 ) -> Option<[f64; 3]> {
-    let m = DMat4::from_cols_array(proj) * DMat4::from_cols_array(model);
-    if m.determinant() == 0.0 || viewport[2] == 0 || viewport[3] == 0 {
-        return None;
-    }
-    let inv = m.inverse();
-    let ndc = DVec4::new(
-        (win[0] - viewport[0] as f64) / viewport[2] as f64 * 2.0 - 1.0,
-        (win[1] - viewport[1] as f64) / viewport[3] as f64 * 2.0 - 1.0,
-        win[2] * 2.0 - 1.0,
-        1.0,
+    let inv = invert_matrix(&mult_matrices(model, proj))?;
+    let x = (win[0] - viewport[0] as f64) / viewport[2] as f64;
+    let y = (win[1] - viewport[1] as f64) / viewport[3] as f64;
+    let o = mult_matrix_vec(
+        &inv,
+        &[x * 2.0 - 1.0, y * 2.0 - 1.0, win[2] * 2.0 - 1.0, 1.0],
     );
-    let o = inv * ndc;
-    if o.w == 0.0 {
+    if o[3] == 0.0 {
         return None;
     }
-    Some([o.x / o.w, o.y / o.w, o.z / o.w])
+    Some([o[0] / o[3], o[1] / o[3], o[2] / o[3]])
 }
 
-/// `gluErrorString`: the message for a GL or GLU error code, or None for an unknown code.
+/// `gluUnProject4`: window coordinates and clip w to object coordinates (x, y, z, w, not
+/// divided by w), with the depth range `near`..`far`; None (GL_FALSE) when `proj * model`
+/// is singular or the result's w is 0.
+#[allow(clippy::too_many_arguments)]
+pub fn unproject4(
+    win: [f64; 3],
+    clip_w: f64,
+    model: &[f64; 16],
+    proj: &[f64; 16],
+    viewport: &[i32; 4],
+    near: f64,
+    far: f64,
+) -> Option<[f64; 4]> {
+    let inv = invert_matrix(&mult_matrices(model, proj))?;
+    let x = (win[0] - viewport[0] as f64) / viewport[2] as f64;
+    let y = (win[1] - viewport[1] as f64) / viewport[3] as f64;
+    let z = (win[2] - near) / (far - near);
+    let o = mult_matrix_vec(&inv, &[x * 2.0 - 1.0, y * 2.0 - 1.0, z * 2.0 - 1.0, clip_w]);
+    if o[3] == 0.0 {
+        return None;
+    }
+    Some(o)
+}
+
+/// `gluPickMatrix`: multiplies the current matrix by the translation and scale that map
+/// the `dx` by `dy` pick region centred at (`x`, `y`) onto the whole viewport, as SGI's
+/// (a glTranslatef then a glScalef, from doubles rounded to floats); does nothing when
+/// `dx` or `dy` is not positive.
+pub fn pick_matrix(
+    ctx: &mut Context,
+    x: f64,
+    y: f64,
+    dx: f64,
+    dy: f64,
+    viewport: &[i32; 4],
+) -> GlResult {
+    if dx <= 0.0 || dy <= 0.0 {
+        return Ok(());
+    }
+    let (v0, v1, v2, v3) = (
+        viewport[0] as f64,
+        viewport[1] as f64,
+        viewport[2] as f64,
+        viewport[3] as f64,
+    );
+    ctx.translate(
+        ((v2 - 2.0 * (x - v0)) / dx) as f32,
+        ((v3 - 2.0 * (y - v1)) / dy) as f32,
+        0.0,
+    )?;
+    ctx.scale((v2 / dx) as f32, (v3 / dy) as f32, 1.0)
+}
+
+/// The tessellator's messages (`GLU_TESS_ERROR1`..`6`), as SGI's.
+const TESS_ERRORS: [&str; 6] = [
+    "gluTessBeginPolygon() must precede a gluTessEndPolygon()",
+    "gluTessBeginContour() must precede a gluTessEndContour()",
+    "gluTessEndPolygon() must follow a gluTessBeginPolygon()",
+    "gluTessEndContour() must follow a gluTessBeginContour()",
+    "a coordinate is too large",
+    "need combine callback",
+];
+
+/// The NURBS messages (`GLU_NURBS_ERROR1`..`37`), as SGI's (typos included).
+const NURBS_ERRORS: [&str; 37] = [
+    "spline order un-supported",
+    "too few knots",
+    "valid knot range is empty",
+    "decreasing knot sequence knot",
+    "knot multiplicity greater than order of spline",
+    "gluEndCurve() must follow gluBeginCurve()",
+    "gluBeginCurve() must precede gluEndCurve()",
+    "missing or extra geometric data",
+    "can't draw piecewise linear trimming curves",
+    "missing or extra domain data",
+    "missing or extra domain data",
+    "gluEndTrim() must precede gluEndSurface()",
+    "gluBeginSurface() must precede gluEndSurface()",
+    "curve of improper type passed as trim curve",
+    "gluBeginSurface() must precede gluBeginTrim()",
+    "gluEndTrim() must follow gluBeginTrim()",
+    "gluBeginTrim() must precede gluEndTrim()",
+    "invalid or missing trim curve",
+    "gluBeginTrim() must precede gluPwlCurve()",
+    "piecewise linear trimming curve referenced twice",
+    "piecewise linear trimming curve and nurbs curve mixed",
+    "improper usage of trim data type",
+    "nurbs curve referenced twice",
+    "nurbs curve and piecewise linear trimming curve mixed",
+    "nurbs surface referenced twice",
+    "invalid property",
+    "gluEndSurface() must follow gluBeginSurface()",
+    "intersecting or misoriented trim curves",
+    "intersecting trim curves",
+    "UNUSED",
+    "unconnected trim curves",
+    "unknown knot error",
+    "negative vertex count encountered",
+    "negative byte-stride encounteed",
+    "unknown type descriptor",
+    "null control point reference",
+    "duplicate point on piecewise linear trimming curve",
+];
+
+/// `GLU_TESS_ERROR1` (`GLU_TESS_MISSING_BEGIN_POLYGON`).
+pub const GLU_TESS_ERROR1: u32 = 100151;
+/// `GLU_NURBS_ERROR1`.
+pub const GLU_NURBS_ERROR1: u32 = 100251;
+
+/// `gluErrorString`: SGI GLU's message for a GL error, a GLU error, a tessellator error
+/// (`GLU_TESS_ERROR1`..`6`) or a NURBS error (`GLU_NURBS_ERROR1`..`37`); None (a null
+/// pointer) for any other code.
 pub fn error_string(code: u32) -> Option<&'static str> {
     Some(match code {
         gl::NO_ERROR => "no error",
@@ -169,18 +376,37 @@ pub fn error_string(code: u32) -> Option<&'static str> {
         gl::STACK_UNDERFLOW => "stack underflow",
         gl::OUT_OF_MEMORY | GLU_OUT_OF_MEMORY => "out of memory",
         gl::TABLE_TOO_LARGE => "table too large",
+        // GL_INVALID_FRAMEBUFFER_OPERATION(_EXT)
+        0x0506 => "invalid framebuffer operation",
         GLU_INCOMPATIBLE_GL_VERSION => "incompatible gl version",
+        c if (GLU_TESS_ERROR1..GLU_TESS_ERROR1 + 6).contains(&c) => {
+            TESS_ERRORS[(c - GLU_TESS_ERROR1) as usize]
+        }
+        c if (GLU_NURBS_ERROR1..GLU_NURBS_ERROR1 + 37).contains(&c) => {
+            NURBS_ERRORS[(c - GLU_NURBS_ERROR1) as usize]
+        }
         _ => return None,
     })
 }
 
-/// `gluGetString`: GLU_VERSION or GLU_EXTENSIONS.
+/// `gluGetString`: "1.3" for GLU_VERSION; GLU_EXTENSIONS is empty (softgl's GLU has
+/// neither GLU_EXT_nurbs_tessellator nor GLU_EXT_object_space_tess); None (a null
+/// pointer) for any other name.
 pub fn get_string(name: u32) -> Option<&'static str> {
     match name {
         GLU_VERSION => Some("1.3"),
         GLU_EXTENSIONS => Some(""),
         _ => None,
     }
+}
+
+/// `gluCheckExtension`, as SGI's: whether `name` equals one of the words of `list`, the
+/// words being what `strtok(list, " ")` gives (runs of spaces separate them; tabs and
+/// other white space do not). An empty name, or one with a space, never matches.
+pub fn check_extension(name: &[u8], list: &[u8]) -> bool {
+    list.split(|&b| b == b' ')
+        .filter(|w| !w.is_empty())
+        .any(|w| w == name)
 }
 
 #[cfg(test)]
