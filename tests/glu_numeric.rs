@@ -1,0 +1,67 @@
+//! GLU's projection, pick matrix, strings and quadric errors against the system's libGLU
+//! (Mesa's, the SGI reference code): `tests/c/glu_numeric.c` is built against Mesa's libGLU
+//! on Mesa's OSMesa (`cc prog.c -lOSMesa -lGLU -lm`, system headers) and against softgl
+//! (`-Iinclude -lsoftgl`), and every line both print must be equal: gluProject,
+//! gluUnProject and gluUnProject4 results as exact doubles (`%a`) with their return
+//! values, the matrices gluPickMatrix leaves (also from a display list), gluErrorString
+//! for every GL, GLU, tessellator and NURBS code and many that are none, gluGetString,
+//! gluCheckExtension, and the codes the quadric calls pass to the GLU_ERROR callback.
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+use common::{check, text};
+
+fn run(exe: &Path, dir: &Path) -> String {
+    let out = Command::new(exe)
+        .current_dir(dir)
+        .env("SOFTGL_HEADLESS", "1")
+        .env_remove("DISPLAY")
+        .output()
+        .expect("running the program");
+    text(&check(out, &exe.display().to_string()).stdout)
+}
+
+#[test]
+fn matches_system_libglu() {
+    let src = common::repo().join("tests/c/glu_numeric.c");
+    let dir = common::scratch("glu_numeric");
+    let mesa = dir.join("mesa");
+    let out = Command::new("cc")
+        .arg(&src)
+        .arg("-o")
+        .arg(&mesa)
+        .args(["-lOSMesa", "-lGLU", "-lm"])
+        .output()
+        .expect("running cc");
+    assert!(
+        out.status.success(),
+        "compiling against Mesa's OSMesa and libGLU failed (scripts/deps.sh installs \
+         libosmesa6-dev and libglu1-mesa-dev):\n{}",
+        text(&out.stderr)
+    );
+    let ours = dir.join("softgl");
+    common::compile_c(&src, &ours, &["-Wall", "-Wextra", "-Werror"]);
+    let (m, o) = (run(&mesa, &dir), run(&ours, &dir));
+    assert!(
+        m.ends_with("done\n") && m.lines().count() > 400,
+        "Mesa's program printed too little:\n{m}"
+    );
+    let (ml, ol): (Vec<&str>, Vec<&str>) = (m.lines().collect(), o.lines().collect());
+    let mut failures: Vec<String> = ml
+        .iter()
+        .zip(&ol)
+        .enumerate()
+        .filter(|(_, (a, b))| a != b)
+        .map(|(i, (a, b))| format!("line {}:\n  Mesa:   {a}\n  softgl: {b}", i + 1))
+        .collect();
+    if ml.len() != ol.len() {
+        failures.push(format!(
+            "Mesa printed {} lines, softgl {}",
+            ml.len(),
+            ol.len()
+        ));
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
