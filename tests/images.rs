@@ -60,6 +60,7 @@ const EXAMPLES: &[&str] = &[
     "polygon_modes",
     "polygon_offset",
     "primitives",
+    "quadrics",
     "scissor_colormask",
     "single_buffer",
     "smooth",
@@ -278,7 +279,8 @@ mod ours {
         color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels,
         flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
-        occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
+        occlusion, point_params, polygon_modes, polygon_offset, primitives, quadrics,
+        scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
         tex_filters, tex_mipmap, tex_pixels, tex_smooth, texgen, two_sided, wire_shapes,
     );
@@ -291,7 +293,8 @@ mod system_headers {
         color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels,
         flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
-        occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
+        occlusion, point_params, polygon_modes, polygon_offset, primitives, quadrics,
+        scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
         tex_filters, tex_mipmap, tex_pixels, tex_smooth, texgen, two_sided, wire_shapes,
     );
