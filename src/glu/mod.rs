@@ -451,5 +451,61 @@ mod tests {
     fn error_strings() {
         assert_eq!(error_string(gl::INVALID_ENUM), Some("invalid enumerant"));
         assert_eq!(error_string(12345), None);
+        assert_eq!(
+            error_string(GLU_TESS_ERROR1 + 5),
+            Some("need combine callback")
+        );
+        assert_eq!(error_string(GLU_TESS_ERROR1 + 6), None);
+        assert_eq!(
+            error_string(GLU_NURBS_ERROR1),
+            Some("spline order un-supported")
+        );
+        assert_eq!(
+            error_string(GLU_NURBS_ERROR1 + 36),
+            Some("duplicate point on piecewise linear trimming curve")
+        );
+        assert_eq!(error_string(GLU_NURBS_ERROR1 + 37), None);
+    }
+
+    #[test]
+    fn check_extension_matches_whole_space_separated_words() {
+        let list = b"GL_A_B  GL_A\tGL_C GL_D";
+        assert!(check_extension(b"GL_A_B", list));
+        assert!(
+            !check_extension(b"GL_A", list),
+            "a tab does not separate words"
+        );
+        assert!(check_extension(b"GL_A\tGL_C", list));
+        assert!(check_extension(b"GL_D", list));
+        assert!(!check_extension(b"GL_", list));
+        assert!(!check_extension(b"", list));
+        assert!(!check_extension(b"", b""));
+    }
+
+    #[test]
+    fn unproject4_inverts_project_and_singular_matrices_fail() {
+        let mut p = [0.0; 16];
+        p[0] = 1.5;
+        p[5] = 2.0;
+        p[10] = -1.1;
+        p[11] = -1.0;
+        p[14] = -2.1;
+        let mut m = [0.0; 16];
+        for i in 0..4 {
+            m[i * 5] = 1.0;
+        }
+        m[12] = 0.5;
+        let vp = [10, 20, 300, 200];
+        let w = project([0.3, -0.2, -5.0], &m, &p, &vp).unwrap();
+        let o = unproject4(w, 1.0, &m, &p, &vp, 0.0, 1.0).unwrap();
+        let obj = [o[0] / o[3], o[1] / o[3], o[2] / o[3]];
+        for (a, b) in obj.iter().zip([0.3, -0.2, -5.0]) {
+            assert!((a - b).abs() < 1e-9, "{obj:?}");
+        }
+        let mut singular = m;
+        singular[10] = 0.0;
+        assert_eq!(invert_matrix(&singular), None);
+        assert_eq!(unproject(w, &singular, &p, &vp), None);
+        assert_eq!(unproject4(w, 1.0, &singular, &p, &vp, 0.0, 1.0), None);
     }
 }

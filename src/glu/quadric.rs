@@ -750,3 +750,262 @@ pub fn sphere(
         _ => {}
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The primitives drawn: (mode, vertices, with the normal current at each vertex).
+    #[derive(Default)]
+    struct Prims {
+        prims: Vec<(u32, Vec<([f32; 3], [f32; 3])>)>,
+        normal: [f32; 3],
+        normals_set: usize,
+        tex_set: usize,
+    }
+
+    impl QuadricSink for Prims {
+        fn begin(&mut self, mode: u32) {
+            self.prims.push((mode, Vec::new()));
+        }
+        fn end(&mut self) {}
+        fn normal(&mut self, x: f32, y: f32, z: f32) {
+            self.normal = [x, y, z];
+            self.normals_set += 1;
+        }
+        fn tex_coord(&mut self, _: f32, _: f32) {
+            self.tex_set += 1;
+        }
+        fn vertex(&mut self, x: f32, y: f32, z: f32) {
+            let n = self.normal;
+            self.prims.last_mut().unwrap().1.push(([x, y, z], n));
+        }
+    }
+
+    impl Prims {
+        fn shape(&self) -> Vec<(u32, usize)> {
+            self.prims.iter().map(|(m, v)| (*m, v.len())).collect()
+        }
+    }
+
+    fn settings(draw_style: u32, normals: u32, orientation: u32, texture: bool) -> QuadricSettings {
+        QuadricSettings {
+            normals,
+            texture,
+            orientation,
+            draw_style,
+        }
+    }
+
+    #[test]
+    fn sphere_fill_is_two_fans_and_quad_strips_or_strips_only_when_textured() {
+        let mut p = Prims::default();
+        sphere(
+            &mut p,
+            &settings(GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, false),
+            2.0,
+            6,
+            4,
+        );
+        let mut want = vec![(gl::TRIANGLE_FAN, 8), (gl::TRIANGLE_FAN, 8)];
+        want.extend([(gl::QUAD_STRIP, 14); 2]);
+        assert_eq!(p.shape(), want);
+        let mut p = Prims::default();
+        sphere(
+            &mut p,
+            &settings(GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, true),
+            2.0,
+            6,
+            4,
+        );
+        assert_eq!(p.shape(), vec![(gl::QUAD_STRIP, 14); 4]);
+        assert_eq!(p.tex_set, 4 * 14);
+    }
+
+    #[test]
+    fn smooth_sphere_normals_are_the_unit_radius_outside_and_its_opposite_inside() {
+        for (orientation, sign) in [(GLU_OUTSIDE, 1.0f32), (GLU_INSIDE, -1.0)] {
+            let mut p = Prims::default();
+            sphere(
+                &mut p,
+                &settings(GLU_FILL, GLU_SMOOTH, orientation, true),
+                2.0,
+                9,
+                7,
+            );
+            for (_, verts) in &p.prims {
+                for (v, n) in verts {
+                    for k in 0..3 {
+                        assert!((n[k] * sign - v[k] / 2.0).abs() < 1e-5, "{v:?} {n:?}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn sphere_lines_points_and_counts_clamp() {
+        let mut p = Prims::default();
+        sphere(
+            &mut p,
+            &settings(GLU_LINE, GLU_NONE, GLU_OUTSIDE, false),
+            1.0,
+            5,
+            3,
+        );
+        let mut want = vec![(gl::LINE_STRIP, 6); 2];
+        want.extend([(gl::LINE_STRIP, 4); 5]);
+        assert_eq!(p.shape(), want);
+        assert_eq!(p.normals_set, 0);
+        let mut p = Prims::default();
+        sphere(
+            &mut p,
+            &settings(GLU_POINT, GLU_SMOOTH, GLU_OUTSIDE, false),
+            1.0,
+            400,
+            2,
+        );
+        assert_eq!(p.shape(), vec![(gl::POINTS, 239 * 3)]);
+    }
+
+    #[test]
+    fn cylinder_strips_rings_and_slice_lines() {
+        let s = |d| settings(d, GLU_FLAT, GLU_OUTSIDE, false);
+        let mut p = Prims::default();
+        cylinder(&mut p, &s(GLU_FILL), 1.0, 0.5, 2.0, 8, 3);
+        assert_eq!(p.shape(), vec![(gl::QUAD_STRIP, 18); 3]);
+        // Every vertex has a normal perpendicular to the slant: (cos a, sin a) * h/len, dr/len.
+        let mut p = Prims::default();
+        cylinder(
+            &mut p,
+            &settings(GLU_LINE, GLU_SMOOTH, GLU_OUTSIDE, false),
+            1.0,
+            0.5,
+            2.0,
+            8,
+            3,
+        );
+        let mut want = vec![(gl::LINE_STRIP, 9); 4];
+        want.extend([(gl::LINE_STRIP, 4); 8]);
+        assert_eq!(p.shape(), want);
+        let (_, ring) = &p.prims[0];
+        for (v, n) in ring {
+            let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            assert!((len - 1.0).abs() < 1e-5 && (n[2] - 0.5 / 4.25f32.sqrt()).abs() < 1e-6);
+            assert!(
+                (v[0] * n[1] - v[1] * n[0]).abs() < 1e-5,
+                "normal points away from the axis"
+            );
+        }
+        let mut p = Prims::default();
+        cylinder(
+            &mut p,
+            &settings(GLU_SILHOUETTE, GLU_NONE, GLU_OUTSIDE, false),
+            1.0,
+            0.5,
+            2.0,
+            8,
+            3,
+        );
+        let mut want = vec![(gl::LINE_STRIP, 9); 2];
+        want.extend([(gl::LINE_STRIP, 4); 8]);
+        assert_eq!(p.shape(), want);
+    }
+
+    #[test]
+    fn disks_fans_strips_points_and_silhouettes() {
+        let mut p = Prims::default();
+        disk(
+            &mut p,
+            &settings(GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, false),
+            0.0,
+            1.0,
+            6,
+            3,
+        );
+        assert_eq!(
+            p.shape(),
+            vec![
+                (gl::TRIANGLE_FAN, 8),
+                (gl::QUAD_STRIP, 14),
+                (gl::QUAD_STRIP, 14)
+            ]
+        );
+        assert_eq!((p.normals_set, p.normal), (1, [0.0, 0.0, 1.0]));
+        let mut p = Prims::default();
+        disk(
+            &mut p,
+            &settings(GLU_POINT, GLU_SMOOTH, GLU_INSIDE, false),
+            0.5,
+            1.0,
+            6,
+            3,
+        );
+        assert_eq!(p.shape(), vec![(gl::POINTS, 6 * 4)]);
+        assert_eq!(p.normal, [0.0, 0.0, -1.0]);
+        // A partial disk has one more spoke than slices, and silhouette edges on its sides.
+        let mut p = Prims::default();
+        let q = settings(GLU_POINT, GLU_NONE, GLU_OUTSIDE, false);
+        partial_disk(&mut p, &q, 0.5, 1.0, 6, 3, 10.0, 90.0);
+        assert_eq!(p.shape(), vec![(gl::POINTS, 7 * 4)]);
+        let mut p = Prims::default();
+        let q = settings(GLU_SILHOUETTE, GLU_NONE, GLU_OUTSIDE, false);
+        partial_disk(&mut p, &q, 0.5, 1.0, 6, 3, 10.0, 90.0);
+        assert_eq!(
+            p.shape(),
+            vec![
+                (gl::LINE_STRIP, 4),
+                (gl::LINE_STRIP, 4),
+                (gl::LINE_STRIP, 7),
+                (gl::LINE_STRIP, 7)
+            ]
+        );
+        // A negative sweep starts at start + sweep.
+        let mut p = Prims::default();
+        let q = settings(GLU_LINE, GLU_NONE, GLU_OUTSIDE, false);
+        partial_disk(&mut p, &q, 1.0, 1.0, 4, 1, 90.0, -90.0);
+        let (_, v) = &p.prims[0];
+        assert_eq!(v.len(), 5);
+        assert!(
+            v[0].0[0].abs() < 1e-6 && (v[0].0[1] - 1.0).abs() < 1e-6,
+            "{:?}",
+            v[0]
+        );
+        assert!(
+            (v[4].0[0] - 1.0).abs() < 1e-6 && v[4].0[1].abs() < 1e-6,
+            "{:?}",
+            v[4]
+        );
+    }
+
+    #[test]
+    fn bad_arguments_draw_nothing_and_name_the_error() {
+        assert_eq!(sphere_error(-1.0, 8, 8), Some(GLU_INVALID_VALUE));
+        assert_eq!(sphere_error(1.0, 1, 8), Some(GLU_INVALID_VALUE));
+        assert_eq!(sphere_error(0.0, 500, 500), None);
+        assert_eq!(cylinder_error(0.0, 0.0, 0.0, 8, 1), Some(GLU_INVALID_VALUE));
+        assert_eq!(cylinder_error(1.0, 1.0, 1.0, 8, 0), Some(GLU_INVALID_VALUE));
+        assert_eq!(cylinder_error(0.0, 1.0, 0.0, 8, 1), None);
+        assert_eq!(disk_error(1.5, 1.0, 8, 1), Some(GLU_INVALID_VALUE));
+        assert_eq!(disk_error(0.0, 0.0, 8, 1), Some(GLU_INVALID_VALUE));
+        assert_eq!(disk_error(1.0, 1.0, 8, 1), None);
+        let mut p = Prims::default();
+        sphere(&mut p, &QuadricSettings::default(), -1.0, 8, 8);
+        cylinder(&mut p, &QuadricSettings::default(), 1.0, 1.0, 1.0, 1, 1);
+        disk(&mut p, &QuadricSettings::default(), 0.0, 1.0, 8, 0);
+        assert!(p.prims.is_empty() && p.normals_set == 0);
+    }
+
+    #[test]
+    fn settings_refuse_other_enums_and_keep_their_value() {
+        let mut s = QuadricSettings::default();
+        assert_eq!(s.set_draw_style(gl::LINE), Err(GLU_INVALID_ENUM));
+        assert_eq!(s.set_normals(GLU_OUTSIDE), Err(GLU_INVALID_ENUM));
+        assert_eq!(s.set_orientation(GLU_FILL), Err(GLU_INVALID_ENUM));
+        assert_eq!(s, QuadricSettings::default());
+        s.set_draw_style(GLU_SILHOUETTE).unwrap();
+        s.set_normals(GLU_NONE).unwrap();
+        s.set_orientation(GLU_INSIDE).unwrap();
+        assert_eq!(s, settings(GLU_SILHOUETTE, GLU_NONE, GLU_INSIDE, false));
+    }
+}
