@@ -88,10 +88,10 @@ fn quadric_error(q: &Quadric, code: u32) {
 
 /// Applies a setting to a quadric, reporting GLU_INVALID_ENUM through its callback.
 fn quadric_set(q: *mut Quadric, f: impl FnOnce(&mut QuadricSettings) -> Result<(), u32>) {
-    if let Some(q) = quadric(q) {
-        if let Err(e) = f(&mut q.settings) {
-            quadric_error(q, e);
-        }
+    if let Some(q) = quadric(q)
+        && let Err(e) = f(&mut q.settings)
+    {
+        quadric_error(q, e);
     }
 }
 

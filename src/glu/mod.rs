@@ -1,6 +1,7 @@
-//! GLU's matrix helpers and error strings, in safe Rust over a [`Context`]. The arithmetic
-//! follows the reference GLU (SGI's, as Mesa ships it) step for step, in the same
-//! precision, so matrices match bit for bit.
+//! GLU in safe Rust over a [`Context`]: the matrix helpers, projection and pick matrix, the
+//! strings (here), the image functions ([`mipmap`]) and the quadrics ([`quadric`]). The
+//! arithmetic follows the reference GLU (SGI's, as Mesa ships it) step for step, in the
+//! same precision, so results match bit for bit.
 
 pub mod mipmap;
 pub mod quadric;

@@ -75,7 +75,10 @@ impl QuadricSettings {
     /// `gluQuadricNormals`: Err(GLU_INVALID_ENUM), and no change, for another value.
     pub fn set_normals(&mut self, v: u32) -> Result<(), u32> {
         match v {
-            GLU_SMOOTH | GLU_FLAT | GLU_NONE => Ok(self.normals = v),
+            GLU_SMOOTH | GLU_FLAT | GLU_NONE => {
+                self.normals = v;
+                Ok(())
+            }
             _ => Err(GLU_INVALID_ENUM),
         }
     }
@@ -83,7 +86,10 @@ impl QuadricSettings {
     /// `gluQuadricOrientation`: Err(GLU_INVALID_ENUM), and no change, for another value.
     pub fn set_orientation(&mut self, v: u32) -> Result<(), u32> {
         match v {
-            GLU_OUTSIDE | GLU_INSIDE => Ok(self.orientation = v),
+            GLU_OUTSIDE | GLU_INSIDE => {
+                self.orientation = v;
+                Ok(())
+            }
             _ => Err(GLU_INVALID_ENUM),
         }
     }
@@ -91,7 +97,10 @@ impl QuadricSettings {
     /// `gluQuadricDrawStyle`: Err(GLU_INVALID_ENUM), and no change, for another value.
     pub fn set_draw_style(&mut self, v: u32) -> Result<(), u32> {
         match v {
-            GLU_POINT | GLU_LINE | GLU_FILL | GLU_SILHOUETTE => Ok(self.draw_style = v),
+            GLU_POINT | GLU_LINE | GLU_FILL | GLU_SILHOUETTE => {
+                self.draw_style = v;
+                Ok(())
+            }
             _ => Err(GLU_INVALID_ENUM),
         }
     }
@@ -755,10 +764,13 @@ pub fn sphere(
 mod tests {
     use super::*;
 
-    /// The primitives drawn: (mode, vertices, with the normal current at each vertex).
+    /// A vertex and the normal current when it was given.
+    type Vertex = ([f32; 3], [f32; 3]);
+
+    /// The primitives drawn: (mode, vertices).
     #[derive(Default)]
     struct Prims {
-        prims: Vec<(u32, Vec<([f32; 3], [f32; 3])>)>,
+        prims: Vec<(u32, Vec<Vertex>)>,
         normal: [f32; 3],
         normals_set: usize,
         tex_set: usize,
