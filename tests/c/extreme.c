@@ -491,7 +491,8 @@ static void section_glu(void)
     gluUnProject(NAN, inf, 1e300, model, proj, view, &x, &y, &z);
     view[2] = view[3] = 0;
     gluProject(1, 1, 1, model, proj, view, &x, &y, &z);
-    CHECK(gluUnProject(1, 1, 1, model, proj, view, &x, &y, &z) == GL_FALSE);
+    /* As SGI's GLU: a zero viewport is not refused; it divides by 0 (x is NaN). */
+    CHECK(gluUnProject(1, 1, 1, model, proj, view, &x, &y, &z) == GL_TRUE && isnan(x));
     view[2] = INT_MAX;
     view[3] = INT_MIN;
     gluProject(1, 1, 1, model, proj, view, &x, &y, &z);
