@@ -12,12 +12,14 @@
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 pub mod gl;
+pub mod gl_eval;
 pub mod gl_fragment;
 pub mod gl_lists;
 pub mod gl_pixels;
 pub mod gl_select;
 pub mod glu;
 pub mod glut;
+pub mod glut_fonts;
 pub mod osmesa;
 pub mod procs;
 pub mod softgl;
