@@ -165,6 +165,20 @@ FGAPI void FGAPIENTRY glutWMCloseFunc (void (* callback)( void ));
 /* State */
 FGAPI void FGAPIENTRY glutSetOption (GLenum option_flag, int value);
 
+/* Geometry */
+FGAPI void FGAPIENTRY glutWireRhombicDodecahedron (void);
+FGAPI void FGAPIENTRY glutSolidRhombicDodecahedron (void);
+FGAPI void FGAPIENTRY glutWireSierpinskiSponge (int num_levels, double offset[3], double scale);
+FGAPI void FGAPIENTRY glutSolidSierpinskiSponge (int num_levels, double offset[3], double scale);
+FGAPI void FGAPIENTRY glutWireCylinder (double radius, double height, GLint slices, GLint stacks);
+FGAPI void FGAPIENTRY glutSolidCylinder (double radius, double height, GLint slices, GLint stacks);
+
+/* The rest of Newell's teaset. NB: as the teapot, front faces are wound clockwise. */
+FGAPI void FGAPIENTRY glutWireTeacup (double size);
+FGAPI void FGAPIENTRY glutSolidTeacup (double size);
+FGAPI void FGAPIENTRY glutWireTeaspoon (double size);
+FGAPI void FGAPIENTRY glutSolidTeaspoon (double size);
+
 /*
  * Extension functions: the GLUT function procName, else the GL function as
  * glXGetProcAddress gives it (core names, and the extension names of core

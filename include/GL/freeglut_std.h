@@ -352,6 +352,18 @@ FGAPI void FGAPIENTRY glutWireCone (double base, double height, GLint slices, GL
 FGAPI void FGAPIENTRY glutSolidCone (double base, double height, GLint slices, GLint stacks);
 FGAPI void FGAPIENTRY glutWireTorus (double innerRadius, double outerRadius, GLint sides, GLint rings);
 FGAPI void FGAPIENTRY glutSolidTorus (double innerRadius, double outerRadius, GLint sides, GLint rings);
+FGAPI void FGAPIENTRY glutWireDodecahedron (void);
+FGAPI void FGAPIENTRY glutSolidDodecahedron (void);
+FGAPI void FGAPIENTRY glutWireOctahedron (void);
+FGAPI void FGAPIENTRY glutSolidOctahedron (void);
+FGAPI void FGAPIENTRY glutWireTetrahedron (void);
+FGAPI void FGAPIENTRY glutSolidTetrahedron (void);
+FGAPI void FGAPIENTRY glutWireIcosahedron (void);
+FGAPI void FGAPIENTRY glutSolidIcosahedron (void);
+
+/* Teapot. NB: front faces are wound clockwise, not counter-clockwise (as freeglut's). */
+FGAPI void FGAPIENTRY glutWireTeapot (double size);
+FGAPI void FGAPIENTRY glutSolidTeapot (double size);
 
 #ifdef __cplusplus
 }

@@ -519,6 +519,30 @@ fn draw(kind: u8, args: [u64; 4], make: impl FnOnce() -> Vec<shapes::Batch>) {
     cmd(move |c| glut::draw_batches(c, &batches));
 }
 
+/// The Sierpinski sponges: freeglut reads `offset[0..3]` (and crashes on NULL; here a NULL
+/// offset draws nothing). The key packs the levels with the scale as freeglut's `GLfloat`.
+fn sponge(
+    kind: u8,
+    levels: c_int,
+    offset: *const f64,
+    scale: f64,
+    make: fn(i32, [f64; 3], f64) -> Vec<shapes::Batch>,
+) {
+    if offset.is_null() {
+        warn("glutSierpinskiSponge: NULL offset; nothing drawn");
+        return;
+    }
+    // SAFETY: the caller passes `double offset[3]`, as freeglut's prototype says; NULL was
+    // refused above.
+    let o = unsafe { [*offset, *offset.add(1), *offset.add(2)] };
+    let packed = (u64::from(levels as u32) << 32) | u64::from((scale as f32).to_bits());
+    draw(
+        kind,
+        [packed, o[0].to_bits(), o[1].to_bits(), o[2].to_bits()],
+        || make(levels, o, scale),
+    );
+}
+
 /// Shapes kept by [`draw`].
 const SHAPE_CACHE: usize = 8;
 /// Shapes larger than this many vertices are not kept (bounds the cache's memory).
@@ -1029,6 +1053,66 @@ entry! {
     }
     fn glutWireTorus(inner: f64, outer: f64, sides: c_int, rings: c_int) {
         draw(7, [inner.to_bits(), outer.to_bits(), sides as u64, rings as u64], || shapes::wire_torus(inner, outer, sides, rings));
+    }
+    fn glutSolidCylinder(radius: f64, height: f64, slices: c_int, stacks: c_int) {
+        draw(8, [radius.to_bits(), height.to_bits(), slices as u64, stacks as u64], || shapes::solid_cylinder(radius, height, slices, stacks));
+    }
+    fn glutWireCylinder(radius: f64, height: f64, slices: c_int, stacks: c_int) {
+        draw(9, [radius.to_bits(), height.to_bits(), slices as u64, stacks as u64], || shapes::wire_cylinder(radius, height, slices, stacks));
+    }
+    fn glutSolidTeapot(size: f64) {
+        draw(10, [size.to_bits(), 0, 0, 0], || shapes::solid_teapot(size));
+    }
+    fn glutWireTeapot(size: f64) {
+        draw(11, [size.to_bits(), 0, 0, 0], || shapes::wire_teapot(size));
+    }
+    fn glutSolidTeacup(size: f64) {
+        draw(12, [size.to_bits(), 0, 0, 0], || shapes::solid_teacup(size));
+    }
+    fn glutWireTeacup(size: f64) {
+        draw(13, [size.to_bits(), 0, 0, 0], || shapes::wire_teacup(size));
+    }
+    fn glutSolidTeaspoon(size: f64) {
+        draw(14, [size.to_bits(), 0, 0, 0], || shapes::solid_teaspoon(size));
+    }
+    fn glutWireTeaspoon(size: f64) {
+        draw(15, [size.to_bits(), 0, 0, 0], || shapes::wire_teaspoon(size));
+    }
+    fn glutSolidTetrahedron() {
+        draw(16, [0; 4], shapes::solid_tetrahedron);
+    }
+    fn glutWireTetrahedron() {
+        draw(17, [0; 4], shapes::wire_tetrahedron);
+    }
+    fn glutSolidOctahedron() {
+        draw(18, [0; 4], shapes::solid_octahedron);
+    }
+    fn glutWireOctahedron() {
+        draw(19, [0; 4], shapes::wire_octahedron);
+    }
+    fn glutSolidDodecahedron() {
+        draw(20, [0; 4], shapes::solid_dodecahedron);
+    }
+    fn glutWireDodecahedron() {
+        draw(21, [0; 4], shapes::wire_dodecahedron);
+    }
+    fn glutSolidIcosahedron() {
+        draw(22, [0; 4], shapes::solid_icosahedron);
+    }
+    fn glutWireIcosahedron() {
+        draw(23, [0; 4], shapes::wire_icosahedron);
+    }
+    fn glutSolidRhombicDodecahedron() {
+        draw(24, [0; 4], shapes::solid_rhombic_dodecahedron);
+    }
+    fn glutWireRhombicDodecahedron() {
+        draw(25, [0; 4], shapes::wire_rhombic_dodecahedron);
+    }
+    fn glutSolidSierpinskiSponge(levels: c_int, offset: *const f64, scale: f64) {
+        sponge(26, levels, offset, scale, shapes::solid_sierpinski_sponge);
+    }
+    fn glutWireSierpinskiSponge(levels: c_int, offset: *const f64, scale: f64) {
+        sponge(27, levels, offset, scale, shapes::wire_sierpinski_sponge);
     }
 }
 

@@ -16,6 +16,8 @@ pub mod menu;
 mod query;
 pub mod script;
 pub mod shapes;
+mod teapot;
+mod teapot_data;
 #[cfg(feature = "window")]
 pub mod window;
 
@@ -1147,13 +1149,22 @@ fn action_window(a: &Action) -> Option<i32> {
     }
 }
 
-/// Draws shape batches with immediate-mode calls (normal, then vertex, per vertex).
+/// Draws shape batches with immediate-mode calls (texture coordinates if the batch has
+/// them, normal, then vertex, per vertex).
 pub fn draw_batches(ctx: &mut Context, batches: &[shapes::Batch]) -> crate::GlResult {
     for b in batches {
         ctx.begin(b.mode)?;
-        for (v, n) in b.vertices.iter().zip(&b.normals) {
-            ctx.normal3f(n[0], n[1], n[2]);
-            ctx.vertex3f(v[0], v[1], v[2]);
+        if b.texcoords.len() == b.vertices.len() {
+            for ((v, n), t) in b.vertices.iter().zip(&b.normals).zip(&b.texcoords) {
+                ctx.tex_coord4f(t[0], t[1], 0.0, 1.0);
+                ctx.normal3f(n[0], n[1], n[2]);
+                ctx.vertex3f(v[0], v[1], v[2]);
+            }
+        } else {
+            for (v, n) in b.vertices.iter().zip(&b.normals) {
+                ctx.normal3f(n[0], n[1], n[2]);
+                ctx.vertex3f(v[0], v[1], v[2]);
+            }
         }
         ctx.end()?;
     }

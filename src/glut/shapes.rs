@@ -34,6 +34,9 @@ pub struct Batch {
     pub vertices: Vec<[f32; 3]>,
     /// One normal for each vertex (same length as `vertices`).
     pub normals: Vec<[f32; 3]>,
+    /// Texture coordinates, one for each vertex, or empty: freeglut sends them only for
+    /// the solid teapot, teacup and teaspoon (`glTexCoordPointer`).
+    pub texcoords: Vec<[f32; 2]>,
 }
 
 /// Largest number of vertices one shape call may emit (all its batches
@@ -75,6 +78,7 @@ impl Mesh {
             mode,
             vertices: Vec::with_capacity(hint),
             normals: Vec::with_capacity(hint),
+            texcoords: Vec::new(),
         };
         for i in iter {
             let k = usize::from(i as u16);
@@ -552,6 +556,7 @@ pub fn solid_cube(size: f64) -> Vec<Batch> {
         mode: gl::TRIANGLES,
         vertices: Vec::with_capacity(36),
         normals: Vec::with_capacity(36),
+        texcoords: Vec::new(),
     };
     for face in 0..6 {
         for k in [0, 1, 2, 0, 2, 3] {
@@ -575,10 +580,379 @@ pub fn wire_cube(size: f64) -> Vec<Batch> {
                 mode: gl::LINE_LOOP,
                 vertices,
                 normals,
+                texcoords: Vec::new(),
             }
         })
         .collect()
 }
+
+// ---------------------------------------------------------------------------
+// Platonic solids, rhombic dodecahedron, Sierpinski sponge
+// ---------------------------------------------------------------------------
+
+// freeglut 3.4's tables (`fg_geometry.c`), with its literals: corners, one normal per
+// face, and each face's corners counter-clockwise seen from outside.
+
+const DODECAHEDRON_V: [[f32; 3]; 20] = [
+    [0.0, 1.61803398875, 0.61803398875],
+    [-1.0, 1.0, 1.0],
+    [-0.61803398875, 0.0, 1.61803398875],
+    [0.61803398875, 0.0, 1.61803398875],
+    [1.0, 1.0, 1.0],
+    [0.0, 1.61803398875, -0.61803398875],
+    [1.0, 1.0, -1.0],
+    [0.61803398875, 0.0, -1.61803398875],
+    [-0.61803398875, 0.0, -1.61803398875],
+    [-1.0, 1.0, -1.0],
+    [0.0, -1.61803398875, 0.61803398875],
+    [1.0, -1.0, 1.0],
+    [-1.0, -1.0, 1.0],
+    [0.0, -1.61803398875, -0.61803398875],
+    [-1.0, -1.0, -1.0],
+    [1.0, -1.0, -1.0],
+    [1.61803398875, -0.61803398875, 0.0],
+    [1.61803398875, 0.61803398875, 0.0],
+    [-1.61803398875, 0.61803398875, 0.0],
+    [-1.61803398875, -0.61803398875, 0.0],
+];
+const DODECAHEDRON_N: [[f32; 3]; 12] = [
+    [0.0, 0.525731112119, 0.850650808354],
+    [0.0, 0.525731112119, -0.850650808354],
+    [0.0, -0.525731112119, 0.850650808354],
+    [0.0, -0.525731112119, -0.850650808354],
+    [0.850650808354, 0.0, 0.525731112119],
+    [-0.850650808354, 0.0, 0.525731112119],
+    [0.850650808354, 0.0, -0.525731112119],
+    [-0.850650808354, 0.0, -0.525731112119],
+    [0.525731112119, 0.850650808354, 0.0],
+    [0.525731112119, -0.850650808354, 0.0],
+    [-0.525731112119, 0.850650808354, 0.0],
+    [-0.525731112119, -0.850650808354, 0.0],
+];
+const DODECAHEDRON_F: [u8; 60] = [
+    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 3, 2, 12, 13, 14, 8, 7, 15, //
+    3, 11, 16, 17, 4, 2, 1, 18, 19, 12, 7, 6, 17, 16, 15, 8, 14, 19, 18, 9, //
+    17, 6, 5, 0, 4, 16, 11, 10, 13, 15, 18, 1, 0, 5, 9, 19, 14, 13, 10, 12,
+];
+
+const ICOSAHEDRON_V: [[f32; 3]; 12] = [
+    [1.0, 0.0, 0.0],
+    [0.447213595500, 0.894427191000, 0.0],
+    [0.447213595500, 0.276393202252, 0.850650808354],
+    [0.447213595500, -0.723606797748, 0.525731112119],
+    [0.447213595500, -0.723606797748, -0.525731112119],
+    [0.447213595500, 0.276393202252, -0.850650808354],
+    [-0.447213595500, -0.894427191000, 0.0],
+    [-0.447213595500, -0.276393202252, 0.850650808354],
+    [-0.447213595500, 0.723606797748, 0.525731112119],
+    [-0.447213595500, 0.723606797748, -0.525731112119],
+    [-0.447213595500, -0.276393202252, -0.850650808354],
+    [-1.0, 0.0, 0.0],
+];
+const ICOSAHEDRON_N: [[f32; 3]; 20] = [
+    [0.760845213037948, 0.470228201835026, 0.341640786498800],
+    [0.760845213036861, -0.179611190632978, 0.552786404500000],
+    [0.760845213033849, -0.581234022404097, 0.0],
+    [0.760845213036861, -0.179611190632978, -0.552786404500000],
+    [0.760845213037948, 0.470228201835026, -0.341640786498800],
+    [0.179611190628666, 0.760845213037948, 0.552786404498399],
+    [0.179611190634277, -0.290617011204044, 0.894427191000000],
+    [0.179611190633958, -0.940456403667806, 0.0],
+    [0.179611190634278, -0.290617011204044, -0.894427191000000],
+    [0.179611190628666, 0.760845213037948, -0.552786404498399],
+    [-0.179611190633958, 0.940456403667806, 0.0],
+    [-0.179611190634277, 0.290617011204044, 0.894427191000000],
+    [-0.179611190628666, -0.760845213037948, 0.552786404498399],
+    [-0.179611190628666, -0.760845213037948, -0.552786404498399],
+    [-0.179611190634277, 0.290617011204044, -0.894427191000000],
+    [-0.760845213036861, 0.179611190632978, -0.552786404500000],
+    [-0.760845213033849, 0.581234022404097, 0.0],
+    [-0.760845213036861, 0.179611190632978, 0.552786404500000],
+    [-0.760845213037948, -0.470228201835026, 0.341640786498800],
+    [-0.760845213037948, -0.470228201835026, -0.341640786498800],
+];
+const ICOSAHEDRON_F: [u8; 60] = [
+    0, 1, 2, 0, 2, 3, 0, 3, 4, 0, 4, 5, 0, 5, 1, 1, 8, 2, 2, 7, 3, 3, 6, 4, 4, 10, 5, 5, 9, 1, 1,
+    9, 8, 2, 8, 7, 3, 7, 6, 4, 6, 10, 5, 10, 9, 11, 9, 10, 11, 8, 9, 11, 7, 8, 11, 6, 7, 11, 10, 6,
+];
+
+const OCTAHEDRON_V: [[f32; 3]; 6] = [
+    [1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [-1.0, 0.0, 0.0],
+    [0.0, -1.0, 0.0],
+    [0.0, 0.0, -1.0],
+];
+const OCTAHEDRON_N: [[f32; 3]; 8] = [
+    [0.577350269189, 0.577350269189, 0.577350269189],
+    [0.577350269189, 0.577350269189, -0.577350269189],
+    [0.577350269189, -0.577350269189, 0.577350269189],
+    [0.577350269189, -0.577350269189, -0.577350269189],
+    [-0.577350269189, 0.577350269189, 0.577350269189],
+    [-0.577350269189, 0.577350269189, -0.577350269189],
+    [-0.577350269189, -0.577350269189, 0.577350269189],
+    [-0.577350269189, -0.577350269189, -0.577350269189],
+];
+const OCTAHEDRON_F: [u8; 24] = [
+    0, 1, 2, 0, 5, 1, 0, 2, 4, 0, 4, 5, 3, 2, 1, 3, 1, 5, 3, 4, 2, 3, 5, 4,
+];
+
+const RHOMBIC_V: [[f32; 3]; 14] = [
+    [0.0, 0.0, 1.0],
+    [0.707106781187, 0.0, 0.5],
+    [0.0, 0.707106781187, 0.5],
+    [-0.707106781187, 0.0, 0.5],
+    [0.0, -0.707106781187, 0.5],
+    [0.707106781187, 0.707106781187, 0.0],
+    [-0.707106781187, 0.707106781187, 0.0],
+    [-0.707106781187, -0.707106781187, 0.0],
+    [0.707106781187, -0.707106781187, 0.0],
+    [0.707106781187, 0.0, -0.5],
+    [0.0, 0.707106781187, -0.5],
+    [-0.707106781187, 0.0, -0.5],
+    [0.0, -0.707106781187, -0.5],
+    [0.0, 0.0, -1.0],
+];
+const RHOMBIC_N: [[f32; 3]; 12] = [
+    [0.353553390594, 0.353553390594, 0.5],
+    [-0.353553390594, 0.353553390594, 0.5],
+    [-0.353553390594, -0.353553390594, 0.5],
+    [0.353553390594, -0.353553390594, 0.5],
+    [0.0, 1.0, 0.0],
+    [-1.0, 0.0, 0.0],
+    [0.0, -1.0, 0.0],
+    [1.0, 0.0, 0.0],
+    [0.353553390594, 0.353553390594, -0.5],
+    [-0.353553390594, 0.353553390594, -0.5],
+    [-0.353553390594, -0.353553390594, -0.5],
+    [0.353553390594, -0.353553390594, -0.5],
+];
+const RHOMBIC_F: [u8; 48] = [
+    0, 1, 5, 2, 0, 2, 6, 3, 0, 3, 7, 4, 0, 4, 8, 1, 5, 10, 6, 2, 6, 11, 7, 3, 7, 12, 8, 4, 8, 9, 5,
+    1, 5, 9, 13, 10, 6, 10, 13, 11, 7, 11, 13, 12, 8, 12, 13, 9,
+];
+
+const TETRAHEDRON_V: [[f32; 3]; 4] = [
+    [1.0, 0.0, 0.0],
+    [-0.333333333333, 0.942809041582, 0.0],
+    [-0.333333333333, -0.471404520791, 0.816496580928],
+    [-0.333333333333, -0.471404520791, -0.816496580928],
+];
+const TETRAHEDRON_N: [[f32; 3]; 4] = [
+    [-1.0, 0.0, 0.0],
+    [0.333333333333, -0.942809041582, 0.0],
+    [0.333333333333, 0.471404520791, -0.816496580928],
+    [0.333333333333, 0.471404520791, 0.816496580928],
+];
+const TETRAHEDRON_F: [u8; 12] = [1, 3, 2, 0, 2, 3, 0, 3, 1, 0, 1, 2];
+
+/// A polyhedron's table: corners, face normals, face corners (`per_face` each).
+struct Polyhedron {
+    v: &'static [[f32; 3]],
+    n: &'static [[f32; 3]],
+    faces: &'static [u8],
+    per_face: usize,
+}
+
+const DODECAHEDRON: Polyhedron = Polyhedron {
+    v: &DODECAHEDRON_V,
+    n: &DODECAHEDRON_N,
+    faces: &DODECAHEDRON_F,
+    per_face: 5,
+};
+const ICOSAHEDRON: Polyhedron = Polyhedron {
+    v: &ICOSAHEDRON_V,
+    n: &ICOSAHEDRON_N,
+    faces: &ICOSAHEDRON_F,
+    per_face: 3,
+};
+const OCTAHEDRON: Polyhedron = Polyhedron {
+    v: &OCTAHEDRON_V,
+    n: &OCTAHEDRON_N,
+    faces: &OCTAHEDRON_F,
+    per_face: 3,
+};
+const RHOMBIC_DODECAHEDRON: Polyhedron = Polyhedron {
+    v: &RHOMBIC_V,
+    n: &RHOMBIC_N,
+    faces: &RHOMBIC_F,
+    per_face: 4,
+};
+const TETRAHEDRON: Polyhedron = Polyhedron {
+    v: &TETRAHEDRON_V,
+    n: &TETRAHEDRON_N,
+    faces: &TETRAHEDRON_F,
+    per_face: 3,
+};
+
+/// freeglut's `fghGenerateGeometryWithIndexArray` and its draw: each face's corners with
+/// the face normal. Solid: one `GL_TRIANGLES` batch, the faces as they are (triangles) or
+/// split as freeglut splits them: a quad `0 1 2, 0 2 3`, a pentagon `0 1 2, 0 2 4, 4 2 3`.
+/// Wire: one `GL_LINE_LOOP` per face.
+fn polyhedron(p: &Polyhedron, solid: bool) -> Vec<Batch> {
+    let split: &[usize] = match p.per_face {
+        4 => &[0, 1, 2, 0, 2, 3],
+        5 => &[0, 1, 2, 0, 2, 4, 4, 2, 3],
+        _ => &[0, 1, 2],
+    };
+    let corner = |face: usize, k: usize| {
+        let v = p.v[usize::from(p.faces[face * p.per_face + k])];
+        (v, p.n[face])
+    };
+    let faces = p.faces.len() / p.per_face;
+    if solid {
+        let (vertices, normals) = (0..faces)
+            .flat_map(|f| split.iter().map(move |&k| corner(f, k)))
+            .unzip();
+        vec![Batch {
+            mode: gl::TRIANGLES,
+            vertices,
+            normals,
+            texcoords: Vec::new(),
+        }]
+    } else {
+        (0..faces)
+            .map(|f| {
+                let (vertices, normals) = (0..p.per_face).map(|k| corner(f, k)).unzip();
+                Batch {
+                    mode: gl::LINE_LOOP,
+                    vertices,
+                    normals,
+                    texcoords: Vec::new(),
+                }
+            })
+            .collect()
+    }
+}
+
+/// `glutSolidDodecahedron`: 12 pentagons of edge about 1.236, circumradius sqrt(3).
+pub fn solid_dodecahedron() -> Vec<Batch> {
+    polyhedron(&DODECAHEDRON, true)
+}
+/// `glutWireDodecahedron`.
+pub fn wire_dodecahedron() -> Vec<Batch> {
+    polyhedron(&DODECAHEDRON, false)
+}
+/// `glutSolidIcosahedron`: radius 1.
+pub fn solid_icosahedron() -> Vec<Batch> {
+    polyhedron(&ICOSAHEDRON, true)
+}
+/// `glutWireIcosahedron`.
+pub fn wire_icosahedron() -> Vec<Batch> {
+    polyhedron(&ICOSAHEDRON, false)
+}
+/// `glutSolidOctahedron`: radius 1.
+pub fn solid_octahedron() -> Vec<Batch> {
+    polyhedron(&OCTAHEDRON, true)
+}
+/// `glutWireOctahedron`.
+pub fn wire_octahedron() -> Vec<Batch> {
+    polyhedron(&OCTAHEDRON, false)
+}
+/// `glutSolidRhombicDodecahedron`: 12 rhombi, radius 1.
+pub fn solid_rhombic_dodecahedron() -> Vec<Batch> {
+    polyhedron(&RHOMBIC_DODECAHEDRON, true)
+}
+/// `glutWireRhombicDodecahedron`.
+pub fn wire_rhombic_dodecahedron() -> Vec<Batch> {
+    polyhedron(&RHOMBIC_DODECAHEDRON, false)
+}
+/// `glutSolidTetrahedron`: radius 1.
+pub fn solid_tetrahedron() -> Vec<Batch> {
+    polyhedron(&TETRAHEDRON, true)
+}
+/// `glutWireTetrahedron`.
+pub fn wire_tetrahedron() -> Vec<Batch> {
+    polyhedron(&TETRAHEDRON, false)
+}
+
+/// Deepest sponge drawn: `4^8` tetrahedra are 786,432 vertices, under
+/// [`MAX_EMITTED_VERTICES`]. freeglut goes on (its `4^levels` wraps to 0, and it draws
+/// nothing, from 16 levels up).
+pub const MAX_SPONGE_LEVELS: i32 = 8;
+
+/// freeglut's `fghSierpinskiSpongeGenerate`: at level 0 the tetrahedron's faces at
+/// `(float)offset + scale * v` (in f32); above, the four half-size sponges at
+/// `offset + scale/2 * v_i` (the product in f32, the sum in f64) for the corners `v_i`.
+fn sponge_generate(
+    levels: i32,
+    offset: [f64; 3],
+    scale: f32,
+    v: &mut Vec<[f32; 3]>,
+    n: &mut Vec<[f32; 3]>,
+) {
+    if levels == 0 {
+        for face in 0..4 {
+            for k in 0..3 {
+                let c = TETRAHEDRON_V[usize::from(TETRAHEDRON_F[face * 3 + k])];
+                v.push([
+                    offset[0] as f32 + scale * c[0],
+                    offset[1] as f32 + scale * c[1],
+                    offset[2] as f32 + scale * c[2],
+                ]);
+                n.push(TETRAHEDRON_N[face]);
+            }
+        }
+    } else if levels > 0 {
+        let scale = (f64::from(scale) / 2.0) as f32;
+        for c in TETRAHEDRON_V {
+            let local = [
+                offset[0] + f64::from(scale * c[0]),
+                offset[1] + f64::from(scale * c[1]),
+                offset[2] + f64::from(scale * c[2]),
+            ];
+            sponge_generate(levels - 1, local, scale, v, n);
+        }
+    }
+}
+
+/// The sponge's vertices and normals, or `None` for what freeglut draws nothing for
+/// (negative levels) and for more than [`MAX_SPONGE_LEVELS`].
+fn sponge(levels: i32, offset: [f64; 3], scale: f64) -> Option<(Vec<[f32; 3]>, Vec<[f32; 3]>)> {
+    if !(0..=MAX_SPONGE_LEVELS).contains(&levels) {
+        return None;
+    }
+    let count = 12usize << (2 * levels);
+    let mut v = Vec::with_capacity(count);
+    let mut n = Vec::with_capacity(count);
+    sponge_generate(levels, offset, scale as f32, &mut v, &mut n);
+    Some((v, n))
+}
+
+/// `glutSolidSierpinskiSponge`: one `GL_TRIANGLES` batch of `4^levels` tetrahedra.
+pub fn solid_sierpinski_sponge(levels: i32, offset: [f64; 3], scale: f64) -> Vec<Batch> {
+    match sponge(levels, offset, scale) {
+        Some((vertices, normals)) => vec![Batch {
+            mode: gl::TRIANGLES,
+            vertices,
+            normals,
+            texcoords: Vec::new(),
+        }],
+        None => Vec::new(),
+    }
+}
+
+/// `glutWireSierpinskiSponge`: a `GL_LINE_LOOP` for each face of each tetrahedron.
+pub fn wire_sierpinski_sponge(levels: i32, offset: [f64; 3], scale: f64) -> Vec<Batch> {
+    match sponge(levels, offset, scale) {
+        Some((v, n)) => v
+            .chunks(3)
+            .zip(n.chunks(3))
+            .map(|(v, n)| Batch {
+                mode: gl::LINE_LOOP,
+                vertices: v.to_vec(),
+                normals: n.to_vec(),
+                texcoords: Vec::new(),
+            })
+            .collect(),
+        None => Vec::new(),
+    }
+}
+
+pub use super::teapot::{
+    solid_teacup, solid_teapot, solid_teaspoon, wire_teacup, wire_teapot, wire_teaspoon,
+};
 
 #[cfg(test)]
 mod tests {
@@ -1042,5 +1416,358 @@ mod tests {
         assert!((c[1] - 0.5).abs() < 1e-6 && s[1] > 0.0);
         let (s, c) = circle_table(0, false);
         assert_eq!((s.len(), c.len()), (1, 1));
+    }
+    /// FNV-1a over 32-bit words, as `shape_hashes.c` (see `matches_freeglut_draw_calls`) hashes
+    /// freeglut's draw calls: per call the mode (+0x1000) and count, then per vertex its
+    /// position and normal bits (and texture coordinates when the call has them).
+    fn draw_hash(bs: &[Batch]) -> (usize, u64) {
+        let mut h: u64 = 14695981039346656037;
+        let mut mix = |x: u32| {
+            h ^= u64::from(x);
+            h = h.wrapping_mul(1099511628211);
+        };
+        let mut count = 0;
+        for b in bs {
+            mix(0x1000 + b.mode);
+            mix(b.vertices.len() as u32);
+            for (k, (v, n)) in b.vertices.iter().zip(&b.normals).enumerate() {
+                for c in v.iter().chain(n) {
+                    mix(c.to_bits());
+                }
+                if let Some(t) = b.texcoords.get(k) {
+                    mix(t[0].to_bits());
+                    mix(t[1].to_bits());
+                }
+                count += 1;
+            }
+        }
+        (count, h)
+    }
+
+    /// The real freeglut 3.4.0 (Debian libglut3.12), its vertex-array calls caught and
+    /// hashed by scripts/mesa-reference/shape_hashes.c (each teaset shape the first of its
+    /// kind in the process: freeglut keeps the normals of its first call). Every vertex,
+    /// normal and texture coordinate bit, every draw call and mode, in order.
+    #[test]
+    fn matches_freeglut_draw_calls() {
+        let off = [0.25, -0.5, 0.125];
+        let cases: [(&str, Vec<Batch>, usize, u64); 21] = [
+            (
+                "solid teapot 1",
+                solid_teapot(1.0),
+                9408,
+                0xa7d9a144c48b55f0,
+            ),
+            (
+                "solid teapot 0.75",
+                solid_teapot(0.75),
+                9408,
+                0x80869f7479c76677,
+            ),
+            ("wire teapot 1", wire_teapot(1.0), 6400, 0xda6f68e76aa83ec1),
+            (
+                "solid teacup 1",
+                solid_teacup(1.0),
+                7644,
+                0x4018709939bba86c,
+            ),
+            (
+                "wire teacup 0.6",
+                wire_teacup(0.6),
+                5200,
+                0x3ea8f92100a98c19,
+            ),
+            (
+                "solid teaspoon 1",
+                solid_teaspoon(1.0),
+                4704,
+                0x091474e3a3901055,
+            ),
+            (
+                "wire teaspoon 1.5",
+                wire_teaspoon(1.5),
+                3200,
+                0x8f8758954942e3d9,
+            ),
+            (
+                "solid tetrahedron",
+                solid_tetrahedron(),
+                12,
+                0xb574fe406a9f813d,
+            ),
+            (
+                "wire tetrahedron",
+                wire_tetrahedron(),
+                12,
+                0x16cc7f7e12006c3d,
+            ),
+            (
+                "solid octahedron",
+                solid_octahedron(),
+                24,
+                0xca834193afb7ccf1,
+            ),
+            ("wire octahedron", wire_octahedron(), 24, 0xfebb82c5ef607005),
+            (
+                "solid dodecahedron",
+                solid_dodecahedron(),
+                108,
+                0x8ee4539931a190ad,
+            ),
+            (
+                "wire dodecahedron",
+                wire_dodecahedron(),
+                60,
+                0x9e206edafa2eb535,
+            ),
+            (
+                "solid icosahedron",
+                solid_icosahedron(),
+                60,
+                0x72231372eb0c1fb9,
+            ),
+            (
+                "wire icosahedron",
+                wire_icosahedron(),
+                60,
+                0x3a4092fc0424e1d1,
+            ),
+            (
+                "solid rhombic",
+                solid_rhombic_dodecahedron(),
+                72,
+                0x8595055083ba8d21,
+            ),
+            (
+                "wire rhombic",
+                wire_rhombic_dodecahedron(),
+                48,
+                0xa948bdefcc6c4265,
+            ),
+            (
+                "solid sponge 3",
+                solid_sierpinski_sponge(3, off, 1.3),
+                768,
+                0xe3cb6ab7a3d9c885,
+            ),
+            (
+                "wire sponge 2",
+                wire_sierpinski_sponge(2, off, 0.7),
+                192,
+                0xef8ceea0c1ced358,
+            ),
+            (
+                "solid cylinder",
+                solid_cylinder(0.5, 1.5, 7, 3),
+                80,
+                0xf6b2cfb53cb82064,
+            ),
+            (
+                "wire cylinder",
+                wire_cylinder(0.5, 1.5, 7, 3),
+                42,
+                0x63e655ba94533a6a,
+            ),
+        ];
+        let mut bad = Vec::new();
+        for (name, bs, count, hash) in &cases {
+            let got = draw_hash(bs);
+            if got != (*count, *hash) {
+                bad.push(format!(
+                    "{name}: {} {:016x}, freeglut {count} {hash:016x}",
+                    got.0, got.1
+                ));
+            }
+        }
+        assert!(bad.is_empty(), "{}", bad.join("\n"));
+    }
+
+    /// Each polyhedron: unit normals, every face flat and facing its normal (counter-
+    /// clockwise seen from outside), and closed: every edge of the wire faces is used by
+    /// exactly two faces, once in each direction.
+    #[test]
+    fn polyhedra_are_closed_unit_normal_and_outward() {
+        let cases: [(fn() -> Vec<Batch>, fn() -> Vec<Batch>, usize, usize, f64); 5] = [
+            (solid_tetrahedron, wire_tetrahedron, 4, 3, 1.0),
+            (solid_octahedron, wire_octahedron, 8, 3, 1.0),
+            (solid_icosahedron, wire_icosahedron, 20, 3, 1.0),
+            (solid_dodecahedron, wire_dodecahedron, 12, 5, 3f64.sqrt()),
+            (
+                solid_rhombic_dodecahedron,
+                wire_rhombic_dodecahedron,
+                12,
+                4,
+                1.0,
+            ),
+        ];
+        for (solid, wire, faces, per_face, radius) in cases {
+            let s = solid();
+            assert_eq!(modes(&s), [gl::TRIANGLES]);
+            assert_eq!(total(&s), faces * (per_face - 2) * 3);
+            assert_eq!(check_front_faces_outward(&s), faces * (per_face - 2));
+            for n in &s[0].normals {
+                // freeglut's tables have short normals for the icosahedron (0.957) and
+                // for eight faces of the rhombic dodecahedron (0.707); the rest are unit.
+                let l = len(*n);
+                let short = match (faces, per_face) {
+                    (20, _) => (l - 0.9575).abs() < 1e-3,
+                    (12, 4) => (l - 0.5f64.sqrt()).abs() < 1e-6,
+                    _ => false,
+                };
+                assert!(short || (l - 1.0).abs() < 1e-6, "normal {n:?}");
+            }
+            let w = wire();
+            assert_eq!(w.len(), faces);
+            let mut edges = std::collections::HashMap::new();
+            for b in &w {
+                assert_eq!((b.mode, b.vertices.len()), (gl::LINE_LOOP, per_face));
+                let n = b.normals[0];
+                for k in 0..per_face {
+                    let (a, c) = (b.vertices[k], b.vertices[(k + 1) % per_face]);
+                    // On the face's plane: the same distance along the normal.
+                    let d = |v: [f32; 3]| dot(sub(v, [0.0; 3]), sub(n, [0.0; 3]));
+                    assert!((d(a) - d(b.vertices[0])).abs() < 1e-5);
+                    assert!(d(a) > 0.0);
+                    assert!(len(a) <= radius + 1e-6);
+                    *edges.entry((bits(a), bits(c))).or_insert(0) += 1;
+                }
+            }
+            for ((a, c), k) in &edges {
+                assert_eq!(*k, 1, "edge used twice the same way");
+                assert_eq!(edges.get(&(*c, *a)), Some(&1), "edge without its twin");
+            }
+        }
+    }
+
+    #[test]
+    fn sponge_counts_offsets_and_bad_input() {
+        for levels in 0..=4 {
+            let s = solid_sierpinski_sponge(levels, [0.0; 3], 1.0);
+            assert_eq!(total(&s), 12 << (2 * levels));
+            assert_eq!(check_front_faces_outward(&s), 4 << (2 * levels));
+            let w = wire_sierpinski_sponge(levels, [0.0; 3], 1.0);
+            assert_eq!(w.len(), 4 << (2 * levels));
+        }
+        // Level 1 at an offset: four half tetrahedra, each at offset + corner / 2.
+        let s = solid_sierpinski_sponge(1, [1.0, 2.0, 3.0], 2.0);
+        let v = &s[0].vertices;
+        for (k, c) in TETRAHEDRON_V.iter().enumerate() {
+            let centre: [f64; 3] = (0..3)
+                .map(|i| {
+                    v[12 * k..12 * k + 12]
+                        .iter()
+                        .map(|p| f64::from(p[i]))
+                        .sum::<f64>()
+                        / 12.0
+                })
+                .collect::<Vec<_>>()
+                .try_into()
+                .unwrap();
+            for i in 0..3 {
+                let want = [1.0, 2.0, 3.0][i] + f64::from(c[i]);
+                assert!((centre[i] - want).abs() < 1e-5, "child {k}: {centre:?}");
+            }
+        }
+        for levels in [-1, i32::MIN, MAX_SPONGE_LEVELS + 1, 16, i32::MAX] {
+            assert!(solid_sierpinski_sponge(levels, [0.0; 3], 1.0).is_empty());
+            assert!(wire_sierpinski_sponge(levels, [0.0; 3], 1.0).is_empty());
+        }
+        assert_eq!(
+            total(&solid_sierpinski_sponge(MAX_SPONGE_LEVELS, [0.0; 3], 1.0)),
+            12 << 16
+        );
+        assert_eq!(
+            total(&solid_sierpinski_sponge(0, [f64::NAN; 3], f64::INFINITY)),
+            12
+        );
+    }
+
+    /// The teaset: counts, unit normals (none NaN), texture coordinates on the solid ones
+    /// only, and freeglut's clockwise front faces: nearly every triangle with area winds
+    /// clockwise about its normals (the few others sit at the lid knob's and spout's
+    /// creases, where freeglut's normals are as they are).
+    #[test]
+    fn teaset_counts_normals_and_clockwise_winding() {
+        let cases: [(fn(f64) -> Vec<Batch>, fn(f64) -> Vec<Batch>, usize); 3] = [
+            (solid_teapot, wire_teapot, 32),
+            (solid_teacup, wire_teacup, 26),
+            (solid_teaspoon, wire_teaspoon, 16),
+        ];
+        for (solid, wire, patches) in cases {
+            for size in [1.0, 0.5, 3.0] {
+                let s = solid(size);
+                assert_eq!(modes(&s), [gl::TRIANGLES]);
+                assert_eq!(total(&s), patches * 49 * 6);
+                assert_eq!(s[0].texcoords.len(), s[0].vertices.len());
+                assert!(
+                    s[0].texcoords
+                        .iter()
+                        .all(|t| (0.0..=1.0).contains(&t[0]) && (0.0..=1.0).contains(&t[1]))
+                );
+                // Unit normals, except where the tangents vanish: freeglut's teaspoon has
+                // three such grid points near its tip, with NaN normals (0 / 0), as here.
+                let mut nan = std::collections::HashSet::new();
+                for (v, n) in s[0].vertices.iter().zip(&s[0].normals) {
+                    if n.iter().any(|c| c.is_nan()) {
+                        nan.insert(bits(*v));
+                    } else {
+                        assert!((len(*n) - 1.0).abs() < 1e-5, "normal {n:?}");
+                    }
+                }
+                assert_eq!(nan.len(), if patches == 16 { 3 } else { 0 });
+                let (mut cw, mut ccw) = (0, 0);
+                for t in 0..s[0].vertices.len() / 3 {
+                    let [a, p, q] = [3 * t, 3 * t + 1, 3 * t + 2];
+                    let c = cross(
+                        sub(s[0].vertices[p], s[0].vertices[a]),
+                        sub(s[0].vertices[q], s[0].vertices[a]),
+                    );
+                    if dot(c, c).sqrt() < 1e-7 * size * size {
+                        continue;
+                    }
+                    let n = sub(s[0].normals[a], [0.0; 3]);
+                    if dot(c, n) < 0.0 { cw += 1 } else { ccw += 1 }
+                }
+                assert!(
+                    ccw * 50 < cw,
+                    "{patches} patches: {cw} clockwise, {ccw} not"
+                );
+                let w = wire(size);
+                assert_eq!(w.len(), patches * 20);
+                assert!(w.iter().all(|b| b.mode == gl::LINE_STRIP
+                    && b.vertices.len() == 10
+                    && b.texcoords.is_empty()));
+            }
+        }
+        // Size scales the teapot: half the control points' size (spout tip at x 1.72,
+        // handle at -1.5, 1.575 above and below its centre).
+        let extent = |bs: &[Batch], c: usize| {
+            let it = || bs.iter().flat_map(|b| &b.vertices).map(move |v| v[c]);
+            (it().fold(f32::MAX, f32::min), it().fold(f32::MIN, f32::max))
+        };
+        let (x0, x1) = extent(&solid_teapot(1.0), 0);
+        assert!(
+            (1.7..1.75).contains(&x1) && (-1.55..-1.45).contains(&x0),
+            "{x0} {x1}"
+        );
+        let (y0, y1) = extent(&solid_teapot(1.0), 1);
+        assert!(
+            (y0 + 0.7875).abs() < 1e-6 && (y1 - 0.7875).abs() < 1e-6,
+            "{y0} {y1}"
+        );
+        let (x0_2, x1_2) = extent(&solid_teapot(2.0), 0);
+        assert!((x0_2 - 2.0 * x0).abs() < 1e-5 && (x1_2 - 2.0 * x1).abs() < 1e-5);
+        // Bad sizes never panic; 0 collapses to the origin with finite normals.
+        for size in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e300] {
+            let s = solid_teapot(size);
+            assert_eq!(total(&s), 9408);
+            let _ = wire_teaspoon(size);
+        }
+        assert!(
+            solid_teapot(0.0)[0]
+                .normals
+                .iter()
+                .all(|n| n.iter().all(|c| c.is_finite()))
+        );
     }
 }

@@ -11,6 +11,7 @@
  */
 #include <limits.h>
 #include "check.h"
+#include <GL/freeglut.h>
 
 #define W 64
 #define H 64
@@ -461,7 +462,37 @@ static void section_shapes(void)
         glutWireCone(1, radii[r], 8, 8);
         glutSolidTorus(radii[r], 1, 8, 8);
         glutWireTorus(0.5, radii[r], 8, 8);
+        glutSolidCylinder(radii[r], radii[r], 8, 8);
+        glutWireCylinder(1, radii[r], 8, 8);
+        glutSolidTeapot(radii[r]);
+        glutWireTeapot(radii[r]);
+        glutSolidTeacup(radii[r]);
+        glutWireTeacup(radii[r]);
+        glutSolidTeaspoon(radii[r]);
+        glutWireTeaspoon(radii[r]);
+        {
+            double offset[3];
+            offset[0] = radii[r]; offset[1] = 0; offset[2] = -radii[r];
+            glutSolidSierpinskiSponge(2, offset, radii[r]);
+            glutWireSierpinskiSponge(2, offset, 1);
+        }
     }
+    {
+        /* Levels freeglut draws nothing for (negative, its 4^16 wrapping to 0), past the
+           deepest softgl draws (8), and a NULL offset (freeglut crashes). */
+        static const int levels[] = {INT_MIN, -1, 0, 1, 9, 16, INT_MAX};
+        double offset[3] = {0, 0, 0};
+        for (a = 0; a < sizeof levels / sizeof levels[0]; a++) {
+            glutSolidSierpinskiSponge(levels[a], offset, 0.5);
+            glutWireSierpinskiSponge(levels[a], levels[a] == 1 ? NULL : offset, 0.5);
+        }
+        glutSolidSierpinskiSponge(3, NULL, 1);
+    }
+    glutSolidTetrahedron(); glutWireTetrahedron();
+    glutSolidOctahedron(); glutWireOctahedron();
+    glutSolidDodecahedron(); glutWireDodecahedron();
+    glutSolidIcosahedron(); glutWireIcosahedron();
+    glutSolidRhombicDodecahedron(); glutWireRhombicDodecahedron();
     for (a = 0; a < sizeof counts / sizeof counts[0]; a++) {
         for (b = 0; b < sizeof counts / sizeof counts[0]; b++) {
             glutSolidSphere(0.5, counts[a], counts[b]);
@@ -470,6 +501,8 @@ static void section_shapes(void)
             glutWireCone(0.5, 1, counts[a], counts[b]);
             glutSolidTorus(0.2, 0.5, counts[a], counts[b]);
             glutWireTorus(0.2, 0.5, counts[a], counts[b]);
+            glutSolidCylinder(0.5, 1, counts[a], counts[b]);
+            glutWireCylinder(0.5, 1, counts[a], counts[b]);
         }
     }
     EXPECT_ERR(GL_NO_ERROR);

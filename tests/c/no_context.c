@@ -96,6 +96,8 @@ static void every_gl_call(void)
     glutSolidCube(1); glutWireCube(1);
     glutSolidCone(1, 1, 8, 8); glutWireCone(1, 1, 8, 8);
     glutSolidTorus(0.2, 1, 8, 8); glutWireTorus(0.2, 1, 8, 8);
+    glutSolidTeapot(1); glutWireTeapot(1);
+    glutSolidTetrahedron(); glutWireIcosahedron();
     glutSwapBuffers();
     CHECK_INT(glutGetWindow(), 0);
 
