@@ -49,6 +49,8 @@ const EXAMPLES: &[&str] = &[
     "four_spheres",
     "front_back",
     "glut_shapes",
+    "glut_solids",
+    "glut_solids_wire",
     "light_sphere",
     "local_viewer_separate_specular",
     "matrix_stack",
@@ -73,6 +75,7 @@ const EXAMPLES: &[&str] = &[
     "tex_mipmap",
     "tex_pixels",
     "tex_smooth",
+    "teapots",
     "texgen",
     "two_sided",
     "wire_shapes",
@@ -276,11 +279,12 @@ mod ours {
     example_tests!(super::Headers::Ours;
         accum, aligned, attribute_forms, bitmaps, blending, clip_planes, clipping,
         color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels,
-        flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
+        flat_provoking, fog, four_spheres, front_back, glut_shapes, glut_solids,
+        glut_solids_wire, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
-        tex_filters, tex_mipmap, tex_pixels, tex_smooth, texgen, two_sided, wire_shapes,
+        tex_filters, tex_mipmap, tex_pixels, tex_smooth, teapots, texgen, two_sided, wire_shapes,
     );
 }
 
@@ -289,11 +293,12 @@ mod system_headers {
     example_tests!(super::Headers::System;
         accum, aligned, attribute_forms, bitmaps, blending, clip_planes, clipping,
         color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels,
-        flat_provoking, fog, four_spheres, front_back, glut_shapes, light_sphere,
+        flat_provoking, fog, four_spheres, front_back, glut_shapes, glut_solids,
+        glut_solids_wire, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
-        tex_filters, tex_mipmap, tex_pixels, tex_smooth, texgen, two_sided, wire_shapes,
+        tex_filters, tex_mipmap, tex_pixels, tex_smooth, teapots, texgen, two_sided, wire_shapes,
     );
 }
 
