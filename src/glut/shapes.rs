@@ -593,6 +593,7 @@ pub fn wire_cube(size: f64) -> Vec<Batch> {
 // freeglut 3.4's tables (`fg_geometry.c`), with its literals: corners, one normal per
 // face, and each face's corners counter-clockwise seen from outside.
 
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's literals
 const DODECAHEDRON_V: [[f32; 3]; 20] = [
     [0.0, 1.61803398875, 0.61803398875],
     [-1.0, 1.0, 1.0],
@@ -615,6 +616,7 @@ const DODECAHEDRON_V: [[f32; 3]; 20] = [
     [-1.61803398875, 0.61803398875, 0.0],
     [-1.61803398875, -0.61803398875, 0.0],
 ];
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's literals
 const DODECAHEDRON_N: [[f32; 3]; 12] = [
     [0.0, 0.525731112119, 0.850650808354],
     [0.0, 0.525731112119, -0.850650808354],
@@ -635,6 +637,7 @@ const DODECAHEDRON_F: [u8; 60] = [
     17, 6, 5, 0, 4, 16, 11, 10, 13, 15, 18, 1, 0, 5, 9, 19, 14, 13, 10, 12,
 ];
 
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's literals
 const ICOSAHEDRON_V: [[f32; 3]; 12] = [
     [1.0, 0.0, 0.0],
     [0.447213595500, 0.894427191000, 0.0],
@@ -649,6 +652,7 @@ const ICOSAHEDRON_V: [[f32; 3]; 12] = [
     [-0.447213595500, -0.276393202252, -0.850650808354],
     [-1.0, 0.0, 0.0],
 ];
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's literals
 const ICOSAHEDRON_N: [[f32; 3]; 20] = [
     [0.760845213037948, 0.470228201835026, 0.341640786498800],
     [0.760845213036861, -0.179611190632978, 0.552786404500000],
@@ -676,6 +680,7 @@ const ICOSAHEDRON_F: [u8; 60] = [
     9, 8, 2, 8, 7, 3, 7, 6, 4, 6, 10, 5, 10, 9, 11, 9, 10, 11, 8, 9, 11, 7, 8, 11, 6, 7, 11, 10, 6,
 ];
 
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's literals
 const OCTAHEDRON_V: [[f32; 3]; 6] = [
     [1.0, 0.0, 0.0],
     [0.0, 1.0, 0.0],
@@ -684,6 +689,7 @@ const OCTAHEDRON_V: [[f32; 3]; 6] = [
     [0.0, -1.0, 0.0],
     [0.0, 0.0, -1.0],
 ];
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's literals
 const OCTAHEDRON_N: [[f32; 3]; 8] = [
     [0.577350269189, 0.577350269189, 0.577350269189],
     [0.577350269189, 0.577350269189, -0.577350269189],
@@ -698,6 +704,7 @@ const OCTAHEDRON_F: [u8; 24] = [
     0, 1, 2, 0, 5, 1, 0, 2, 4, 0, 4, 5, 3, 2, 1, 3, 1, 5, 3, 4, 2, 3, 5, 4,
 ];
 
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's literals
 const RHOMBIC_V: [[f32; 3]; 14] = [
     [0.0, 0.0, 1.0],
     [0.707106781187, 0.0, 0.5],
@@ -714,6 +721,7 @@ const RHOMBIC_V: [[f32; 3]; 14] = [
     [0.0, -0.707106781187, -0.5],
     [0.0, 0.0, -1.0],
 ];
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's literals
 const RHOMBIC_N: [[f32; 3]; 12] = [
     [0.353553390594, 0.353553390594, 0.5],
     [-0.353553390594, 0.353553390594, 0.5],
@@ -733,12 +741,14 @@ const RHOMBIC_F: [u8; 48] = [
     1, 5, 9, 13, 10, 6, 10, 13, 11, 7, 11, 13, 12, 8, 12, 13, 9,
 ];
 
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's literals
 const TETRAHEDRON_V: [[f32; 3]; 4] = [
     [1.0, 0.0, 0.0],
     [-0.333333333333, 0.942809041582, 0.0],
     [-0.333333333333, -0.471404520791, 0.816496580928],
     [-0.333333333333, -0.471404520791, -0.816496580928],
 ];
+#[allow(clippy::excessive_precision, clippy::approx_constant)] // freeglut's literals
 const TETRAHEDRON_N: [[f32; 3]; 4] = [
     [-1.0, 0.0, 0.0],
     [0.333333333333, -0.942809041582, 0.0],
@@ -907,9 +917,12 @@ fn sponge_generate(
     }
 }
 
+/// Positions and normals.
+type Points = (Vec<[f32; 3]>, Vec<[f32; 3]>);
+
 /// The sponge's vertices and normals, or `None` for what freeglut draws nothing for
 /// (negative levels) and for more than [`MAX_SPONGE_LEVELS`].
-fn sponge(levels: i32, offset: [f64; 3], scale: f64) -> Option<(Vec<[f32; 3]>, Vec<[f32; 3]>)> {
+fn sponge(levels: i32, offset: [f64; 3], scale: f64) -> Option<Points> {
     if !(0..=MAX_SPONGE_LEVELS).contains(&levels) {
         return None;
     }
@@ -1587,7 +1600,8 @@ mod tests {
     /// exactly two faces, once in each direction.
     #[test]
     fn polyhedra_are_closed_unit_normal_and_outward() {
-        let cases: [(fn() -> Vec<Batch>, fn() -> Vec<Batch>, usize, usize, f64); 5] = [
+        type Shape = fn() -> Vec<Batch>;
+        let cases: [(Shape, Shape, usize, usize, f64); 5] = [
             (solid_tetrahedron, wire_tetrahedron, 4, 3, 1.0),
             (solid_octahedron, wire_octahedron, 8, 3, 1.0),
             (solid_icosahedron, wire_icosahedron, 20, 3, 1.0),
@@ -1688,7 +1702,8 @@ mod tests {
     /// creases, where freeglut's normals are as they are).
     #[test]
     fn teaset_counts_normals_and_clockwise_winding() {
-        let cases: [(fn(f64) -> Vec<Batch>, fn(f64) -> Vec<Batch>, usize); 3] = [
+        type Shape = fn(f64) -> Vec<Batch>;
+        let cases: [(Shape, Shape, usize); 3] = [
             (solid_teapot, wire_teapot, 32),
             (solid_teacup, wire_teacup, 26),
             (solid_teaspoon, wire_teaspoon, 16),
