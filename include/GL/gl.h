@@ -1184,10 +1184,22 @@ GLAPI void GLAPIENTRY glScalef (GLfloat x, GLfloat y, GLfloat z);
 GLAPI void GLAPIENTRY glScaled (GLdouble x, GLdouble y, GLdouble z);
 GLAPI void GLAPIENTRY glFrustum (GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble near_val, GLdouble far_val);
 GLAPI void GLAPIENTRY glOrtho (GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble near_val, GLdouble far_val);
+GLAPI void GLAPIENTRY glPushAttrib (GLbitfield mask);
+GLAPI void GLAPIENTRY glPopAttrib (void);
 GLAPI void GLAPIENTRY glPushMatrix (void);
 GLAPI void GLAPIENTRY glPopMatrix (void);
 GLAPI void GLAPIENTRY glViewport (GLint x, GLint y, GLsizei width, GLsizei height);
 GLAPI void GLAPIENTRY glDepthRange (GLclampd near_val, GLclampd far_val);
+
+/* Selection and feedback */
+GLAPI GLint GLAPIENTRY glRenderMode (GLenum mode);
+GLAPI void GLAPIENTRY glSelectBuffer (GLsizei size, GLuint *buffer);
+GLAPI void GLAPIENTRY glFeedbackBuffer (GLsizei size, GLenum type, GLfloat *buffer);
+GLAPI void GLAPIENTRY glInitNames (void);
+GLAPI void GLAPIENTRY glLoadName (GLuint name);
+GLAPI void GLAPIENTRY glPushName (GLuint name);
+GLAPI void GLAPIENTRY glPopName (void);
+GLAPI void GLAPIENTRY glPassThrough (GLfloat token);
 
 /* Display lists */
 GLAPI GLboolean GLAPIENTRY glIsList (GLuint list);

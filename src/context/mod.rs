@@ -13,6 +13,7 @@
 //! (stipples and point parameters), `texture.rs` and `teximage.rs` (texturing).
 
 mod accum;
+mod attrib;
 mod begin_end;
 mod draw_pixels;
 mod enable;
@@ -25,17 +26,20 @@ mod pixel_transfer;
 mod pixels;
 mod query;
 mod raster_pos;
+mod select;
 mod stencil;
 mod style;
 mod teximage;
 mod texture;
 
+pub use attrib::MAX_ATTRIB_STACK_DEPTH;
 pub use fog::fog_param_count;
 pub use get::GetValue;
 pub use lighting::{light_model_param_count, light_param_count, material_param_count};
 pub use list::{ListCommand, MAX_LIST_NESTING, call_lists_offsets, call_lists_size};
 pub use pixel_transfer::MapType;
 pub use raster_pos::RasterPos;
+pub use select::ModeOutput;
 pub use style::{BitmapLayout, point_parameter_count};
 pub(crate) use texture::units as texture_units;
 pub use texture::{is_color_pname, tex_env_count, tex_gen_count, tex_parameter_count};
@@ -156,6 +160,10 @@ pub struct Context {
     pub(crate) queries: query::Queries,
     /// Display lists.
     pub(crate) lists: list::Lists,
+    /// The glPushAttrib stack.
+    pub(crate) attrib_stack: Vec<attrib::AttribFrame>,
+    /// glRenderMode: selection and feedback.
+    pub(crate) render_mode: select::RenderModeState,
 }
 
 /// Where the front buffer of a double-buffered context is. A context that never selects
@@ -229,6 +237,8 @@ impl Context {
             accum_clear: [0.0; 4],
             queries: query::Queries::default(),
             lists: list::Lists::default(),
+            attrib_stack: Vec::new(),
+            render_mode: Default::default(),
         }
     }
 
@@ -453,7 +463,22 @@ impl Context {
             fog: &self.fog,
             texture: &self.texture,
         };
+        let was_dirty = self.derived.dirty;
         self.derived.validate(state, surface);
+        if was_dirty && self.derived.tex_coords.is_none() && self.feedback_textured() {
+            // Feedback reports unit 0's texture coordinates even when nothing is
+            // textured: the current ones, as they are.
+            self.derived.tex_coords = Some(crate::state::derived::TexCoordSetup {
+                units: vec![crate::state::derived::TexCoordUnit {
+                    index: 0,
+                    generates: false,
+                    texgen: [None; 4],
+                    matrix: glam::Mat4::IDENTITY,
+                    identity: true,
+                }],
+                needs_eye: false,
+            });
+        }
     }
 
     /// Prints a warning once per key (for accepted but unimplemented features).
@@ -477,6 +502,8 @@ impl Context {
 }
 
 #[cfg(test)]
+mod attrib_tests;
+#[cfg(test)]
 mod buffer_tests;
 #[cfg(test)]
 mod fragops_tests;
@@ -484,6 +511,8 @@ mod fragops_tests;
 mod list_tests;
 #[cfg(test)]
 mod pixel_tests;
+#[cfg(test)]
+mod select_tests;
 #[cfg(test)]
 mod smooth_tex_tests;
 #[cfg(test)]
