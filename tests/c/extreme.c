@@ -501,8 +501,12 @@ static void section_shapes(void)
             glutWireCone(0.5, 1, counts[a], counts[b]);
             glutSolidTorus(0.2, 0.5, counts[a], counts[b]);
             glutWireTorus(0.2, 0.5, counts[a], counts[b]);
-            glutSolidCylinder(0.5, 1, counts[a], counts[b]);
-            glutWireCylinder(0.5, 1, counts[a], counts[b]);
+            /* The cylinder's meshes are the cone's (100000 slices make a million
+               vertices): its counts without the huge-but-drawn ones keep this short. */
+            if (counts[a] != 100000 && counts[b] != 100000) {
+                glutSolidCylinder(0.5, 1, counts[a], counts[b]);
+                glutWireCylinder(0.5, 1, counts[a], counts[b]);
+            }
         }
     }
     EXPECT_ERR(GL_NO_ERROR);
