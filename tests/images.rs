@@ -52,6 +52,8 @@ const EXAMPLES: &[&str] = &[
     "front_back",
     "glut_shapes",
     "interleaved",
+    "glut_solids",
+    "glut_solids_wire",
     "light_sphere",
     "local_viewer_separate_specular",
     "matrix_stack",
@@ -77,6 +79,7 @@ const EXAMPLES: &[&str] = &[
     "tex_mipmap",
     "tex_pixels",
     "tex_smooth",
+    "teapots",
     "texgen",
     "two_sided",
     "vertex_arrays",
@@ -296,12 +299,13 @@ mod ours {
     example_tests!(super::Headers::Ours;
         accum, aligned, attribute_forms, bitmaps, blending, clip_planes, clipping,
         color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels, evaluators,
-        flat_provoking, fog, fonts, four_spheres, front_back, glut_shapes, light_sphere,
+        flat_provoking, fog, fonts, four_spheres, front_back, glut_shapes, glut_solids,
+        glut_solids_wire, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, quadrics,
         scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
-        tex_filters, tex_mipmap, tex_pixels, tex_smooth, texgen, two_sided, wire_shapes,
+        tex_filters, tex_mipmap, tex_pixels, tex_smooth, teapots, texgen, two_sided, wire_shapes,
         interleaved, vertex_arrays,
     );
 }
@@ -311,12 +315,13 @@ mod system_headers {
     example_tests!(super::Headers::System;
         accum, aligned, attribute_forms, bitmaps, blending, clip_planes, clipping,
         color_material, color_sum, copy_pixels, culling, depth_funcs, display_lists, draw_pixels, evaluators,
-        flat_provoking, fog, fonts, four_spheres, front_back, glut_shapes, light_sphere,
+        flat_provoking, fog, fonts, four_spheres, front_back, glut_shapes, glut_solids,
+        glut_solids_wire, light_sphere,
         local_viewer_separate_specular, matrix_stack, mipmaps_glu, multitex, normalize,
         occlusion, point_params, polygon_modes, polygon_offset, primitives, quadrics,
         scissor_colormask,
         single_buffer, smooth, spot_attenuation, stencil, stencil_pixels, stipple, tex_cube_3d, tex_env,
-        tex_filters, tex_mipmap, tex_pixels, tex_smooth, texgen, two_sided, wire_shapes,
+        tex_filters, tex_mipmap, tex_pixels, tex_smooth, teapots, texgen, two_sided, wire_shapes,
         interleaved, vertex_arrays,
     );
 }
