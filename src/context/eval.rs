@@ -17,10 +17,10 @@ use crate::gl_enums as gl;
 pub const MAX_EVAL_ORDER: i32 = 30;
 
 /// The nine map kinds, in the order of their enums (`GL_MAP1_COLOR_4` ..
-/// `GL_MAP1_VERTEX_4`, the same for `GL_MAP2_*`).
+/// `GL_MAP1_VERTEX_4`, the same for `GL_MAP2_*`); kind 1, `GL_MAP1_INDEX`, is kept but never
+/// evaluated (no color-index mode).
 const KINDS: usize = 9;
 const COLOR: usize = 0;
-const INDEX: usize = 1;
 const NORMAL: usize = 2;
 const TEX1: usize = 3;
 const VERTEX3: usize = 7;
@@ -299,7 +299,6 @@ impl Context {
         } else {
             None
         };
-        let _ = INDEX; // Color indices: no index mode here.
         let saved = self.current;
         if let Some(c) = color {
             self.color4f(c[0], c[1], c[2], c[3]);

@@ -1383,6 +1383,16 @@ fn span_textured<const PERSP: bool>(
 
 #[cfg(test)]
 mod tests {
+    /// A xorshift32 generator from `seed`: each call gives the next value modulo n.
+    fn xorshift(mut seed: u32) -> impl FnMut(u32) -> u32 {
+        move |n| {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed % n
+        }
+    }
+
     use super::*;
     use crate::framebuffer::Framebuffer;
 
@@ -1653,13 +1663,7 @@ mod tests {
             Texels, TextureOps, Texturing, Unit, Wrap,
         };
         use std::sync::Arc;
-        let mut seed = 4242u32;
-        let mut rnd = move |n: u32| {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed % n
-        };
+        let mut rnd = xorshift(4242);
         let (w, h) = (64u32, 48u32);
         let mut tris = Vec::new();
         for i in 0..80 {
@@ -1860,13 +1864,7 @@ mod tests {
             Texels, TextureOps, Texturing, Unit, Wrap,
         };
         use std::sync::Arc;
-        let mut seed = 777u32;
-        let mut rnd = move |n: u32| {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed % n
-        };
+        let mut rnd = xorshift(777);
         let (w, h) = (900u32, 10u32);
         let mut tris = Vec::new();
         for i in 0..24 {
@@ -2050,13 +2048,7 @@ mod tests {
     /// narrow ones with far vertices (whose edge values do not fit the lanes).
     #[test]
     fn coverage_masks_equal_solved_spans() {
-        let mut s = 777u32;
-        let mut rnd = move |n: u32| {
-            s ^= s << 13;
-            s ^= s >> 17;
-            s ^= s << 5;
-            s % n
-        };
+        let mut rnd = xorshift(777);
         let ops = RasterOps {
             bounds: [0, 0, 64, 48],
             depth_test: true,
