@@ -483,23 +483,9 @@ impl Context {
             fragment: &self.fragment,
             fog: &self.fog,
             texture: &self.texture,
+            feedback_texcoords: self.feedback_textured(),
         };
-        let was_dirty = self.derived.dirty;
         self.derived.validate(state, surface);
-        if was_dirty && self.derived.tex_coords.is_none() && self.feedback_textured() {
-            // Feedback reports unit 0's texture coordinates even when nothing is
-            // textured: the current ones, as they are.
-            self.derived.tex_coords = Some(crate::state::derived::TexCoordSetup {
-                units: vec![crate::state::derived::TexCoordUnit {
-                    index: 0,
-                    generates: false,
-                    texgen: [None; 4],
-                    matrix: glam::Mat4::IDENTITY,
-                    identity: true,
-                }],
-                needs_eye: false,
-            });
-        }
     }
 
     /// Prints a warning once per key (for accepted but unimplemented features).

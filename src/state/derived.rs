@@ -268,6 +268,9 @@ pub struct Sources<'a> {
     pub fog: &'a FogState,
     /// Texturing and the color sum.
     pub texture: &'a TextureState,
+    /// Feedback reports unit 0's texture coordinates (`GL_3D_COLOR_TEXTURE`,
+    /// `GL_4D_COLOR_TEXTURE`): vertices carry them even when nothing is textured.
+    pub feedback_texcoords: bool,
 }
 
 impl Derived {
@@ -294,6 +297,7 @@ impl Derived {
             fragment,
             fog,
             texture,
+            feedback_texcoords,
         } = state;
         let Surface {
             size: fb_size,
@@ -474,6 +478,20 @@ impl Derived {
             (true, false) => Secondary::PerFragment,
         };
         self.tex_coords = None;
+        if units.is_empty() && feedback_texcoords {
+            // The current coordinates as they are (no unit is enabled, so neither texgen
+            // nor the texture matrix applies).
+            self.tex_coords = Some(TexCoordSetup {
+                units: vec![TexCoordUnit {
+                    index: 0,
+                    generates: false,
+                    texgen: [None; 4],
+                    matrix: Mat4::IDENTITY,
+                    identity: true,
+                }],
+                needs_eye: false,
+            });
+        }
         if !units.is_empty() {
             let tex_units: Vec<TexCoordUnit> = units
                 .iter()

@@ -428,6 +428,7 @@ mod tests {
             fragment: &crate::state::FragmentState::new(1, 1),
             fog: &crate::state::FogState::default(),
             texture: &Default::default(),
+            feedback_texcoords: false,
         };
         derived.validate(
             sources,
