@@ -8,6 +8,21 @@ use crate::gl_enums as gl;
 use crate::primitive::{Assembler, Pipeline, PrimitiveType};
 use crate::vertex::{self, TexVertex, VertexAux, VertexIn, VertexOut};
 
+/// Processes the vertices `pending` (with their `aux`) into `out` and feeds them to `asm`.
+fn assemble<V: vertex::Processed + crate::primitive::AssembledVertex>(
+    asm: &mut Assembler<V>,
+    out: &mut Vec<V>,
+    derived: &crate::state::derived::Derived,
+    lighting: &crate::state::LightingState,
+    pending: &[VertexIn],
+    aux: &[VertexAux],
+    sink: &mut Pipeline<'_>,
+) {
+    out.clear();
+    vertex::process(derived, lighting, pending, aux, out);
+    asm.vertices(out, sink);
+}
+
 /// Primitive assembly between glBegin and glEnd, over small untextured vertices or, when
 /// texturing is on (it cannot change inside glBegin/glEnd), vertices with varyings.
 /// (Both variants are large; one lives in the context between glBegin and glEnd, and
@@ -77,29 +92,10 @@ impl Context {
             &mut self.clip_scratch,
             self.render_mode.capture.as_mut(),
         );
+        let (d, l, p, a) = (&self.derived, &self.lighting, &self.pending, &self.pending_aux);
         match asm {
-            Assembly::Plain(asm) => {
-                self.processed.clear();
-                vertex::process(
-                    &self.derived,
-                    &self.lighting,
-                    &self.pending,
-                    &self.pending_aux,
-                    &mut self.processed,
-                );
-                asm.vertices(&self.processed, &mut sink);
-            }
-            Assembly::Tex(asm) => {
-                self.processed_tex.clear();
-                vertex::process(
-                    &self.derived,
-                    &self.lighting,
-                    &self.pending,
-                    &self.pending_aux,
-                    &mut self.processed_tex,
-                );
-                asm.vertices(&self.processed_tex, &mut sink);
-            }
+            Assembly::Plain(asm) => assemble(asm, &mut self.processed, d, l, p, a, &mut sink),
+            Assembly::Tex(asm) => assemble(asm, &mut self.processed_tex, d, l, p, a, &mut sink),
         }
         self.pending.clear();
         self.pending_aux.clear();
