@@ -92,7 +92,12 @@ impl Context {
             &mut self.clip_scratch,
             self.render_mode.capture.as_mut(),
         );
-        let (d, l, p, a) = (&self.derived, &self.lighting, &self.pending, &self.pending_aux);
+        let (d, l, p, a) = (
+            &self.derived,
+            &self.lighting,
+            &self.pending,
+            &self.pending_aux,
+        );
         match asm {
             Assembly::Plain(asm) => assemble(asm, &mut self.processed, d, l, p, a, &mut sink),
             Assembly::Tex(asm) => assemble(asm, &mut self.processed_tex, d, l, p, a, &mut sink),
